@@ -1,0 +1,34 @@
+# Per-target settings: C++20, warnings on, optional CPU tuning. No global flags (DESIGN.md §7).
+function(sixbar_configure_target target)
+  target_compile_features(${target} PUBLIC cxx_std_20)
+  set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF)
+  target_compile_options(${target} PRIVATE
+    -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+    -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference)
+  if(SIXBAR_NATIVE)
+    target_compile_options(${target} PRIVATE -march=native)
+  endif()
+endfunction()
+
+# sixbar_library(NAME SOURCES ... DEPS ...): a library folder under src/.
+function(sixbar_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(sixbar_${name} STATIC ${ARG_SOURCES})
+  target_include_directories(sixbar_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(sixbar_${name} PUBLIC ${ARG_DEPS})
+  sixbar_configure_target(sixbar_${name})
+endfunction()
+
+# sixbar_test(NAME SOURCES ... DEPS ...): one GoogleTest executable registered with ctest.
+function(sixbar_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  sixbar_configure_target(${name})
+  target_compile_definitions(${name} PRIVATE
+    SIXBAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SIXBAR_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT})
+endfunction()

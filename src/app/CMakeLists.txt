@@ -1,0 +1,11 @@
+# The `sixbar` executable. Each subcommand is one *_command.cc file that registers itself (command.h).
+add_executable(sixbar
+  main.cc
+  command.cc
+)
+target_include_directories(sixbar PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(sixbar PRIVATE CLI11::CLI11 sixbar_io)
+target_compile_definitions(sixbar PRIVATE
+  SIXBAR_VERSION="${PROJECT_VERSION}" SIXBAR_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+sixbar_configure_target(sixbar)
+set_target_properties(sixbar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

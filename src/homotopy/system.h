@@ -1,0 +1,34 @@
+#pragma once
+// The system interface of the homotopy library: a square polynomial system F(x; p) with parameters,
+// evaluated with its Jacobians in double or double-double precision. The library knows no mechanism;
+// user systems (Bertini input files) and C++ systems (the Stephenson II equations) both plug in here.
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "homotopy/double_double.h"
+
+namespace sixbar::homotopy {
+
+using Complex = std::complex<double>;
+
+// F : C^n x C^m -> C^n. Implementations must be thread-safe for concurrent const calls and must not
+// allocate in evaluate (per-thread scratch prepared once is fine).
+class System {
+ public:
+  virtual ~System() = default;
+
+  virtual int num_variables() const = 0;   // n, also the number of equations
+  virtual int num_parameters() const = 0;  // m, 0 for a system without parameters
+  virtual std::string name() const { return "system"; }
+  // Total degree of each equation in x, for total-degree start systems; empty when unknown.
+  virtual std::vector<int> degrees() const { return {}; }
+
+  // f[i] = F_i(x; p). When jx is non-null, jx[i + n*k] = dF_i/dx_k (column-major n x n).
+  // When jp is non-null, jp[i + n*l] = dF_i/dp_l (column-major n x m).
+  virtual void evaluate(const Complex* x, const Complex* p, Complex* f, Complex* jx, Complex* jp) const = 0;
+  virtual void evaluate(const ComplexDD* x, const ComplexDD* p, ComplexDD* f, ComplexDD* jx,
+                        ComplexDD* jp) const = 0;
+};
+
+}  // namespace sixbar::homotopy

@@ -1,0 +1,106 @@
+#include "io/json_file.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace sixbar::io {
+namespace {
+
+// Converts a byte offset into 1-based line and column numbers.
+std::string position_of(const std::string& text, std::size_t byte) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+std::string type_name(const Json& value) {
+  return value.is_null() ? "null" : std::string(value.type_name());
+}
+
+}  // namespace
+
+Json parse_json_text(const std::string& text, const std::string& origin) {
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    // nlohmann reports the byte just past the offending token.
+    std::size_t byte = e.byte > 0 ? e.byte - 1 : 0;
+    std::string what = e.what();
+    auto colon = what.find("error: ");
+    std::string reason = colon == std::string::npos ? what : what.substr(colon + 7);
+    throw InputError(origin + ": " + position_of(text, byte) + ": malformed JSON: " + reason);
+  }
+}
+
+Json load_json_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot open file");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return parse_json_text(buffer.str(), path.string());
+}
+
+void save_json_file(const std::filesystem::path& path, const Json& value) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path.string() + ": cannot write file");
+  out << value.dump(2) << '\n';
+  if (!out) throw InputError(path.string() + ": write failed");
+}
+
+bool has_field(const Json& object, const std::string& name) {
+  return object.is_object() && object.contains(name);
+}
+
+const Json& require_field(const Json& object, const std::string& name, const std::string& where) {
+  if (!object.is_object()) throw InputError(where + ": expected an object, found " + type_name(object));
+  auto it = object.find(name);
+  if (it == object.end()) throw InputError(where + ": missing field '" + name + "'");
+  return *it;
+}
+
+double as_finite_number(const Json& value, const std::string& where) {
+  if (!value.is_number()) throw InputError(where + ": expected a number, found " + type_name(value));
+  double x = value.get<double>();
+  if (!std::isfinite(x)) throw InputError(where + ": not a finite number");
+  return x;
+}
+
+double require_number(const Json& object, const std::string& name, const std::string& where) {
+  return as_finite_number(require_field(object, name, where), where + "." + name);
+}
+
+int require_integer(const Json& object, const std::string& name, const std::string& where) {
+  const Json& value = require_field(object, name, where);
+  if (!value.is_number_integer())
+    throw InputError(where + "." + name + ": expected an integer, found " + type_name(value));
+  return value.get<int>();
+}
+
+std::string require_string(const Json& object, const std::string& name, const std::string& where) {
+  const Json& value = require_field(object, name, where);
+  if (!value.is_string())
+    throw InputError(where + "." + name + ": expected a string, found " + type_name(value));
+  return value.get<std::string>();
+}
+
+std::vector<double> as_number_array(const Json& value, const std::string& where, int expected_size) {
+  if (!value.is_array()) throw InputError(where + ": expected an array, found " + type_name(value));
+  if (expected_size >= 0 && static_cast<int>(value.size()) != expected_size)
+    throw InputError(where + ": expected " + std::to_string(expected_size) + " entries, found " +
+                     std::to_string(value.size()));
+  std::vector<double> out;
+  out.reserve(value.size());
+  for (std::size_t i = 0; i < value.size(); ++i)
+    out.push_back(as_finite_number(value[i], where + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+}  // namespace sixbar::io

@@ -1,0 +1,1 @@
+# The mechanism library (DESIGN.md §4); sources are listed here as they are added.

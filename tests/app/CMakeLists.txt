@@ -1,0 +1,1 @@
+# Tests of the sixbar command line, run as a user would.

@@ -1,0 +1,3 @@
+sixbar_test(io_test
+  SOURCES json_file_test.cc svg_test.cc
+  DEPS sixbar_io)

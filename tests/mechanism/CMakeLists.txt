@@ -1,0 +1,1 @@
+# Tests of src/mechanism, one file per header.

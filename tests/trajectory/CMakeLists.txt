@@ -1,0 +1,1 @@
+# Tests of src/trajectory, one file per header.
