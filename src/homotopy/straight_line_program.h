@@ -1,0 +1,58 @@
+#pragma once
+// A straight-line program: the nodes of an ExpressionGraph that some outputs need, flattened into a list
+// of register instructions (DESIGN.md §3, "Evaluation"). Registers hold the inputs (variables, then
+// parameters), the constants, and temporaries reused once dead, so the scratch stays small. One program
+// evaluates F and its Jacobians together, sharing every common subexpression. run() never allocates;
+// the caller supplies scratch of num_registers() scalars (one per thread).
+#include <cstdint>
+#include <vector>
+
+#include "homotopy/double_double.h"
+#include "homotopy/expression.h"
+#include "homotopy/system.h"
+
+namespace sixbar::homotopy {
+
+class StraightLineProgram {
+ public:
+  // One output: the value of `node` (-1 for an identically zero output) goes to segments[segment][offset].
+  struct Output {
+    int node = -1;
+    int segment = 0;
+    int offset = 0;
+  };
+
+  StraightLineProgram() = default;
+  // Inputs are the graph's variables 0..num_variables-1 and parameters 0..num_parameters-1.
+  StraightLineProgram(const ExpressionGraph& graph, int num_variables, int num_parameters,
+                      const std::vector<Output>& outputs);
+
+  int num_registers() const { return num_registers_; }
+  int num_instructions() const { return static_cast<int>(code_.size()); }
+
+  // x: num_variables values, p: num_parameters values; segments[s] receives the outputs of segment s.
+  // scratch must hold num_registers() values. Thread-safe for distinct scratch; allocation-free.
+  void run(const Complex* x, const Complex* p, Complex* const* segments, Complex* scratch) const;
+  void run(const ComplexDD* x, const ComplexDD* p, ComplexDD* const* segments, ComplexDD* scratch) const;
+
+ private:
+  enum class Op : std::uint8_t { add, sub, mul, div, neg, pow, mul_add, mul_sub };
+  struct Instruction {
+    Op op;
+    std::uint32_t dst, a, b, c;  // pow: b is the exponent; mul_add: a*b + c; mul_sub: c - a*b
+  };
+  struct OutputSlot {
+    std::uint32_t reg;
+    std::uint32_t segment, offset;
+  };
+  template <class S>
+  void execute(const S* x, const S* p, S* const* segments, S* r, const std::vector<S>& constants) const;
+
+  int num_variables_ = 0, num_parameters_ = 0, num_registers_ = 0;
+  std::vector<Instruction> code_;
+  std::vector<Complex> constants_d_;      // copied to registers [n+m, n+m+c) before each run
+  std::vector<ComplexDD> constants_dd_;
+  std::vector<OutputSlot> outputs_;
+};
+
+}  // namespace sixbar::homotopy
