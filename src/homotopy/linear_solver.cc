@@ -1,0 +1,71 @@
+#include "homotopy/linear_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "homotopy/scalar.h"
+
+namespace sixbar::homotopy {
+
+template <class Scalar>
+DenseLU<Scalar>::DenseLU(int n) : n_(n), lu_(static_cast<std::size_t>(n) * n), pivot_(n), inv_diag_(n) {}
+
+template <class Scalar>
+bool DenseLU<Scalar>::factor(const Scalar* a) {
+  const int n = n_;
+  std::copy(a, a + static_cast<std::size_t>(n) * n, lu_.begin());
+  Scalar* m = lu_.data();
+  double max_pivot = 0, min_pivot = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < n; ++k) {
+    // Partial pivoting: the largest entry of column k at or below the diagonal.
+    int p = k;
+    double best = abs2(m[k + n * k]);
+    for (int i = k + 1; i < n; ++i) {
+      double v = abs2(m[i + n * k]);
+      if (v > best) best = v, p = i;
+    }
+    if (!(best > 0) || !std::isfinite(best)) return false;
+    pivot_[k] = p;
+    if (p != k)
+      for (int j = 0; j < n; ++j) std::swap(m[k + n * j], m[p + n * j]);
+    max_pivot = std::max(max_pivot, best);
+    min_pivot = std::min(min_pivot, best);
+    const Scalar inv = Scalar(1.0) / m[k + n * k];
+    inv_diag_[k] = inv;
+    Scalar* col_k = m + n * k;
+    for (int i = k + 1; i < n; ++i) col_k[i] *= inv;
+    for (int j = k + 1; j < n; ++j) {
+      Scalar* col_j = m + n * j;
+      const Scalar u = col_j[k];
+      for (int i = k + 1; i < n; ++i) col_j[i] -= col_k[i] * u;
+    }
+  }
+  pivot_ratio_ = n > 0 ? std::sqrt(max_pivot / min_pivot) : 1.0;
+  return true;
+}
+
+template <class Scalar>
+void DenseLU<Scalar>::solve(Scalar* b) const {
+  const int n = n_;
+  const Scalar* m = lu_.data();
+  for (int k = 0; k < n; ++k)
+    if (pivot_[k] != k) std::swap(b[k], b[pivot_[k]]);
+  for (int k = 0; k < n; ++k) {  // L y = P b, unit lower triangle
+    const Scalar bk = b[k];
+    const Scalar* col = m + n * k;
+    for (int i = k + 1; i < n; ++i) b[i] -= col[i] * bk;
+  }
+  for (int k = n - 1; k >= 0; --k) {  // U x = y
+    b[k] *= inv_diag_[k];
+    const Scalar bk = b[k];
+    const Scalar* col = m + n * k;
+    for (int i = 0; i < k; ++i) b[i] -= col[i] * bk;
+  }
+}
+
+template class DenseLU<std::complex<double>>;
+template class DenseLU<ComplexDD>;
+
+}  // namespace sixbar::homotopy

@@ -1,0 +1,252 @@
+#include "homotopy/solve.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <unordered_map>
+
+#include "homotopy/parameter_homotopy.h"
+#include "homotopy/scalar.h"
+#include "homotopy/total_degree.h"
+
+namespace sixbar::homotopy {
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+double weighted_distance(const std::vector<Complex>& a, const Complex* b) {
+  double m = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, abs2(a[i] - b[i]) / std::max(1.0, abs2(a[i])));
+  return std::sqrt(m);
+}
+
+// Distinct finite solutions, found through a hash of a random real projection quantized to a cell
+// (neighbouring cells are searched, so points within the tolerance are always found).
+class DistinctSet {
+ public:
+  DistinctSet(int n, double tolerance, std::uint64_t seed) : n_(n), tolerance_(tolerance), weights_(n) {
+    for (int i = 0; i < n; ++i) {
+      auto u = [&](int k) { return static_cast<double>(path_seed(seed, 2 * i + k) >> 11) * 0x1.0p-53; };
+      weights_[i] = Complex(u(0) - 0.5, u(1) - 0.5);
+    }
+  }
+  // True when x was not in the set (and inserts it).
+  bool insert(const std::vector<Complex>& x) {
+    double scale = 1;
+    for (const Complex& v : x) scale = std::max(scale, std::abs(v));
+    double proj = 0;
+    for (int i = 0; i < n_; ++i) proj += (weights_[i] * x[i]).real();
+    // |proj(a) - proj(b)| <= sum |w_i| |a_i - b_i| <= n * tol * scale; cells are wider than that.
+    const double cell = 4 * n_ * tolerance_ * std::max(1.0, scale);
+    const auto key = static_cast<long long>(std::floor(proj / std::max(cell, 1e-300)));
+    for (long long k = key - 1; k <= key + 1; ++k) {
+      auto it = cells_.find(k);
+      if (it == cells_.end()) continue;
+      for (std::size_t index : it->second)
+        if (weighted_distance(x, &points_[index * n_]) < tolerance_) return false;
+    }
+    cells_[key].push_back(points_.size() / n_);
+    points_.insert(points_.end(), x.begin(), x.end());
+    return true;
+  }
+
+ private:
+  int n_;
+  double tolerance_;
+  std::vector<Complex> weights_;
+  std::vector<Complex> points_;
+  std::unordered_map<long long, std::vector<std::size_t>> cells_;
+};
+
+void print_progress(std::size_t done, std::size_t total, double seconds, bool final_line) {
+  const double rate = seconds > 0 ? static_cast<double>(done) / seconds : 0;
+  const double eta = rate > 0 ? static_cast<double>(total - done) / rate : 0;
+  std::fprintf(stderr, "\rpaths %zu/%zu  %.0f paths/s  ETA %.0f s   %s", done, total, rate, eta,
+               final_line ? "\n" : "");
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+std::uint64_t path_seed(std::uint64_t seed, std::size_t path) {
+  return splitmix64(splitmix64(seed) ^ (static_cast<std::uint64_t>(path) * 0xd1b54a32d192ed03ULL));
+}
+
+Complex gamma_from_seed(std::uint64_t seed) {
+  const double u = static_cast<double>(splitmix64(seed ^ 0x6a09e667f3bcc909ULL) >> 11) * 0x1.0p-53;
+  return std::polar(1.0, 2 * std::numbers::pi * u);
+}
+
+int resolve_threads(int threads) {
+  if (threads > 0) return threads;
+  const unsigned hw = std::thread::hardware_concurrency();
+  return hw > 0 ? static_cast<int>(hw) : 1;
+}
+
+SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSolutionFn& start,
+                         const SolveOptions& options, const EndpointSink& sink) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int n = h.num_variables();
+  const int num_threads = static_cast<int>(std::min<std::size_t>(resolve_threads(options.threads),
+                                                                 std::max<std::size_t>(num_paths, 1)));
+  // The reorder buffer: a ring of `window` slots; a worker takes path i only once i < next + window.
+  const std::size_t window = 256 * static_cast<std::size_t>(num_threads);
+  std::vector<std::optional<Endpoint>> ring(window);
+  std::mutex mutex;
+  std::condition_variable slot_free;
+  std::size_t next_claim = 0, next_emit = 0;
+  bool emitting = false, stop = false;
+  std::exception_ptr error;
+
+  SolveSummary summary;
+  summary.paths = num_paths;
+  DistinctSet distinct(n, options.distinct_tolerance, options.seed);
+  auto last_print = t0;
+
+  // Called with the lock held by the thread that owns `emitting`; releases it around the sink.
+  auto emit_ready = [&](std::unique_lock<std::mutex>& lock) {
+    while (next_emit < num_paths && ring[next_emit % window]) {
+      Endpoint e = std::move(*ring[next_emit % window]);
+      ring[next_emit % window].reset();
+      ++next_emit;
+      slot_free.notify_all();
+      lock.unlock();
+      const PathResult& r = e.result;
+      switch (r.code) {
+        case PathCode::success: {
+          e.duplicate = !distinct.insert(r.x);
+          double scale = 1, imag = 0;
+          for (const Complex& v : r.x) scale = std::max(scale, std::abs(v)), imag = std::max(imag, std::abs(v.imag()));
+          e.is_real = imag <= options.real_tolerance * scale;
+          if (!e.duplicate) {
+            ++summary.nonsingular_finite;
+            if (e.is_real) ++summary.real;
+          }
+          break;
+        }
+        case PathCode::singular: ++summary.singular; break;
+        case PathCode::at_infinity: ++summary.at_infinity; break;
+        default: ++summary.failed; break;
+      }
+      if (r.used_double_double) ++summary.double_double;
+      try {
+        if (sink) sink(e);
+      } catch (...) {
+        lock.lock();
+        if (!error) error = std::current_exception();
+        stop = true;
+        slot_free.notify_all();
+        return;
+      }
+      if (options.progress) {
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last_print > std::chrono::seconds(1)) {
+          last_print = now;
+          print_progress(next_emit, num_paths, std::chrono::duration<double>(now - t0).count(), false);
+        }
+      }
+      lock.lock();
+    }
+  };
+
+  auto worker = [&]() {
+    std::unique_ptr<Tracker> tracker;
+    std::vector<Complex> x0(n);
+    try {
+      tracker = std::make_unique<Tracker>(h, options.tracker);
+    } catch (...) {
+      std::lock_guard<std::mutex> guard(mutex);
+      if (!error) error = std::current_exception();
+      stop = true;
+      slot_free.notify_all();
+      return;
+    }
+    for (;;) {
+      std::size_t path;
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        slot_free.wait(lock, [&] { return stop || next_claim >= num_paths || next_claim < next_emit + window; });
+        if (stop || next_claim >= num_paths) return;
+        path = next_claim++;
+      }
+      Endpoint e;
+      e.path = path;
+      try {
+        start(path, x0.data());
+        e.result = tracker->track(x0.data(), 1.0, 0.0);
+      } catch (...) {
+        std::lock_guard<std::mutex> guard(mutex);
+        if (!error) error = std::current_exception();
+        stop = true;
+        slot_free.notify_all();
+        return;
+      }
+      std::unique_lock<std::mutex> lock(mutex);
+      ring[path % window] = std::move(e);
+      if (!emitting && path == next_emit) {
+        emitting = true;
+        emit_ready(lock);
+        emitting = false;
+      }
+    }
+  };
+
+  std::vector<std::thread> threads;
+  for (int i = 1; i < num_threads; ++i) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+  {  // a path finished while another thread was emitting may still wait in the ring
+    std::unique_lock<std::mutex> lock(mutex);
+    emit_ready(lock);
+  }
+  if (error) std::rethrow_exception(error);
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (options.progress) print_progress(num_paths, num_paths, summary.seconds, true);
+  return summary;
+}
+
+SolveSummary solve_total_degree(const System& target, const std::vector<Complex>& params,
+                                const SolveOptions& options, const EndpointSink& sink) {
+  const TotalDegreeHomotopy h(target, params, gamma_from_seed(options.seed));
+  return track_paths(
+      h, h.num_paths(), [&](std::size_t path, Complex* x) { h.start_solution(path, x); }, options, sink);
+}
+
+SolveSummary solve_parameter_homotopy(const System& system, const std::vector<Complex>& p_start,
+                                      const std::vector<Complex>& p_target,
+                                      const std::vector<std::vector<Complex>>& start_solutions,
+                                      const SolveOptions& options, const EndpointSink& sink) {
+  const ParameterHomotopy h(system, p_start, p_target, gamma_from_seed(options.seed));
+  const std::size_t n = system.num_variables();
+  for (std::size_t k = 0; k < start_solutions.size(); ++k) {
+    if (start_solutions[k].size() != n)
+      throw std::invalid_argument("parameter homotopy: start solution " + std::to_string(k) + " has " +
+                                  std::to_string(start_solutions[k].size()) + " coordinates, the system has " +
+                                  std::to_string(n) + " variables");
+    for (const Complex& v : start_solutions[k])
+      if (!is_finite(v))
+        throw std::invalid_argument("parameter homotopy: start solution " + std::to_string(k) + " is not finite");
+  }
+  return track_paths(
+      h, start_solutions.size(),
+      [&](std::size_t path, Complex* x) { std::copy(start_solutions[path].begin(), start_solutions[path].end(), x); },
+      options, sink);
+}
+
+}  // namespace sixbar::homotopy

@@ -1,0 +1,72 @@
+#pragma once
+// Batches of paths on all cores (DESIGN.md §3): std::thread workers pull path indices, every path is
+// tracked independently of which thread takes it, and the endpoints reach the sink in path order through
+// a bounded reorder buffer, so millions of paths stream without being held in memory and the output is
+// identical for a fixed seed whatever the thread count.
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "homotopy/homotopy.h"
+#include "homotopy/path_result.h"
+#include "homotopy/system.h"
+#include "homotopy/tracker.h"
+
+namespace sixbar::homotopy {
+
+struct SolveOptions {
+  int threads = 0;  // 0 = all cores
+  std::uint64_t seed = 1;  // gamma is drawn from it
+  TrackerOptions tracker;
+  bool progress = false;  // paths done, rate and ETA on stderr, about once a second
+  double distinct_tolerance = 1e-8;  // weighted distance below which two finite endpoints coincide
+  double real_tolerance = 1e-8;      // max_i |Im x_i| / max(1, |x|_inf) below which an endpoint is real
+};
+
+struct Endpoint {
+  std::size_t path = 0;
+  PathResult result;
+  bool is_real = false;     // a success whose imaginary parts vanish (real_tolerance)
+  bool duplicate = false;   // a success equal to the endpoint of an earlier path (distinct_tolerance)
+};
+
+struct SolveSummary {
+  std::size_t paths = 0;
+  std::size_t nonsingular_finite = 0;  // distinct successes
+  std::size_t singular = 0;            // paths ending singular
+  std::size_t at_infinity = 0;         // paths diverging
+  std::size_t failed = 0;              // paths with a tracking failure
+  std::size_t real = 0;                // distinct real successes
+  std::size_t double_double = 0;       // paths retracked in double-double
+  double seconds = 0;                  // wall time
+};
+
+// Called in path order, from one thread at a time.
+using EndpointSink = std::function<void(const Endpoint&)>;
+// Writes the start solution of `path` into x (n values). Called concurrently from the workers.
+using StartSolutionFn = std::function<void(std::size_t path, Complex* x)>;
+
+// The gamma of the homotopies built by the solve functions for this seed: a point on the unit circle.
+Complex gamma_from_seed(std::uint64_t seed);
+// A per-path 64-bit random number derived from (seed, path) only (splitmix64).
+std::uint64_t path_seed(std::uint64_t seed, std::size_t path);
+// The number of worker threads `threads` resolves to (0 = all cores, at least 1).
+int resolve_threads(int threads);
+
+// Tracks `num_paths` paths of h from t = 1 to t = 0 on options.threads threads.
+SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSolutionFn& start,
+                         const SolveOptions& options, const EndpointSink& sink);
+
+// All isolated solutions of target(x; params) = 0 from the total-degree start system.
+SolveSummary solve_total_degree(const System& target, const std::vector<Complex>& params,
+                                const SolveOptions& options, const EndpointSink& sink);
+
+// Tracks start_solutions of system(x; p_start) = 0 to system(x; p_target) = 0. Throws
+// std::invalid_argument when a start solution does not have num_variables() entries.
+SolveSummary solve_parameter_homotopy(const System& system, const std::vector<Complex>& p_start,
+                                      const std::vector<Complex>& p_target,
+                                      const std::vector<std::vector<Complex>>& start_solutions,
+                                      const SolveOptions& options, const EndpointSink& sink);
+
+}  // namespace sixbar::homotopy

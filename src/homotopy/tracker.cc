@@ -1,0 +1,391 @@
+#include "homotopy/tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <type_traits>
+#include <vector>
+
+#include "homotopy/scalar.h"
+
+namespace sixbar::homotopy {
+namespace {
+
+// How the endgame left a path, before the final classification.
+enum class Outcome { finite, infinite, failed };
+
+}  // namespace
+
+// The tracking machinery for one scalar type (Complex for the first pass, ComplexDD for the second). All
+// vectors are sized once; tracking a path allocates nothing.
+template <class S>
+struct Tracker::Core {
+  const Homotopy& H;
+  const TrackerOptions& o;
+  const int n;
+  std::unique_ptr<LinearSolverT<S>> lin;
+  DenseLU<S> dense;  // for condition numbers, whatever solver the homotopy supplies
+  std::vector<S> x, xp, xtry, k1, k2, k3, k4, dx, h, ht, hx, est, est_prev, xdot;
+  std::vector<double> w2;  // squared weights of the scaled norm, max(1, |x_i|^2)
+  int steps = 0, rejected = 0;
+  double step = 0;         // current step length in |t|
+  double path_length = 1;  // |t_start - t_end|
+  S t_reached;             // where the last segment stopped
+  int cycle = 1;
+
+  Core(const Homotopy& hom, const TrackerOptions& opt) : H(hom), o(opt), n(hom.num_variables()), dense(n) {
+    if constexpr (std::is_same_v<S, Complex>)
+      lin = hom.make_linear_solver();
+    else
+      lin = hom.make_linear_solver_dd();
+    for (auto* v : {&x, &xp, &xtry, &k1, &k2, &k3, &k4, &dx, &h, &ht, &est, &est_prev, &xdot}) v->resize(n);
+    hx.resize(static_cast<std::size_t>(n) * n);
+    w2.assign(n, 1.0);
+  }
+
+  void update_weights(const S* v) {
+    for (int i = 0; i < n; ++i) w2[i] = std::max(1.0, abs2(v[i]));
+  }
+  // The scaled norm max_i |v_i| / max(1, |x_i|) (DESIGN.md §3: a projective or scaled norm).
+  double wnorm(const S* v) const {
+    double m = 0;
+    for (int i = 0; i < n; ++i) m = std::max(m, abs2(v[i]) / w2[i]);
+    return std::isfinite(m) ? std::sqrt(m) : std::numeric_limits<double>::infinity();
+  }
+  double wdistance(const S* a, const S* b) const {
+    double m = 0;
+    for (int i = 0; i < n; ++i) m = std::max(m, abs2(a[i] - b[i]) / w2[i]);
+    return std::isfinite(m) ? std::sqrt(m) : std::numeric_limits<double>::infinity();
+  }
+
+  // out = dx/dt = -(dH/dx)^{-1} dH/dt at (v, t).
+  bool velocity(const S* v, S t, S* out) {
+    H.evaluate(v, t, h.data(), hx.data(), ht.data());
+    if (!lin->factor(hx.data())) return false;
+    for (int i = 0; i < n; ++i) out[i] = -ht[i];
+    lin->solve(out);
+    for (int i = 0; i < n; ++i)
+      if (!is_finite(out[i])) return false;
+    return true;
+  }
+
+  // Newton's method on H(., t) from v. On success the solver holds dH/dx at the last-but-one iterate and ht
+  // its dH/dt (the next predictor reuses them). first = the first update's scaled norm.
+  bool correct(S* v, S t, double& first) {
+    double previous = 0;
+    for (int j = 0; j < o.max_newton_iterations; ++j) {
+      H.evaluate(v, t, h.data(), hx.data(), ht.data());
+      if (!lin->factor(hx.data())) return false;
+      for (int i = 0; i < n; ++i) dx[i] = -h[i];
+      lin->solve(dx.data());
+      const double e = wnorm(dx.data());
+      if (!(e < std::numeric_limits<double>::infinity())) return false;
+      for (int i = 0; i < n; ++i) v[i] += dx[i];
+      if (j == 0) {
+        first = e;
+        if (e > o.max_first_correction) return false;  // too far from the path: a jump is likely
+      } else if (e > 0.25 * previous) {
+        return false;  // not contracting like Newton near a regular point
+      }
+      if (e < o.newton_tolerance) return true;
+      previous = e;
+    }
+    return false;
+  }
+
+  // Tracks v along the straight segment from ta to tb with adaptive RK4 steps and Newton correction.
+  PathCode track_segment(S* v, S ta, S tb, int budget) {
+    const S dT = tb - ta;
+    const double L = std::sqrt(abs2(dT));
+    t_reached = ta;
+    if (L == 0) return PathCode::success;
+    double s = 0;
+    bool have_k1 = false;
+    int used = 0;
+    while (s < 1) {
+      if (used >= budget || steps + rejected >= o.max_steps) return PathCode::too_many_steps;
+      double hs = std::min(std::min(step, o.max_step * L) / L, 1.0 - s);
+      const bool last = s + hs >= 1.0 - 1e-12;
+      if (last) hs = 1.0 - s;
+      const S t = ta + S(s) * dT;
+      const S dt = S(hs) * dT;
+      const S t_new = last ? tb : t + dt;
+      if (!have_k1) {
+        if (!velocity(v, t, k1.data())) return PathCode::newton_failed;
+        have_k1 = true;
+      }
+      // Classical RK4 on dx/dt = -(dH/dx)^{-1} dH/dt.
+      const S half = dt * S(0.5), sixth = dt / S(6.0);
+      bool ok = true;
+      for (int i = 0; i < n; ++i) xp[i] = v[i] + half * k1[i];
+      ok = velocity(xp.data(), t + half, k2.data());
+      if (ok) {
+        for (int i = 0; i < n; ++i) xp[i] = v[i] + half * k2[i];
+        ok = velocity(xp.data(), t + half, k3.data());
+      }
+      if (ok) {
+        for (int i = 0; i < n; ++i) xp[i] = v[i] + dt * k3[i];
+        ok = velocity(xp.data(), t_new, k4.data());
+      }
+      double first = 0;
+      if (ok) {
+        for (int i = 0; i < n; ++i) xp[i] = v[i] + sixth * (k1[i] + S(2.0) * (k2[i] + k3[i]) + k4[i]);
+        ok = correct(xp.data(), t_new, first);
+      }
+      ++used;
+      if (ok) {
+        std::copy(xp.begin(), xp.end(), v);
+        s = last ? 1.0 : s + hs;
+        t_reached = t_new;
+        ++steps;
+        update_weights(v);
+        for (int i = 0; i < n; ++i) k1[i] = -ht[i];  // the corrector's last Jacobian, at v up to tolerance
+        lin->solve(k1.data());
+        // RK4's local error is O(h^5): aim the first Newton update at predictor_target.
+        double factor = first > 0 ? 0.9 * std::pow(o.predictor_target / first, 0.2) : 2.0;
+        factor = std::clamp(factor, 0.5, 2.0);
+        step = hs * L * factor;
+      } else {
+        ++rejected;
+        step = hs * L * 0.5;
+        if (step < o.min_step * path_length) return PathCode::step_too_small;
+      }
+    }
+    return PathCode::success;
+  }
+
+  // Newton refinement at t; true when the updates shrink quadratically below `tolerance`.
+  bool newton_refine(S* v, S t, double tolerance, int max_iterations) {
+    double previous = std::numeric_limits<double>::infinity();
+    update_weights(v);
+    for (int j = 0; j < max_iterations; ++j) {
+      H.evaluate(v, t, h.data(), hx.data(), nullptr);
+      if (!lin->factor(hx.data())) return false;
+      for (int i = 0; i < n; ++i) dx[i] = -h[i];
+      lin->solve(dx.data());
+      const double e = wnorm(dx.data());
+      if (!(e < std::numeric_limits<double>::infinity())) return false;
+      if (j > 0 && e > 0.25 * previous) return false;  // linear (singular) or no convergence; keep v
+      for (int i = 0; i < n; ++i) v[i] += dx[i];
+      if (e < tolerance) return true;
+      previous = e;
+    }
+    return false;
+  }
+
+  // The Cauchy endgame (Morgan, Sommese & Wampler 1992): from v at t_end + rel D, loop around t_end on a
+  // polygon of cauchy_samples chords until v returns after c loops; the mean of the samples is x(t_end) by
+  // the trapezoid rule for Cauchy's integral formula in s = (t - t_end)^(1/c).
+  bool cauchy(S* v, S t_end, S D, double rel, S* out, int& c) {
+    const int m = o.cauchy_samples;
+    std::copy(v, v + n, xtry.begin());  // the starting point
+    for (int i = 0; i < n; ++i) out[i] = S(0.0);
+    S t_prev = t_end + S(rel) * D;
+    for (int loop = 1; loop <= o.max_cycle_number; ++loop) {
+      for (int j = 1; j <= m; ++j) {
+        const double angle = 2 * std::numbers::pi * static_cast<double>(j) / m;
+        const S t_next = t_end + S(rel) * D * S(Complex(std::cos(angle), std::sin(angle)));
+        if (track_segment(v, t_prev, t_next, o.max_steps) != PathCode::success) return false;
+        t_prev = t_next;
+        for (int i = 0; i < n; ++i) out[i] += v[i];
+      }
+      if (wdistance(v, xtry.data()) < 1e-6) {
+        c = loop;
+        const S inv(1.0 / static_cast<double>(m * loop));
+        for (int i = 0; i < n; ++i) out[i] *= inv;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // min_i Re((t - t_end) x_i' / x_i): the exponent w of x_i ~ (t - t_end)^w, negative when diverging.
+  double min_valuation(S t, S t_end) {
+    if (!velocity(x.data(), t, xdot.data())) return std::numeric_limits<double>::quiet_NaN();
+    const S dt = t - t_end;
+    double v_min = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n; ++i) {
+      const double a2 = abs2(x[i]);
+      if (a2 < 1e-300) continue;
+      v_min = std::min(v_min, real_part(dt * xdot[i] * conj_of(x[i])) / a2);
+    }
+    return v_min;
+  }
+
+  // max_i |H_i(v, t)| and the 1-norm condition number of dH/dx (dense LU, explicit inverse columns).
+  void measure(const S* v, S t, double& residual, double& condition) {
+    H.evaluate(v, t, h.data(), hx.data(), nullptr);
+    residual = 0;
+    for (int i = 0; i < n; ++i) residual = std::max(residual, abs2(h[i]));
+    residual = std::sqrt(residual);
+    double norm_a = 0;
+    for (int k = 0; k < n; ++k) {
+      double sum = 0;
+      for (int i = 0; i < n; ++i) sum += std::sqrt(abs2(hx[i + n * k]));
+      norm_a = std::max(norm_a, sum);
+    }
+    condition = std::numeric_limits<double>::infinity();
+    if (!dense.factor(hx.data())) return;
+    double norm_inv = 0;
+    for (int k = 0; k < n; ++k) {
+      std::fill(dx.begin(), dx.end(), S(0.0));
+      dx[k] = S(1.0);
+      dense.solve(dx.data());
+      double sum = 0;
+      for (int i = 0; i < n; ++i) sum += std::sqrt(abs2(dx[i]));
+      norm_inv = std::max(norm_inv, sum);
+    }
+    if (std::isfinite(norm_a * norm_inv)) condition = norm_a * norm_inv;
+  }
+
+  double max_abs() const {
+    double m = 0;
+    for (int i = 0; i < n; ++i) m = std::max(m, abs2(x[i]));
+    return std::sqrt(m);
+  }
+
+  // Tracks x from t_start to t_end: to the start of the endgame, then checkpoint by checkpoint. On
+  // `finite`, x holds the endpoint at t_end and `cycle` its winding number; otherwise x and t_reached hold
+  // the last point reached. `code` is set on `failed`.
+  Outcome run(S t_start, S t_end, PathCode& code) {
+    steps = rejected = 0;
+    cycle = 1;
+    update_weights(x.data());
+    const S D = t_start - t_end;
+    path_length = std::sqrt(abs2(D));
+    step = o.initial_step * path_length;
+    t_reached = t_start;
+    if (path_length == 0) return Outcome::finite;
+    double rel = o.endgame_start;
+    code = track_segment(x.data(), t_start, t_end + S(rel) * D, o.max_steps);
+    if (code != PathCode::success) return Outcome::failed;
+    bool have_v = false, have_est = false;
+    double v_previous = 0;
+    for (;;) {
+      const S t = t_end + S(rel) * D;
+      if (max_abs() > o.max_norm) return Outcome::infinite;
+      const double v_min = min_valuation(t, t_end);
+      if (std::isnan(v_min)) {
+        code = PathCode::newton_failed;
+        return Outcome::failed;
+      }
+      const bool stable = have_v && std::abs(v_min - v_previous) < o.valuation_stability;
+      // A smooth endpoint: track straight to t_end within a small budget.
+      if (v_min > o.valuation_infinity || !have_v) {
+        std::copy(x.begin(), x.end(), xtry.begin());
+        const double saved_step = step;
+        if (track_segment(xtry.data(), t, t_end, o.finish_max_steps) == PathCode::success) {
+          std::copy(xtry.begin(), xtry.end(), x.begin());
+          t_reached = t_end;
+          return Outcome::finite;
+        }
+        step = saved_step;
+      }
+      if (stable && v_min < o.valuation_infinity) return Outcome::infinite;
+      if (stable) {  // a singular endpoint: Cauchy estimates until two agree
+        int c = 1;
+        if (cauchy(x.data(), t_end, D, rel, est.data(), c)) {
+          if (have_est && wdistance(est.data(), est_prev.data()) < o.cauchy_agreement) {
+            std::copy(est.begin(), est.end(), x.begin());
+            cycle = c;
+            t_reached = t_end;
+            return Outcome::finite;
+          }
+          std::swap(est, est_prev);
+          have_est = true;
+          cycle = c;
+        }
+      }
+      v_previous = v_min;
+      have_v = true;
+      const double next = rel * o.endgame_ratio;
+      PathCode seg = next < o.endgame_min_radius ? PathCode::step_too_small
+                                                  : track_segment(x.data(), t, t_end + S(next) * D, o.max_steps);
+      if (seg != PathCode::success) {
+        if (have_est) {  // the last Cauchy estimate is the best endpoint there is
+          std::copy(est_prev.begin(), est_prev.end(), x.begin());
+          t_reached = t_end;
+          return Outcome::finite;
+        }
+        if (max_abs() > std::sqrt(o.max_norm)) return Outcome::infinite;
+        code = seg;
+        return Outcome::failed;
+      }
+      rel = next;
+    }
+  }
+};
+
+Tracker::Tracker(const Homotopy& h, TrackerOptions options)
+    : homotopy_(h), options_(options), core_(std::make_unique<Core<Complex>>(h, options_)),
+      core_dd_(std::make_unique<Core<ComplexDD>>(h, options_)) {}
+
+Tracker::~Tracker() = default;
+
+PathResult Tracker::refine(const Complex* x, Complex t) {
+  const int n = homotopy_.num_variables();
+  PathResult r;
+  r.x.assign(x, x + n);
+  r.t = t;
+  Core<Complex>& c = *core_;
+  std::copy(x, x + n, c.xtry.begin());
+  bool converged = c.newton_refine(c.xtry.data(), t, options_.refine_tolerance, 4);
+  if (converged) {
+    std::copy(c.xtry.begin(), c.xtry.end(), r.x.begin());
+  } else {  // ill-conditioned in double: Newton in double-double (DESIGN.md §3)
+    Core<ComplexDD>& d = *core_dd_;
+    for (int i = 0; i < n; ++i) d.xtry[i] = ComplexDD(x[i]);
+    converged = d.newton_refine(d.xtry.data(), ComplexDD(t), 1e-20, 6);
+    if (converged)
+      for (int i = 0; i < n; ++i) r.x[i] = to_double(d.xtry[i]);
+  }
+  c.measure(r.x.data(), t, r.residual, r.condition);
+  r.code = converged && r.condition < options_.max_condition ? PathCode::success : PathCode::singular;
+  return r;
+}
+
+PathResult Tracker::track(const Complex* x_start, Complex t_start, Complex t_end) {
+  const int n = homotopy_.num_variables();
+  Core<Complex>& c = *core_;
+  std::copy(x_start, x_start + n, c.x.begin());
+  PathCode code = PathCode::success;
+  Outcome out = c.run(t_start, t_end, code);
+  int steps = c.steps, rejected = c.rejected, cycle = c.cycle;
+  Complex t_reached = c.t_reached;
+  std::vector<Complex> xe(c.x.begin(), c.x.end());
+  bool used_dd = false;
+  if (out == Outcome::failed && options_.double_double_pass) {
+    Core<ComplexDD>& d = *core_dd_;
+    for (int i = 0; i < n; ++i) d.x[i] = ComplexDD(x_start[i]);
+    // Polish the start point in double-double, which x^d = 1 roots of unity in double are not.
+    d.newton_refine(d.x.data(), ComplexDD(t_start), 1e-24, 3);
+    PathCode code_dd = PathCode::success;
+    const Outcome out_dd = d.run(ComplexDD(t_start), ComplexDD(t_end), code_dd);
+    used_dd = true;
+    steps += d.steps;
+    rejected += d.rejected;
+    if (out_dd != Outcome::failed) {
+      out = out_dd;
+      cycle = d.cycle;
+      t_reached = to_double(d.t_reached);
+      for (int i = 0; i < n; ++i) xe[i] = to_double(d.x[i]);
+    }
+  }
+  PathResult r;
+  if (out == Outcome::finite && cycle == 1) {
+    r = refine(xe.data(), t_end);
+  } else {
+    r.x = std::move(xe);
+    r.t = t_reached;
+    c.measure(r.x.data(), r.t, r.residual, r.condition);
+    r.code = out == Outcome::finite ? PathCode::singular : out == Outcome::infinite ? PathCode::at_infinity : code;
+  }
+  r.steps = steps;
+  r.rejected_steps = rejected;
+  r.cycle_number = cycle;
+  r.used_double_double = used_dd;
+  return r;
+}
+
+}  // namespace sixbar::homotopy

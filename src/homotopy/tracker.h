@@ -1,0 +1,71 @@
+#pragma once
+// The path tracker (DESIGN.md §3): adaptive RK4 predictor, Newton corrector in a weighted (scaled) norm,
+// step-size control from the corrector's first update, an endgame near t_end (valuation test for paths
+// that diverge, Cauchy integral for singular endpoints), a second pass in double-double for paths that fail
+// in double, and a final Newton refinement that reports residual and condition number for every endpoint.
+#include <complex>
+#include <memory>
+
+#include "homotopy/homotopy.h"
+#include "homotopy/path_result.h"
+
+namespace sixbar::homotopy {
+
+struct TrackerOptions {
+  // Step control (the step is a fraction of the current segment; t moves on straight segments).
+  double initial_step = 0.05;
+  double max_step = 0.25;
+  double min_step = 1e-14;         // relative to |t_start - t_end|
+  int max_steps = 20000;           // accepted + rejected steps per path, endgame included
+  // Corrector.
+  int max_newton_iterations = 3;
+  double newton_tolerance = 1e-9;  // weighted norm: max_i |dx_i| / max(1, |x_i|)
+  double max_first_correction = 1e-2;  // larger first Newton updates are rejected (path-jumping guard)
+  double predictor_target = 1e-5;      // the first Newton update the step control aims for
+  // Endgame.
+  double endgame_start = 0.1;      // relative distance |t - t_end| / |t_start - t_end| where it begins
+  double endgame_ratio = 0.25;     // checkpoints at endgame_start * ratio^k
+  double endgame_min_radius = 1e-13;  // relative; the endgame gives up below it
+  double valuation_infinity = -0.05;  // a stable valuation below this means the path diverges
+  double valuation_stability = 0.02;  // two successive estimates within this are stable
+  double max_norm = 1e10;          // |x|_inf beyond this is at infinity
+  int max_cycle_number = 12;       // Cauchy endgame loops at most this many times
+  int cauchy_samples = 8;          // samples per loop around t_end
+  double cauchy_agreement = 1e-7;  // two Cauchy estimates agreeing this well (weighted) end the endgame
+  int finish_max_steps = 24;       // budget of an attempt to track straight to t_end from a checkpoint
+  // Classification and refinement.
+  double max_condition = 1e14;     // endpoints with a larger condition number are singular
+  double refine_tolerance = 1e-13; // weighted Newton update that counts as converged
+  bool double_double_pass = true;  // retrack failed paths in double-double
+};
+
+class Tracker {
+ public:
+  // The homotopy must outlive the tracker. One Tracker per thread; it is reused for many paths and owns
+  // all its workspace, so tracking allocates only the PathResult.
+  explicit Tracker(const Homotopy& h, TrackerOptions options = {});
+  ~Tracker();
+  Tracker(const Tracker&) = delete;
+  Tracker& operator=(const Tracker&) = delete;
+
+  // Tracks from (x_start, t_start) to t_end with endgame and refinement. The result does not depend on
+  // which paths this tracker tracked before.
+  PathResult track(const Complex* x_start, Complex t_start = 1.0, Complex t_end = 0.0);
+
+  // Newton refinement of x at t, in double then (if needed) double-double; fills x, residual, condition
+  // and code (success when it converged quadratically to a point with condition below max_condition,
+  // singular otherwise).
+  PathResult refine(const Complex* x, Complex t);
+
+  const TrackerOptions& options() const { return options_; }
+
+ private:
+  template <class S>
+  struct Core;
+  const Homotopy& homotopy_;
+  TrackerOptions options_;
+  std::unique_ptr<Core<Complex>> core_;
+  std::unique_ptr<Core<ComplexDD>> core_dd_;
+};
+
+}  // namespace sixbar::homotopy
