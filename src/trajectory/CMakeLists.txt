@@ -1,1 +1,6 @@
-# The trajectory library (DESIGN.md §4); sources are listed here as they are added.
+# The trajectory library (DESIGN.md §4): polygon discretization, crank pairing, periodic Fourier fits, and
+# the stage from a target motion to joint functions (uses kinematics for the inverse kinematics).
+sixbar_library(trajectory
+  SOURCES closed_polygon.cc crank_pairing.cc fourier_series.cc fourier_fit.cc angle_unwrap.cc
+          joint_function_fit.cc
+  DEPS sixbar_kinematics Eigen3::Eigen)

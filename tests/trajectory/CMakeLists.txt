@@ -1,1 +1,4 @@
 # Tests of src/trajectory, one file per header.
+sixbar_test(trajectory_test
+  SOURCES closed_polygon_test.cc fourier_fit_test.cc joint_function_fit_test.cc
+  DEPS sixbar_trajectory sixbar_io)

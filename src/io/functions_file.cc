@@ -1,0 +1,40 @@
+#include "io/functions_file.h"
+
+namespace sixbar::io {
+
+Json functions_to_json(const trajectory::JointFunctions& functions) {
+  Json joints = Json::object();
+  for (trajectory::Joint j : trajectory::kJoints) {
+    const trajectory::FourierSeries& f = functions[j];
+    joints[std::string(1, trajectory::joint_letter(j))] =
+        Json{{"order", f.order()}, {"constant", f.constant()}, {"cos", f.a()}, {"sin", f.b()}};
+  }
+  return Json{{"joints", joints}};
+}
+
+void write_functions_file(const std::filesystem::path& path, const trajectory::JointFunctions& functions) {
+  save_json_file(path, functions_to_json(functions));
+}
+
+trajectory::JointFunctions parse_functions(const Json& json, const std::string& origin) {
+  const Json& joints = require_field(json, "joints", origin);
+  trajectory::JointFunctions out;
+  for (trajectory::Joint j : trajectory::kJoints) {
+    const std::string name(1, trajectory::joint_letter(j));
+    const std::string where = origin + ": joints." + name;
+    const Json& f = require_field(joints, name, origin + ": joints");
+    const int order = require_integer(f, "order", where);
+    if (order < 0) throw InputError(where + ".order: must be >= 0, found " + std::to_string(order));
+    const double constant = require_number(f, "constant", where);
+    std::vector<double> a = as_number_array(require_field(f, "cos", where), where + ".cos", order);
+    std::vector<double> b = as_number_array(require_field(f, "sin", where), where + ".sin", order);
+    out[j] = trajectory::FourierSeries(constant, std::move(a), std::move(b));
+  }
+  return out;
+}
+
+trajectory::JointFunctions read_functions_file(const std::filesystem::path& path) {
+  return parse_functions(load_json_file(path), path.string());
+}
+
+}  // namespace sixbar::io
