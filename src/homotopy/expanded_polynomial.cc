@@ -30,9 +30,13 @@ SparsePolynomial product(const SparsePolynomial& a, const SparsePolynomial& b) {
 
 }  // namespace
 
-std::optional<std::vector<SparsePolynomial>> expand(const ExpressionGraph& graph, const std::vector<int>& roots,
-                                                    int num_variables, const std::vector<ComplexDD>& parameters,
-                                                    std::size_t max_terms) {
+namespace {
+
+// parameters == nullptr: symbolic parameters, exponents num_variables + l.
+std::optional<std::vector<SparsePolynomial>> expand_impl(const ExpressionGraph& graph, const std::vector<int>& roots,
+                                                         int num_variables, int num_parameters,
+                                                         const std::vector<ComplexDD>* parameters,
+                                                         std::size_t max_terms) {
   int limit = 0;
   for (int r : roots) limit = std::max(limit, r + 1);
   std::vector<char> needed(limit, 0);
@@ -43,7 +47,7 @@ std::optional<std::vector<SparsePolynomial>> expand(const ExpressionGraph& graph
     if (n.a >= 0) needed[n.a] = 1;
     if (n.b >= 0 && n.kind != ExprKind::pow) needed[n.b] = 1;
   }
-  const Monomial one(num_variables, 0);
+  const Monomial one(num_variables + (parameters ? 0 : num_parameters), 0);
   std::vector<SparsePolynomial> value(limit);
   for (int id = 0; id < limit; ++id) {
     if (!needed[id]) continue;
@@ -59,7 +63,15 @@ std::optional<std::vector<SparsePolynomial>> expand(const ExpressionGraph& graph
         v.emplace(m, ComplexDD(1.0));
         break;
       }
-      case ExprKind::parameter: v.emplace(one, parameters.at(n.index)); break;
+      case ExprKind::parameter:
+        if (parameters) {
+          v.emplace(one, parameters->at(n.index));
+        } else {
+          Monomial m = one;
+          m[num_variables + n.index] = 1;
+          v.emplace(m, ComplexDD(1.0));
+        }
+        break;
       case ExprKind::add:
       case ExprKind::sub:
         v = value[n.a];
@@ -92,14 +104,52 @@ std::optional<std::vector<SparsePolynomial>> expand(const ExpressionGraph& graph
   return out;
 }
 
-int total_degree(const SparsePolynomial& polynomial) {
+}  // namespace
+
+std::optional<std::vector<SparsePolynomial>> expand(const ExpressionGraph& graph, const std::vector<int>& roots,
+                                                    int num_variables, const std::vector<ComplexDD>& parameters,
+                                                    std::size_t max_terms) {
+  return expand_impl(graph, roots, num_variables, static_cast<int>(parameters.size()), &parameters, max_terms);
+}
+
+std::optional<std::vector<SparsePolynomial>> expand_symbolic(const ExpressionGraph& graph,
+                                                             const std::vector<int>& roots, int num_variables,
+                                                             int num_parameters, std::size_t max_terms) {
+  return expand_impl(graph, roots, num_variables, num_parameters, nullptr, max_terms);
+}
+
+int total_degree(const SparsePolynomial& polynomial, int num_variables) {
   int degree = -1;
   for (const auto& [m, c] : polynomial) {
     int d = 0;
-    for (int e : m) d += e;
+    int count = num_variables < 0 ? static_cast<int>(m.size()) : num_variables;
+    for (int k = 0; k < count; ++k) d += m[k];
     degree = std::max(degree, d);
   }
   return degree;
+}
+
+std::vector<int> build_expanded(const std::vector<SparsePolynomial>& polynomials, int num_variables,
+                                ExpressionGraph& graph) {
+  // Each term as ((c * x_a^i) * x_b^j) ...: the coefficient first, so the derivative of a term with
+  // respect to its last factor's variable is the term's prefix, an existing node (measured: fewer
+  // instructions for f and dF/dx than sharing the monomials first).
+  std::vector<int> roots;
+  for (const SparsePolynomial& p : polynomials) {
+    int sum = graph.constant(0.0);
+    for (const auto& [m, c] : p) {
+      int term = graph.constant(c);
+      for (std::size_t k = 0; k < m.size(); ++k) {
+        if (m[k] == 0) continue;
+        int k_int = static_cast<int>(k);
+        int factor = k_int < num_variables ? graph.variable(k_int) : graph.parameter(k_int - num_variables);
+        term = graph.mul(term, graph.pow(factor, m[k]));
+      }
+      sum = graph.add(sum, term);
+    }
+    roots.push_back(sum);
+  }
+  return roots;
 }
 
 std::string to_phc_text(const SparsePolynomial& polynomial, const std::vector<std::string>& names) {

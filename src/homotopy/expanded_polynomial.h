@@ -22,9 +22,19 @@ using SparsePolynomial = std::map<Monomial, ComplexDD>;
 std::optional<std::vector<SparsePolynomial>> expand(const ExpressionGraph& graph, const std::vector<int>& roots,
                                                     int num_variables, const std::vector<ComplexDD>& parameters,
                                                     std::size_t max_terms = 100000);
+// The same with the num_parameters parameters kept symbolic: monomials have num_variables +
+// num_parameters exponents (parameters last). Also nullopt when a root divides by a parameter expression.
+std::optional<std::vector<SparsePolynomial>> expand_symbolic(const ExpressionGraph& graph,
+                                                             const std::vector<int>& roots, int num_variables,
+                                                             int num_parameters, std::size_t max_terms = 100000);
 
-// Total degree (-1 for the zero polynomial).
-int total_degree(const SparsePolynomial& polynomial);
+// Total degree in the first `num_variables` exponents (all when negative); -1 for the zero polynomial.
+int total_degree(const SparsePolynomial& polynomial, int num_variables = -1);
+
+// The expanded polynomials as sums of coefficient * monomial in a graph over the same variables and
+// parameters (monomials in the layout of expand_symbolic). Returns the root of each.
+std::vector<int> build_expanded(const std::vector<SparsePolynomial>& polynomials, int num_variables,
+                                ExpressionGraph& graph);
 
 // The polynomial in PHCpack's input syntax ("+ (1.5 + 2*i)*x1^2*x2 ...;") with variables named names[k].
 std::string to_phc_text(const SparsePolynomial& polynomial, const std::vector<std::string>& names);

@@ -6,13 +6,11 @@
 
 namespace sixbar::homotopy {
 
-PolynomialSystem::PolynomialSystem(ParsedSystem parsed) : parsed_(std::move(parsed)) {
-  const int n = num_variables(), m = num_parameters();
-  ExpressionGraph& graph = parsed_.graph;
-  const std::vector<int>& roots = parsed_.function_roots;
-  std::vector<std::vector<int>> jacobian = graph.differentiate(roots, n, m);
+namespace {
 
-  // Programs for f; f, jx; f, jp; f, jx, jp. Segment 0 is f, 1 is jx, 2 is jp (column-major n x n, n x m).
+// Programs for f; f, jx; f, jp; f, jx, jp. Segment 0 is f, 1 is jx, 2 is jp (column-major n x n, n x m).
+void compile(ExpressionGraph& graph, const std::vector<int>& roots, int n, int m, StraightLineProgram* programs) {
+  std::vector<std::vector<int>> jacobian = graph.differentiate(roots, n, m);
   for (int variant = 0; variant < 4; ++variant) {
     std::vector<StraightLineProgram::Output> outputs;
     for (int i = 0; i < n; ++i) outputs.push_back({roots[i], 0, i});
@@ -22,25 +20,56 @@ PolynomialSystem::PolynomialSystem(ParsedSystem parsed) : parsed_(std::move(pars
     if (variant & 2)
       for (int l = 0; l < m; ++l)
         for (int i = 0; i < n; ++i) outputs.push_back({jacobian[i][n + l], 2, i + n * l});
-    programs_[variant] = StraightLineProgram(graph, n, m, outputs);
-    max_registers_ = std::max(max_registers_, programs_[variant].num_registers());
+    programs[variant] = StraightLineProgram(graph, n, m, outputs);
   }
+}
 
-  // Degrees: polynomial only when no equation divides by an expression in x. Generic parameters (fixed
-  // seed) so that the degree is the one of almost every parameter value.
+}  // namespace
+
+PolynomialSystem::PolynomialSystem(ParsedSystem parsed) : parsed_(std::move(parsed)) {
+  const int n = num_variables(), m = num_parameters();
+  const std::vector<int>& roots = parsed_.function_roots;
+
+  // Polynomial only when no equation divides by an expression in x.
   bool polynomial = true;
-  for (int r : roots) polynomial = polynomial && graph.structural_degree(r) >= 0;
+  for (int r : roots) polynomial = polynomial && parsed_.graph.structural_degree(r) >= 0;
+  std::optional<std::vector<SparsePolynomial>> expanded;
+  if (polynomial) expanded = expand_symbolic(parsed_.graph, roots, n, m);
+
+  // Degrees: from the expansion (exact, cancellations included); else with generic numbers (fixed seed)
+  // substituted for the parameters, the degree of almost every parameter value; else the structural bound.
   if (polynomial) {
-    std::mt19937_64 rng(20261213);
-    std::normal_distribution<double> normal;
-    std::vector<ComplexDD> generic;
-    for (int l = 0; l < m; ++l) generic.emplace_back(DD(normal(rng)), DD(normal(rng)));
-    auto expanded = expand(graph, roots, n, generic);
+    std::optional<std::vector<SparsePolynomial>> numeric;
+    if (!expanded) {
+      std::mt19937_64 rng(20261213);
+      std::normal_distribution<double> normal;
+      std::vector<ComplexDD> generic;
+      for (int l = 0; l < m; ++l) generic.emplace_back(DD(normal(rng)), DD(normal(rng)));
+      numeric = expand(parsed_.graph, roots, n, generic);
+    }
     for (int i = 0; i < n; ++i) {
-      int d = expanded ? total_degree((*expanded)[i]) : graph.structural_degree(roots[i]);
+      int d = expanded  ? total_degree((*expanded)[i], n)
+              : numeric ? total_degree((*numeric)[i], n)
+                        : parsed_.graph.structural_degree(roots[i]);
       degrees_.push_back(std::max(d, 0));
     }
   }
+
+  // Two candidate programs: the expressions as written (best for factored forms such as products of
+  // sums) and the expanded monomials (best where the input repeats terms, as katsura's does). Keep the
+  // one with fewer instructions for f and dF/dx, the tracker's most frequent call.
+  compile(parsed_.graph, roots, n, m, programs_);
+  if (expanded) {
+    ExpressionGraph graph;
+    std::vector<int> expanded_roots = build_expanded(*expanded, n, graph);
+    StraightLineProgram candidate[4];
+    compile(graph, expanded_roots, n, m, candidate);
+    if (candidate[1].num_instructions() < programs_[1].num_instructions()) {
+      for (int v = 0; v < 4; ++v) programs_[v] = std::move(candidate[v]);
+      expanded_form_ = true;
+    }
+  }
+  for (const auto& program : programs_) max_registers_ = std::max(max_registers_, program.num_registers());
 }
 
 PolynomialSystem PolynomialSystem::from_file(const std::filesystem::path& path) {

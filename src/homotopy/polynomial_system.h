@@ -39,6 +39,9 @@ class PolynomialSystem : public System {
   std::optional<std::vector<Complex>> default_parameters() const;
   // Size of the program that computes f, plus jx and/or jp as asked.
   int num_instructions(bool with_jx, bool with_jp) const { return program(with_jx, with_jp).num_instructions(); }
+  // Whether the programs were compiled from the expanded monomials (fewer instructions) rather than
+  // from the expressions as written.
+  bool uses_expanded_form() const { return expanded_form_; }
 
  private:
   const StraightLineProgram& program(bool with_jx, bool with_jp) const {
@@ -51,6 +54,7 @@ class PolynomialSystem : public System {
   std::vector<int> degrees_;
   StraightLineProgram programs_[4];
   int max_registers_ = 0;
+  bool expanded_form_ = false;
 };
 
 }  // namespace sixbar::homotopy

@@ -110,6 +110,22 @@ StraightLineProgram::StraightLineProgram(const ExpressionGraph& graph, int num_v
   pending.erase(std::remove_if(pending.begin(), pending.end(), [&](const Pending& p) { return fused[p.node]; }),
                 pending.end());
 
+  // Schedule by dependency level, and by operation within a level, so the program is a sequence of runs
+  // of one operation each: the dispatch branch is taken once per run instead of once per instruction
+  // (a mispredicted branch per instruction measured as most of the cost of the unscheduled program).
+  {
+    std::vector<int> level(size, 0);
+    for (const Pending& p : pending) {
+      int l = level[p.a];
+      if (p.op != Op::pow && p.op != Op::neg) l = std::max(l, level[p.b]);
+      if (p.c >= 0) l = std::max(l, level[p.c]);
+      level[p.node] = l + 1;
+    }
+    std::stable_sort(pending.begin(), pending.end(), [&](const Pending& x, const Pending& y) {
+      return level[x.node] != level[y.node] ? level[x.node] < level[y.node] : x.op < y.op;
+    });
+  }
+
   // Liveness: a temporary dies after its last reader; outputs live to the end.
   const int count = static_cast<int>(pending.size());
   std::vector<int> last_use(size, -1);
@@ -148,7 +164,10 @@ StraightLineProgram::StraightLineProgram(const ExpressionGraph& graph, int num_v
     }
     reg[p.node] = r;
     in.dst = static_cast<std::uint32_t>(r);
+    if (runs_.empty() || code_[runs_.back().begin].op != in.op)
+      runs_.push_back({static_cast<std::uint32_t>(code_.size()), 0});
     code_.push_back(in);
+    runs_.back().end = static_cast<std::uint32_t>(code_.size());
   }
   num_registers_ = next_reg;
   for (const Output& o : outputs)
@@ -162,16 +181,35 @@ void StraightLineProgram::execute(const S* x, const S* p, S* const* segments, S*
   std::copy(x, x + num_variables_, r);
   std::copy(p, p + num_parameters_, r + num_variables_);
   std::copy(constants.begin(), constants.end(), r + num_variables_ + num_parameters_);
-  for (const Instruction& in : code_) {
-    switch (in.op) {
-      case Op::add: r[in.dst] = r[in.a] + r[in.b]; break;
-      case Op::sub: r[in.dst] = r[in.a] - r[in.b]; break;
-      case Op::mul: r[in.dst] = mul(r[in.a], r[in.b]); break;
-      case Op::div: r[in.dst] = div(r[in.a], r[in.b]); break;
-      case Op::neg: r[in.dst] = -r[in.a]; break;
-      case Op::pow: r[in.dst] = power(r[in.a], in.b); break;
-      case Op::mul_add: r[in.dst] = mul(r[in.a], r[in.b]) + r[in.c]; break;
-      case Op::mul_sub: r[in.dst] = r[in.c] - mul(r[in.a], r[in.b]); break;
+  const Instruction* code = code_.data();
+  for (const Run& run : runs_) {
+    const Instruction* first = code + run.begin;
+    const Instruction* last = code + run.end;
+    switch (first->op) {
+      case Op::add:
+        for (const Instruction* in = first; in != last; ++in) r[in->dst] = r[in->a] + r[in->b];
+        break;
+      case Op::sub:
+        for (const Instruction* in = first; in != last; ++in) r[in->dst] = r[in->a] - r[in->b];
+        break;
+      case Op::mul:
+        for (const Instruction* in = first; in != last; ++in) r[in->dst] = mul(r[in->a], r[in->b]);
+        break;
+      case Op::div:
+        for (const Instruction* in = first; in != last; ++in) r[in->dst] = div(r[in->a], r[in->b]);
+        break;
+      case Op::neg:
+        for (const Instruction* in = first; in != last; ++in) r[in->dst] = -r[in->a];
+        break;
+      case Op::pow:
+        for (const Instruction* in = first; in != last; ++in) r[in->dst] = power(r[in->a], in->b);
+        break;
+      case Op::mul_add:
+        for (const Instruction* in = first; in != last; ++in) r[in->dst] = mul(r[in->a], r[in->b]) + r[in->c];
+        break;
+      case Op::mul_sub:
+        for (const Instruction* in = first; in != last; ++in) r[in->dst] = r[in->c] - mul(r[in->a], r[in->b]);
+        break;
     }
   }
   for (const OutputSlot& o : outputs_) segments[o.segment][o.offset] = r[o.reg];

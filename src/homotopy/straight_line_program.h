@@ -29,6 +29,7 @@ class StraightLineProgram {
 
   int num_registers() const { return num_registers_; }
   int num_instructions() const { return static_cast<int>(code_.size()); }
+  int num_runs() const { return static_cast<int>(runs_.size()); }
 
   // x: num_variables values, p: num_parameters values; segments[s] receives the outputs of segment s.
   // scratch must hold num_registers() values. Thread-safe for distinct scratch; allocation-free.
@@ -41,6 +42,9 @@ class StraightLineProgram {
     Op op;
     std::uint32_t dst, a, b, c;  // pow: b is the exponent; mul_add: a*b + c; mul_sub: c - a*b
   };
+  struct Run {
+    std::uint32_t begin, end;  // code_[begin, end) share one operation
+  };
   struct OutputSlot {
     std::uint32_t reg;
     std::uint32_t segment, offset;
@@ -50,6 +54,7 @@ class StraightLineProgram {
 
   int num_variables_ = 0, num_parameters_ = 0, num_registers_ = 0;
   std::vector<Instruction> code_;
+  std::vector<Run> runs_;
   std::vector<Complex> constants_d_;      // copied to registers [n+m, n+m+c) before each run
   std::vector<ComplexDD> constants_dd_;
   std::vector<OutputSlot> outputs_;
