@@ -1,0 +1,494 @@
+#include "homotopy/monodromy.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <random>
+#include <thread>
+
+#include "homotopy/parameter_homotopy.h"
+#include "homotopy/set_file.h"
+#include "io/input_error.h"
+
+namespace sixbar::homotopy {
+
+const char* to_string(MonodromyStatus status) {
+  switch (status) {
+    case MonodromyStatus::saturated: return "saturated";
+    case MonodromyStatus::target_reached: return "target_reached";
+    case MonodromyStatus::budget_exhausted: return "budget_exhausted";
+    case MonodromyStatus::no_start: return "no_start";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The graph: main nodes 0..K-1 on a cycle, edge e joining e and (e+1) % K along a gamma arc, carried in
+// both directions (the reverse of (p_u -> p_w, gamma) is (p_w -> p_u, 1 / gamma): the same arc, so a path
+// carried back retraces itself). Each verification loop adds two nodes v1, v2 and the one-way triangle
+// 0 -> v1 -> v2 -> 0 of fresh arcs.
+struct Edge {
+  int u, w;
+  Complex gamma;
+  bool verification;
+};
+
+struct Task {
+  int edge;
+  int from;  // node the path starts at
+  std::size_t solution;  // index at `from`, kMainGraph tasks only (for the done flags)
+  std::vector<Complex> x;
+};
+
+struct Outcome {
+  Task task;
+  bool ok;
+  std::vector<Complex> x;
+};
+
+struct Node {
+  std::vector<Complex> p;
+  SolutionStore store;
+  std::vector<std::uint8_t> done;  // per solution: bit s set when its main edge slot s is carried
+  Node(std::vector<Complex> params, int n, double tol) : p(std::move(params)), store(n, tol) {}
+};
+
+std::vector<Complex> gaussian_parameters(std::mt19937_64& rng, std::size_t m) {
+  std::normal_distribution<double> g;
+  std::vector<Complex> p(m);
+  for (auto& v : p) v = Complex(g(rng), g(rng)) / std::sqrt(2.0);
+  return p;
+}
+
+// The gamma of an edge: its arc tau(t) = gamma t / (1 + (gamma - 1) t) bulges off the segment by an
+// amount set by arg(gamma); |arg| < 2.5 keeps it away from passing through infinity.
+Complex random_gamma(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-2.5, 2.5);
+  return std::polar(1.0, u(rng));
+}
+
+double residual_of(const System& system, const Complex* x, const Complex* p, std::vector<Complex>& f) {
+  system.evaluate(x, p, f.data(), nullptr, nullptr);
+  double r = 0;
+  for (const auto& v : f) r = std::max(r, std::abs(v));
+  return r;
+}
+
+class Monodromy {
+ public:
+  Monodromy(const System& system, const GroupAction* group, const MonodromyOptions& options)
+      : system_(system), group_(group), options_(options), n_(system.num_variables()),
+        m_(static_cast<std::size_t>(system.num_parameters())), order_(group ? group->order() : 1),
+        orbit_buffer_(static_cast<std::size_t>(order_ * n_)) {}
+
+  MonodromyResult run(const std::vector<Complex>& base, const std::vector<std::vector<Complex>>& starts, bool resume);
+
+ private:
+  void build_graph(const std::vector<Complex>& base);
+  std::vector<Complex> draw_parameters() {
+    return options_.random_parameters ? options_.random_parameters(rng_) : gaussian_parameters(rng_, m_);
+  }
+  int slot_of(int node, int edge) const {
+    const Edge& e = edges_[static_cast<std::size_t>(edge)];
+    return (e.u == node && edge == node) ? 0 : 1;
+  }
+  std::size_t lookup(int node, const Complex* x);
+  void add_solution(int node, const Complex* x, int arrival_edge, bool from_verification);
+  void process(Outcome&& outcome);
+  void push(Task task);
+  void worker();
+  void start_verification_loop();
+  void save_checkpoint() const;
+  bool load_checkpoint(const std::vector<Complex>& base);
+  MonodromyProgress progress(std::size_t pending) const;
+
+  const System& system_;
+  const GroupAction* group_;
+  MonodromyOptions options_;
+  int n_;
+  std::size_t m_;
+  int order_;
+  std::vector<Complex> orbit_buffer_;
+  std::mt19937_64 rng_;
+
+  // Deques: workers hold references into them while the coordinator appends verification nodes.
+  std::deque<Node> nodes_;
+  std::deque<Edge> edges_;
+  int main_nodes_ = 0;
+
+  std::mutex mutex_;
+  std::condition_variable work_ready_, result_ready_;
+  std::deque<Task> tasks_;
+  std::deque<Outcome> outcomes_;
+  std::size_t in_flight_ = 0;
+  bool stop_ = false;
+
+  std::size_t tracked_ = 0, failed_ = 0;
+  double prior_seconds_ = 0;
+  Clock::time_point start_time_;
+  std::deque<std::uint8_t> recent_known_;  // capture-recapture window at the base node
+  std::size_t recent_known_count_ = 0;
+  int verification_done_ = 0, clean_loops_ = 0;
+  std::size_t clean_samples_ = 0, loop_samples_ = 0;
+  std::size_t verification_pending_ = 0;
+  bool verification_found_new_ = false;
+};
+
+void Monodromy::build_graph(const std::vector<Complex>& base) {
+  rng_.seed(options_.seed);
+  main_nodes_ = std::max(3, options_.nodes);
+  nodes_.clear();
+  edges_.clear();
+  nodes_.emplace_back(base, n_, options_.duplicate_tolerance);
+  for (int k = 1; k < main_nodes_; ++k) nodes_.emplace_back(draw_parameters(), n_, options_.duplicate_tolerance);
+  for (int e = 0; e < main_nodes_; ++e) {
+    edges_.push_back({e, (e + 1) % main_nodes_, random_gamma(rng_), false});
+  }
+}
+
+std::size_t Monodromy::lookup(int node, const Complex* x) {
+  SolutionStore& store = nodes_[static_cast<std::size_t>(node)].store;
+  if (!group_) return store.find(x);
+  int members = group_->orbit(x, orbit_buffer_.data()) ? order_ : 1;
+  for (int k = 0; k < members; ++k) {
+    std::size_t found = store.find(orbit_buffer_.data() + k * n_);
+    if (found != SolutionStore::npos) return found;
+  }
+  return SolutionStore::npos;
+}
+
+void Monodromy::push(Task task) {
+  std::lock_guard lock(mutex_);
+  tasks_.push_back(std::move(task));
+  work_ready_.notify_one();
+}
+
+void Monodromy::add_solution(int node, const Complex* x, int arrival_edge, bool from_verification) {
+  Node& target = nodes_[static_cast<std::size_t>(node)];
+  auto [index, inserted] = target.store.insert(x);
+  if (!inserted) return;
+  bool main = node < main_nodes_;
+  if (main) target.done.push_back(0);
+  std::vector<Complex> point(x, x + n_);
+  if (main) {
+    for (int edge = 0; edge < main_nodes_; ++edge) {
+      const Edge& e = edges_[static_cast<std::size_t>(edge)];
+      if (e.u != node && e.w != node) continue;
+      if (edge == arrival_edge) {
+        target.done[index] |= static_cast<std::uint8_t>(1u << slot_of(node, edge));
+        continue;
+      }
+      push({edge, node, index, point});
+    }
+    if (node == 0 && from_verification) verification_found_new_ = true;
+  } else {
+    // A verification node sends its solutions on around its one-way triangle.
+    for (std::size_t edge = 0; edge < edges_.size(); ++edge) {
+      const Edge& e = edges_[edge];
+      if (e.verification && e.u == node) {
+        ++verification_pending_;
+        push({static_cast<int>(edge), node, index, point});
+      }
+    }
+  }
+}
+
+void Monodromy::process(Outcome&& outcome) {
+  const Task& task = outcome.task;
+  const Edge& edge = edges_[static_cast<std::size_t>(task.edge)];
+  int to = edge.u == task.from ? edge.w : edge.u;
+  ++tracked_;
+  if (edge.verification) --verification_pending_;
+  if (!edge.verification) {
+    Node& from = nodes_[static_cast<std::size_t>(task.from)];
+    from.done[task.solution] |= static_cast<std::uint8_t>(1u << slot_of(task.from, task.edge));
+  }
+  if (!outcome.ok) {
+    ++failed_;
+    return;
+  }
+  std::size_t known = lookup(to, outcome.x.data());
+  if (to == 0) {
+    recent_known_.push_back(known != SolutionStore::npos);
+    recent_known_count_ += recent_known_.back();
+    if (recent_known_.size() > 4000) {
+      recent_known_count_ -= recent_known_.front();
+      recent_known_.pop_front();
+    }
+  }
+  if (known != SolutionStore::npos) {
+    if (!edge.verification)
+      nodes_[static_cast<std::size_t>(to)].done[known] |= static_cast<std::uint8_t>(1u << slot_of(to, task.edge));
+    return;
+  }
+  add_solution(to, outcome.x.data(), task.edge, edge.verification);
+}
+
+void Monodromy::worker() {
+  ParameterHomotopy homotopy(system_, nodes_[0].p, nodes_[1].p, Complex(1.0));
+  Tracker tracker(homotopy, options_.tracker);
+  std::vector<Complex> f(static_cast<std::size_t>(n_));
+  for (;;) {
+    Task task;
+    {
+      std::unique_lock lock(mutex_);
+      work_ready_.wait(lock, [&] { return stop_ || !tasks_.empty(); });
+      if (stop_) return;
+      task = std::move(tasks_.front());
+      tasks_.pop_front();
+      ++in_flight_;
+    }
+    const Edge& edge = edges_[static_cast<std::size_t>(task.edge)];
+    int to = edge.u == task.from ? edge.w : edge.u;
+    const auto& p_from = nodes_[static_cast<std::size_t>(task.from)].p;
+    const auto& p_to = nodes_[static_cast<std::size_t>(to)].p;
+    homotopy.set_parameters(p_from.data(), p_to.data(), edge.u == task.from ? edge.gamma : 1.0 / edge.gamma);
+    PathResult result = tracker.track(task.x.data());
+    Outcome outcome{std::move(task), false, {}};
+    if (is_success(result.code) && result.condition < options_.max_condition &&
+        static_cast<int>(result.x.size()) == n_) {
+      outcome.ok = std::all_of(result.x.begin(), result.x.end(),
+                               [](const Complex& v) { return std::isfinite(v.real()) && std::isfinite(v.imag()); });
+      outcome.x = std::move(result.x);
+    }
+    {
+      std::lock_guard lock(mutex_);
+      --in_flight_;
+      outcomes_.push_back(std::move(outcome));
+    }
+    result_ready_.notify_one();
+  }
+}
+
+void Monodromy::start_verification_loop() {
+  int v1 = static_cast<int>(nodes_.size()), v2 = v1 + 1;
+  nodes_.emplace_back(draw_parameters(), n_, options_.duplicate_tolerance);
+  nodes_.emplace_back(draw_parameters(), n_, options_.duplicate_tolerance);
+  int out_edge = static_cast<int>(edges_.size());
+  edges_.push_back({0, v1, random_gamma(rng_), true});
+  edges_.push_back({v1, v2, random_gamma(rng_), true});
+  edges_.push_back({v2, 0, random_gamma(rng_), true});
+  verification_found_new_ = false;
+  // A random sample of the base solutions goes around the loop.
+  std::size_t count = nodes_[0].store.size();
+  std::size_t sample = std::min(count, options_.verification_sample);
+  loop_samples_ = sample;
+  std::vector<std::size_t> indices(count);
+  for (std::size_t i = 0; i < count; ++i) indices[i] = i;
+  std::shuffle(indices.begin(), indices.end(), rng_);
+  for (std::size_t i = 0; i < sample; ++i) {
+    const Complex* x = nodes_[0].store[indices[i]];
+    ++verification_pending_;
+    push({out_edge, 0, indices[i], std::vector<Complex>(x, x + n_)});
+  }
+}
+
+MonodromyProgress Monodromy::progress(std::size_t pending) const {
+  MonodromyProgress pr;
+  pr.orbits = nodes_[0].store.size();
+  for (int k = 0; k < main_nodes_; ++k) pr.orbits_per_node.push_back(nodes_[static_cast<std::size_t>(k)].store.size());
+  pr.paths_tracked = tracked_;
+  pr.paths_failed = failed_;
+  pr.pending = pending;
+  pr.seconds = prior_seconds_ + std::chrono::duration<double>(Clock::now() - start_time_).count();
+  pr.paths_per_second = pr.seconds > 0 ? static_cast<double>(tracked_) / pr.seconds : 0;
+  if (recent_known_.size() >= 200 && recent_known_count_ > 0)
+    pr.estimated_orbits = static_cast<double>(pr.orbits) * static_cast<double>(recent_known_.size()) /
+                          static_cast<double>(recent_known_count_);
+  pr.verification_loops_done = verification_done_;
+  return pr;
+}
+
+void Monodromy::save_checkpoint() const {
+  SetFile file;
+  file.header = {{"kind", "monodromy-checkpoint"},
+                 {"system", system_.name()},
+                 {"variables", n_},
+                 {"parameters", m_},
+                 {"group_order", order_},
+                 {"nodes", main_nodes_},
+                 {"seed", options_.seed},
+                 {"paths_tracked", tracked_},
+                 {"paths_failed", failed_},
+                 {"seconds", progress(0).seconds}};
+  std::vector<Complex> gammas;
+  for (int e = 0; e < main_nodes_; ++e) gammas.push_back(edges_[static_cast<std::size_t>(e)].gamma);
+  file.complex_blocks["edges.gamma"] = gammas;
+  for (int k = 0; k < main_nodes_; ++k) {
+    const Node& node = nodes_[static_cast<std::size_t>(k)];
+    std::string prefix = "node" + std::to_string(k) + ".";
+    file.complex_blocks[prefix + "parameters"] = node.p;
+    file.complex_blocks[prefix + "solutions"] = node.store.data();
+    file.byte_blocks[prefix + "done"] = node.done;
+  }
+  write_set_file(options_.checkpoint, file);
+}
+
+bool Monodromy::load_checkpoint(const std::vector<Complex>& base) {
+  SetFile file = read_set_file(options_.checkpoint);
+  const auto& h = file.header;
+  if (h.value("kind", "") != "monodromy-checkpoint" || h.value("system", "") != system_.name() ||
+      h.value("variables", 0) != n_ || h.value("parameters", std::size_t{0}) != m_ ||
+      h.value("group_order", 0) != order_)
+    throw io::InputError(options_.checkpoint.string() + ": checkpoint of a different system or group");
+  main_nodes_ = h.at("nodes").get<int>();
+  tracked_ = h.at("paths_tracked").get<std::size_t>();
+  failed_ = h.at("paths_failed").get<std::size_t>();
+  prior_seconds_ = h.at("seconds").get<double>();
+  // The random stream continues past what the saved graph used.
+  rng_.seed(options_.seed ^ (0x9e3779b97f4a7c15ull * (tracked_ + 1)));
+  nodes_.clear();
+  edges_.clear();
+  const auto& gammas = file.complex_blocks.at("edges.gamma");
+  for (int e = 0; e < main_nodes_; ++e)
+    edges_.push_back({e, (e + 1) % main_nodes_, gammas.at(static_cast<std::size_t>(e)), false});
+  for (int k = 0; k < main_nodes_; ++k) {
+    std::string prefix = "node" + std::to_string(k) + ".";
+    nodes_.emplace_back(file.complex_blocks.at(prefix + "parameters"), n_, options_.duplicate_tolerance);
+    Node& node = nodes_.back();
+    const auto& sols = file.complex_blocks.at(prefix + "solutions");
+    std::size_t count = sols.size() / static_cast<std::size_t>(n_);
+    node.store.reserve(count);
+    for (std::size_t i = 0; i < count; ++i) node.store.insert(sols.data() + i * static_cast<std::size_t>(n_));
+    node.done = file.byte_blocks.at(prefix + "done");
+    node.done.resize(node.store.size(), 0);
+  }
+  if (!base.empty() && (nodes_[0].p.size() != base.size() ||
+      !std::equal(base.begin(), base.end(), nodes_[0].p.begin(),
+                  [](const Complex& a, const Complex& b) { return std::abs(a - b) <= 1e-12 * (1 + std::abs(a)); })))
+    throw io::InputError(options_.checkpoint.string() + ": checkpoint was made for other base parameters");
+  // Re-queue every (solution, edge) not yet carried: work in flight at the kill is redone, never lost.
+  for (int k = 0; k < main_nodes_; ++k) {
+    Node& node = nodes_[static_cast<std::size_t>(k)];
+    for (std::size_t i = 0; i < node.store.size(); ++i)
+      for (int edge = 0; edge < main_nodes_; ++edge) {
+        const Edge& e = edges_[static_cast<std::size_t>(edge)];
+        if (e.u != k && e.w != k) continue;
+        if (node.done[i] & (1u << slot_of(k, edge))) continue;
+        tasks_.push_back({edge, k, i, std::vector<Complex>(node.store[i], node.store[i] + n_)});
+      }
+  }
+  return true;
+}
+
+MonodromyResult Monodromy::run(const std::vector<Complex>& base, const std::vector<std::vector<Complex>>& starts,
+                               bool resume) {
+  MonodromyResult result;
+  result.group_order = order_;
+  result.base_parameters = base;
+  start_time_ = Clock::now();
+  std::vector<Complex> f(static_cast<std::size_t>(n_));
+  if (resume) {
+    load_checkpoint(base);
+  } else {
+    build_graph(base);
+    bool any = false;
+    for (const auto& x : starts) {
+      if (static_cast<int>(x.size()) != n_) continue;
+      double scale = 1;
+      for (const auto& v : x) scale = std::max(scale, std::abs(v));
+      if (residual_of(system_, x.data(), base.data(), f) > 1e-8 * scale) continue;
+      add_solution(0, x.data(), -1, false);
+      any = true;
+    }
+    if (!any) {
+      result.status = MonodromyStatus::no_start;
+      return result;
+    }
+  }
+
+  int threads = options_.threads > 0 ? options_.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back([this] { worker(); });
+
+  auto last_progress = Clock::now(), last_checkpoint = Clock::now();
+  MonodromyStatus status = MonodromyStatus::saturated;
+  for (;;) {
+    std::deque<Outcome> batch;
+    {
+      std::unique_lock lock(mutex_);
+      result_ready_.wait_for(lock, std::chrono::milliseconds(200), [&] { return !outcomes_.empty(); });
+      batch.swap(outcomes_);
+    }
+    for (auto& outcome : batch) process(std::move(outcome));
+
+    auto now = Clock::now();
+    double elapsed = prior_seconds_ + std::chrono::duration<double>(now - start_time_).count();
+    if (options_.progress && now - last_progress > std::chrono::seconds(1)) {
+      std::size_t pending;
+      {
+        std::lock_guard lock(mutex_);
+        pending = tasks_.size();
+      }
+      options_.progress(progress(pending));
+      last_progress = now;
+    }
+    if (!options_.checkpoint.empty() && std::chrono::duration<double>(now - last_checkpoint).count() > options_.checkpoint_seconds) {
+      save_checkpoint();
+      last_checkpoint = now;
+    }
+    if (options_.target_orbits > 0 && nodes_[0].store.size() >= options_.target_orbits) {
+      status = MonodromyStatus::target_reached;
+      break;
+    }
+    if (elapsed > options_.time_budget_seconds) {
+      status = MonodromyStatus::budget_exhausted;
+      break;
+    }
+    bool idle;
+    {
+      std::lock_guard lock(mutex_);
+      idle = tasks_.empty() && in_flight_ == 0 && outcomes_.empty();
+    }
+    if (!idle) continue;
+    // The main graph is closed. Score the finished verification loop, then start another or stop.
+    if (verification_done_ > 0) {
+      if (verification_found_new_) {
+        clean_loops_ = 0;
+        clean_samples_ = 0;
+      } else {
+        ++clean_loops_;
+        clean_samples_ += loop_samples_;
+      }
+    }
+    if (clean_loops_ >= options_.verification_loops && clean_samples_ >= options_.verification_min_paths) break;
+    ++verification_done_;
+    start_verification_loop();
+  }
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  work_ready_.notify_all();
+  for (auto& t : pool) t.join();
+  // Results that arrived after the stop still count (they are real tracked paths).
+  for (auto& outcome : outcomes_) process(std::move(outcome));
+  outcomes_.clear();
+  if (!options_.checkpoint.empty()) save_checkpoint();
+
+  result.status = status;
+  result.base_parameters = nodes_[0].p;
+  result.representatives = nodes_[0].store.data();
+  result.orbits = nodes_[0].store.size();
+  result.statistics = progress(0);
+  if (options_.progress) options_.progress(result.statistics);
+  return result;
+}
+
+}  // namespace
+
+MonodromyResult solve_monodromy(const System& system, const std::vector<Complex>& base_parameters,
+                                const std::vector<std::vector<Complex>>& start_solutions, const GroupAction* group,
+                                const MonodromyOptions& options, bool resume) {
+  Monodromy monodromy(system, group, options);
+  return monodromy.run(base_parameters, start_solutions, resume);
+}
+
+}  // namespace sixbar::homotopy

@@ -1,0 +1,85 @@
+#pragma once
+// Monodromy solving of a parameterized system F(x; p) (DESIGN.md §3): from one start pair (x0, p0),
+// track known solutions along the edges of a graph of random complex parameter points; an endpoint not
+// yet known at its node is a new solution there and is tracked on. The loops of the graph act on the
+// solutions by monodromy; when every known solution at every node has been carried along every edge
+// and nothing new appears, the set is closed under those loops; fresh verification loops then test
+// saturation. With a group action, one representative per orbit is tracked.
+//
+// Generic over the System: knows nothing of mechanisms.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "homotopy/group_action.h"
+#include "homotopy/solution_store.h"
+#include "homotopy/system.h"
+#include "homotopy/tracker.h"
+
+namespace sixbar::homotopy {
+
+struct MonodromyOptions {
+  int nodes = 3;                  // parameter points of the loop graph, the base point included (>= 2)
+  // Saturation: this many consecutive fresh loops, carrying together at least verification_min_paths
+  // sampled solutions (at most verification_sample per loop), must find nothing new.
+  int verification_loops = 2;
+  std::size_t verification_sample = 2000;
+  std::size_t verification_min_paths = 200;
+  int threads = 0;                // 0: all cores
+  std::uint64_t seed = 1;         // node parameters and gammas derive from it
+  double time_budget_seconds = std::numeric_limits<double>::infinity();
+  std::size_t target_orbits = 0;  // stop once this many orbits are known at the base node (0: no target)
+  double duplicate_tolerance = 1e-7;  // relative, see SolutionStore
+  double max_condition = 1e12;    // endpoints worse conditioned than this are not accepted as solutions
+  TrackerOptions tracker;
+  // Checkpointing: when `checkpoint` is set, the state is written there every checkpoint_seconds and at
+  // the end; solve_monodromy(... resume=true) continues from it.
+  std::filesystem::path checkpoint;
+  double checkpoint_seconds = 30;
+  // Draws the parameters of a new graph node; empty: independent complex Gaussians.
+  std::function<std::vector<Complex>(std::mt19937_64&)> random_parameters;
+  // Called from the coordinating thread about once a second and at the end.
+  std::function<void(const struct MonodromyProgress&)> progress;
+};
+
+struct MonodromyProgress {
+  std::size_t orbits = 0;           // known at the base node
+  std::vector<std::size_t> orbits_per_node;
+  std::size_t paths_tracked = 0, paths_failed = 0;
+  std::size_t pending = 0;          // tracking tasks queued
+  double seconds = 0;
+  double paths_per_second = 0;
+  double estimated_orbits = 0;      // capture-recapture estimate over recent endpoints (0: not yet)
+  int verification_loops_done = 0;
+};
+
+enum class MonodromyStatus {
+  saturated,        // closed under the graph and the verification loops found nothing new
+  target_reached,   // options.target_orbits reached
+  budget_exhausted, // time budget spent (checkpoint written if requested)
+  no_start,         // the start solution does not solve F(x; p0)
+};
+const char* to_string(MonodromyStatus status);
+
+struct MonodromyResult {
+  MonodromyStatus status = MonodromyStatus::no_start;
+  std::vector<Complex> base_parameters;
+  std::vector<Complex> representatives;  // orbit representatives at the base point, row-major (count x n)
+  std::size_t orbits = 0;
+  int group_order = 1;
+  MonodromyProgress statistics;
+};
+
+// Runs monodromy from the start pair. `group` may be null (trivial group).
+// With resume, the state is read from options.checkpoint (which must exist and belong to the same system;
+// when base_parameters is not empty it must match the checkpoint's); start_solutions may then be empty.
+// Throws io::InputError for an unreadable or mismatched checkpoint.
+MonodromyResult solve_monodromy(const System& system, const std::vector<Complex>& base_parameters,
+                                const std::vector<std::vector<Complex>>& start_solutions,
+                                const GroupAction* group, const MonodromyOptions& options, bool resume = false);
+
+}  // namespace sixbar::homotopy

@@ -1,0 +1,128 @@
+#include "homotopy/set_file.h"
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include "io/input_error.h"
+
+namespace sixbar::homotopy {
+namespace {
+
+class ChecksumWriter {
+ public:
+  explicit ChecksumWriter(std::FILE* f) : f_(f) {}
+  void write(const void* data, std::size_t size) {
+    if (size == 0) return;
+    if (std::fwrite(data, 1, size, f_) != size) ok_ = false;
+    sum_ = fnv1a(data, size, sum_);
+  }
+  bool ok() const { return ok_; }
+  std::uint64_t sum() const { return sum_; }
+
+ private:
+  std::FILE* f_;
+  bool ok_ = true;
+  std::uint64_t sum_ = 14695981039346656037ull;
+};
+
+}  // namespace
+
+std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t state) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < size; ++i) {
+    state ^= p[i];
+    state *= 1099511628211ull;
+  }
+  return state;
+}
+
+void write_set_file(const std::filesystem::path& path, const SetFile& file) {
+  nlohmann::json header = file.header;
+  nlohmann::json blocks = nlohmann::json::array();
+  for (const auto& [name, data] : file.complex_blocks)
+    blocks.push_back({{"name", name}, {"type", "complex128"}, {"count", data.size()}});
+  for (const auto& [name, data] : file.byte_blocks)
+    blocks.push_back({{"name", name}, {"type", "uint8"}, {"count", data.size()}});
+  header["blocks"] = blocks;
+  std::string text = header.dump();
+
+  std::filesystem::path tmp = path;
+  tmp += ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) throw io::InputError(path.string() + ": cannot write file");
+  ChecksumWriter out(f);
+  auto length = static_cast<std::uint32_t>(text.size());
+  out.write(kSetFileMagic, 8);
+  out.write(&kSetFileVersion, sizeof kSetFileVersion);
+  out.write(&length, sizeof length);
+  out.write(text.data(), text.size());
+  // Blocks in the order listed in the header: complex blocks, then byte blocks (std::map order).
+  for (const auto& [name, data] : file.complex_blocks) out.write(data.data(), data.size() * sizeof data[0]);
+  for (const auto& [name, data] : file.byte_blocks) out.write(data.data(), data.size());
+  std::uint64_t sum = out.sum();
+  bool ok = out.ok() && std::fwrite(&sum, sizeof sum, 1, f) == 1;
+  ok = std::fflush(f) == 0 && ok;
+  ok = ::fsync(fileno(f)) == 0 && ok;
+  ok = std::fclose(f) == 0 && ok;
+  if (!ok) {
+    std::filesystem::remove(tmp);
+    throw io::InputError(path.string() + ": write failed (disk full?)");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw io::InputError(path.string() + ": cannot replace file: " + ec.message());
+}
+
+SetFile read_set_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw io::InputError(path.string() + ": cannot open file");
+  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string where = path.string() + ": ";
+  if (bytes.size() < 16 + 8 || std::memcmp(bytes.data(), kSetFileMagic, 8) != 0)
+    throw io::InputError(where + "not a sixbar solution-set file");
+  std::uint32_t version, length;
+  std::memcpy(&version, bytes.data() + 8, 4);
+  std::memcpy(&length, bytes.data() + 12, 4);
+  if (version != kSetFileVersion)
+    throw io::InputError(where + "format version " + std::to_string(version) + " is not supported (this sixbar reads " +
+                     std::to_string(kSetFileVersion) + ")");
+  std::uint64_t stored;
+  std::memcpy(&stored, bytes.data() + bytes.size() - 8, 8);
+  if (fnv1a(bytes.data(), bytes.size() - 8) != stored)
+    throw io::InputError(where + "checksum mismatch: the file is truncated or corrupted");
+  if (16 + std::size_t{length} > bytes.size() - 8) throw io::InputError(where + "truncated header");
+
+  SetFile file;
+  try {
+    file.header = nlohmann::json::parse(bytes.begin() + 16, bytes.begin() + 16 + length);
+  } catch (const nlohmann::json::exception& e) {
+    throw io::InputError(where + "unreadable header: " + e.what());
+  }
+  std::size_t offset = 16 + length;
+  const std::size_t end = bytes.size() - 8;
+  for (const auto& block : file.header.at("blocks")) {
+    auto name = block.at("name").get<std::string>();
+    auto count = block.at("count").get<std::size_t>();
+    auto type = block.at("type").get<std::string>();
+    std::size_t width = type == "complex128" ? sizeof(std::complex<double>) : 1;
+    if (count > (end - offset) / width) throw io::InputError(where + "block '" + name + "' runs past the end");
+    if (type == "complex128") {
+      auto& data = file.complex_blocks[name];
+      data.resize(count);
+      std::memcpy(data.data(), bytes.data() + offset, count * width);
+    } else {
+      auto& data = file.byte_blocks[name];
+      data.assign(bytes.begin() + static_cast<std::ptrdiff_t>(offset),
+                  bytes.begin() + static_cast<std::ptrdiff_t>(offset + count));
+    }
+    offset += count * width;
+  }
+  file.header.erase("blocks");
+  return file;
+}
+
+}  // namespace sixbar::homotopy
