@@ -3,4 +3,5 @@ sixbar_library(homotopy
           path_result.cc linear_solver.cc homotopy.cc parameter_homotopy.cc total_degree.cc
           tracker.cc solve.cc
           expression.cc expanded_polynomial.cc straight_line_program.cc polynomial_system.cc bertini_parser.cc
-  DEPS Eigen3::Eigen Threads::Threads)
+          monodromy.cc set_file.cc solution_store.cc
+  DEPS Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json)
