@@ -336,7 +336,7 @@ PathResult Tracker::refine(const Complex* x, Complex t) {
   } else {  // ill-conditioned in double: Newton in double-double (DESIGN.md §3)
     Core<ComplexDD>& d = *core_dd_;
     for (int i = 0; i < n; ++i) d.xtry[i] = ComplexDD(x[i]);
-    converged = d.newton_refine(d.xtry.data(), ComplexDD(t), 1e-20, 6);
+    converged = d.newton_refine(d.xtry.data(), ComplexDD(t), 1e-3 * options_.refine_tolerance, 6);
     if (converged)
       for (int i = 0; i < n; ++i) r.x[i] = to_double(d.xtry[i]);
   }

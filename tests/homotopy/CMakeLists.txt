@@ -1,3 +1,8 @@
 sixbar_test(homotopy_test
   SOURCES double_double_test.cc
   DEPS sixbar_homotopy)
+
+# The tracker, homotopies and batches (issue 3).
+sixbar_test(tracker_test
+  SOURCES tracker_test.cc
+  DEPS sixbar_homotopy)

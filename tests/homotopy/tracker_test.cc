@@ -1,0 +1,289 @@
+#include "homotopy/tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "homotopy/linear_solver.h"
+#include "homotopy/parameter_homotopy.h"
+#include "homotopy/solve.h"
+#include "homotopy/total_degree.h"
+#include "test_systems.h"
+
+namespace sixbar::homotopy {
+namespace {
+
+using testing::CircleHyperbola;
+using testing::Cyclic;
+using testing::Katsura;
+using testing::NoisyQuadratic;
+using testing::OneFiniteThreeAtInfinity;
+using testing::Univariate;
+
+std::vector<Complex> random_vector(std::mt19937_64& rng, int n) {
+  std::normal_distribution<double> g;
+  std::vector<Complex> v(n);
+  for (auto& z : v) z = Complex(g(rng), g(rng));
+  return v;
+}
+
+double max_residual(const System& f, const std::vector<Complex>& p, const std::vector<Complex>& x) {
+  std::vector<Complex> r(f.num_variables());
+  f.evaluate(x.data(), p.data(), r.data(), nullptr, nullptr);
+  double m = 0;
+  for (const Complex& v : r) m = std::max(m, std::abs(v));
+  return m;
+}
+
+double distance(const std::vector<Complex>& a, const std::vector<Complex>& b) {
+  double m = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
+  return m;
+}
+
+// The finite nonsingular endpoints of a total-degree solve, each checked by its residual in F.
+struct Collected {
+  SolveSummary summary;
+  std::vector<Endpoint> endpoints;
+  std::vector<std::vector<Complex>> distinct;  // successes, de-duplicated here independently of the solver
+};
+
+Collected solve_all(const System& f, const std::vector<Complex>& p, SolveOptions options = {}) {
+  Collected c;
+  c.summary = solve_total_degree(f, p, options, [&](const Endpoint& e) { c.endpoints.push_back(e); });
+  for (const Endpoint& e : c.endpoints) {
+    if (!is_success(e.result.code)) continue;
+    bool seen = false;
+    for (const auto& y : c.distinct) seen = seen || distance(y, e.result.x) < 1e-6;
+    if (!seen) c.distinct.push_back(e.result.x);
+  }
+  return c;
+}
+
+TEST(DenseLU, SolvesRandomSystemsInDoubleAndDoubleDouble) {
+  std::mt19937_64 rng(3);
+  for (int n : {1, 2, 5, 11}) {
+    const auto a = random_vector(rng, n * n);
+    const auto x = random_vector(rng, n);
+    std::vector<Complex> b(n, 0.0);
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < n; ++k) b[i] += a[i + n * k] * x[k];
+    DenseLU<Complex> lu(n);
+    ASSERT_TRUE(lu.factor(a.data()));
+    lu.solve(b.data());
+    EXPECT_LT(distance(b, x), 1e-10);
+    std::vector<ComplexDD> add(a.begin(), a.end()), bdd(n, ComplexDD(0.0));
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < n; ++k) bdd[i] += add[i + n * k] * ComplexDD(x[k]);
+    DenseLU<ComplexDD> ludd(n);
+    ASSERT_TRUE(ludd.factor(add.data()));
+    ludd.solve(bdd.data());
+    for (int i = 0; i < n; ++i) EXPECT_LT(std::abs(to_double(bdd[i] - ComplexDD(x[i]))), 1e-25);
+  }
+  DenseLU<Complex> singular(2);
+  const std::vector<Complex> zero(4, 0.0);
+  EXPECT_FALSE(singular.factor(zero.data()));
+}
+
+// dH/dx and dH/dt against central differences at random points, for both homotopies.
+void expect_derivatives_match_differences(const Homotopy& h, std::mt19937_64& rng) {
+  const int n = h.num_variables();
+  for (int trial = 0; trial < 5; ++trial) {
+    auto x = random_vector(rng, n);
+    const Complex t = random_vector(rng, 1)[0];
+    std::vector<Complex> f(n), hx(n * n), ht(n), fp(n), fm(n);
+    h.evaluate(x.data(), t, f.data(), hx.data(), ht.data());
+    const double e = 1e-6;
+    h.evaluate(x.data(), t + e, fp.data(), nullptr, nullptr);
+    h.evaluate(x.data(), t - e, fm.data(), nullptr, nullptr);
+    for (int i = 0; i < n; ++i) EXPECT_LT(std::abs((fp[i] - fm[i]) / (2 * e) - ht[i]), 1e-6 * (1 + std::abs(ht[i])));
+    for (int k = 0; k < n; ++k) {
+      auto xp = x, xm = x;
+      xp[k] += e, xm[k] -= e;
+      h.evaluate(xp.data(), t, fp.data(), nullptr, nullptr);
+      h.evaluate(xm.data(), t, fm.data(), nullptr, nullptr);
+      for (int i = 0; i < n; ++i) {
+        const Complex d = hx[i + n * k];
+        EXPECT_LT(std::abs((fp[i] - fm[i]) / (2 * e) - d), 1e-6 * (1 + std::abs(d)));
+      }
+    }
+    // The double-double evaluation agrees with the double one.
+    std::vector<ComplexDD> xdd(x.begin(), x.end()), fdd(n), hxdd(n * n), htdd(n);
+    h.evaluate(xdd.data(), ComplexDD(t), fdd.data(), hxdd.data(), htdd.data());
+    for (int i = 0; i < n; ++i) EXPECT_LT(std::abs(to_double(fdd[i]) - f[i]), 1e-12 * (1 + std::abs(f[i])));
+  }
+}
+
+TEST(TotalDegreeHomotopy, DerivativesMatchDifferencesAndStartSolutionsSolveTheStartSystem) {
+  std::mt19937_64 rng(5);
+  const Cyclic f(4);
+  const TotalDegreeHomotopy h(f, {}, Complex(0.6, 0.8));
+  EXPECT_EQ(h.num_paths(), 24u);
+  expect_derivatives_match_differences(h, rng);
+  std::vector<Complex> x(4), r(4);
+  std::vector<std::vector<Complex>> starts;
+  for (std::size_t k = 0; k < h.num_paths(); ++k) {
+    h.start_solution(k, x.data());
+    h.evaluate(x.data(), 1.0, r.data(), nullptr, nullptr);
+    for (const Complex& v : r) EXPECT_LT(std::abs(v), 1e-14);
+    for (const auto& y : starts) EXPECT_GT(distance(x, y), 0.1);  // all distinct
+    starts.push_back(x);
+  }
+}
+
+TEST(ParameterHomotopy, DerivativesMatchDifferencesAndEndsAreTheTwoSystems) {
+  std::mt19937_64 rng(6);
+  const Katsura f(3, true);
+  const auto p0 = random_vector(rng, 4), p1 = random_vector(rng, 4);
+  ParameterHomotopy h(f, p0, p1, Complex(0.28, 0.96));
+  expect_derivatives_match_differences(h, rng);
+  const auto x = random_vector(rng, 4);
+  std::vector<Complex> a(4), b(4);
+  h.evaluate(x.data(), 1.0, a.data(), nullptr, nullptr);
+  f.evaluate(x.data(), p0.data(), b.data(), nullptr, nullptr);
+  EXPECT_LT(distance(a, b), 1e-14);
+  h.evaluate(x.data(), 0.0, a.data(), nullptr, nullptr);
+  f.evaluate(x.data(), p1.data(), b.data(), nullptr, nullptr);
+  EXPECT_LT(distance(a, b), 1e-14);
+  EXPECT_THROW(ParameterHomotopy(f, p0, std::vector<Complex>(3), 1.0), std::invalid_argument);
+  auto bad = p1;
+  bad[2] = Complex(std::nan(""), 0);
+  EXPECT_THROW(ParameterHomotopy(f, p0, bad, 1.0), std::invalid_argument);
+  EXPECT_THROW(TotalDegreeHomotopy(f, bad, 1.0), std::invalid_argument);
+}
+
+TEST(Tracker, CircleAndHyperbolaGiveTheirFourKnownSolutions) {
+  const CircleHyperbola f;
+  const Collected c = solve_all(f, {});
+  EXPECT_EQ(c.summary.nonsingular_finite, 4u);
+  EXPECT_EQ(c.summary.real, 4u);
+  const std::vector<std::vector<Complex>> known = {{1, 2}, {2, 1}, {-1, -2}, {-2, -1}};
+  for (const auto& k : known) {
+    bool found = false;
+    for (const auto& y : c.distinct) found = found || distance(k, y) < 1e-12;
+    EXPECT_TRUE(found) << k[0] << ", " << k[1];
+  }
+}
+
+TEST(Tracker, DoubleRootIsSingularWithCycleNumberTwoAndSimpleRootIsFound) {
+  const Univariate f({-4.0, 8.0, -5.0, 1.0});  // (x - 1)(x - 2)^2
+  const Collected c = solve_all(f, {});
+  ASSERT_EQ(c.endpoints.size(), 3u);
+  EXPECT_EQ(c.summary.nonsingular_finite, 1u);
+  EXPECT_EQ(c.summary.singular, 2u);
+  for (const Endpoint& e : c.endpoints) {
+    if (is_success(e.result.code)) {
+      EXPECT_LT(std::abs(e.result.x[0] - 1.0), 1e-13);
+      EXPECT_LT(e.result.condition, 100);
+    } else {
+      EXPECT_EQ(e.result.code, PathCode::singular);
+      EXPECT_EQ(e.result.cycle_number, 2);
+      EXPECT_LT(std::abs(e.result.x[0] - 2.0), 1e-6);
+    }
+  }
+}
+
+TEST(Tracker, PathsToInfinityAreClassifiedAndTheFiniteSolutionKept) {
+  const OneFiniteThreeAtInfinity f;
+  const Collected c = solve_all(f, {});
+  EXPECT_EQ(c.summary.nonsingular_finite, 1u);
+  EXPECT_EQ(c.summary.at_infinity, 3u);
+  ASSERT_EQ(c.distinct.size(), 1u);
+  EXPECT_LT(distance(c.distinct[0], {1.0, 1.0}), 1e-12);
+}
+
+TEST(Tracker, KatsuraHasAllTwoToTheNSolutions) {
+  for (int n = 2; n <= 8; ++n) {
+    const Katsura f(n);
+    const Collected c = solve_all(f, {});
+    const std::size_t expected = std::size_t{1} << n;
+    EXPECT_EQ(c.summary.nonsingular_finite, expected) << "katsura-" << n;
+    EXPECT_EQ(c.distinct.size(), expected) << "katsura-" << n;
+    EXPECT_EQ(c.summary.failed, 0u) << "katsura-" << n;
+    for (const auto& x : c.distinct) EXPECT_LT(max_residual(f, {}, x), 1e-11) << "katsura-" << n;
+  }
+}
+
+TEST(Tracker, CyclicFiveAndSixHave70And156Solutions) {
+  for (auto [n, expected] : {std::pair{5, std::size_t{70}}, std::pair{6, std::size_t{156}}}) {
+    const Cyclic f(n);
+    const Collected c = solve_all(f, {});
+    EXPECT_EQ(c.summary.nonsingular_finite, expected) << "cyclic-" << n;
+    EXPECT_EQ(c.distinct.size(), expected) << "cyclic-" << n;
+    for (const auto& x : c.distinct) EXPECT_LT(max_residual(f, {}, x), 1e-11) << "cyclic-" << n;
+  }
+}
+
+TEST(Solve, ResultsDoNotDependOnTheThreadCountAndArriveInPathOrder) {
+  const Cyclic f(5);
+  SolveOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const Collected a = solve_all(f, {}, one), b = solve_all(f, {}, two);
+  ASSERT_EQ(a.endpoints.size(), 120u);
+  ASSERT_EQ(b.endpoints.size(), 120u);
+  for (std::size_t k = 0; k < a.endpoints.size(); ++k) {
+    EXPECT_EQ(a.endpoints[k].path, k);
+    EXPECT_EQ(b.endpoints[k].path, k);
+    EXPECT_EQ(a.endpoints[k].result.code, b.endpoints[k].result.code);
+    EXPECT_EQ(a.endpoints[k].result.x, b.endpoints[k].result.x);  // bitwise
+    EXPECT_EQ(a.endpoints[k].result.steps, b.endpoints[k].result.steps);
+  }
+}
+
+TEST(ParameterHomotopy, FindsAPlantedSolutionAndTracksItBack) {
+  std::mt19937_64 rng(9);
+  const Katsura f(3, true);
+  const auto p_start = random_vector(rng, 4);
+  // The generic start set: all 8 solutions at p_start.
+  std::vector<std::vector<Complex>> start;
+  solve_total_degree(f, p_start, {}, [&](const Endpoint& e) {
+    if (is_success(e.result.code) && !e.duplicate) start.push_back(e.result.x);
+  });
+  ASSERT_EQ(start.size(), 8u);
+  // Plant x*: p_target makes it a solution, F(x*; p) = katsura(x*) + p = 0.
+  const auto x_star = random_vector(rng, 4);
+  std::vector<Complex> zero(4, 0.0), p_target(4);
+  const Katsura k(3, true);
+  k.evaluate(x_star.data(), zero.data(), p_target.data(), nullptr, nullptr);
+  for (auto& v : p_target) v = -v;
+  std::vector<std::vector<Complex>> ends;
+  const SolveSummary s = solve_parameter_homotopy(f, p_start, p_target, start, {}, [&](const Endpoint& e) {
+    if (is_success(e.result.code)) ends.push_back(e.result.x);
+  });
+  EXPECT_EQ(s.nonsingular_finite, 8u);
+  const auto hit = std::count_if(ends.begin(), ends.end(), [&](const auto& y) { return distance(y, x_star) < 1e-10; });
+  EXPECT_EQ(hit, 1);
+  // And back: x* at p_target goes to one of the start solutions.
+  std::vector<Complex> back;
+  solve_parameter_homotopy(f, p_target, p_start, {x_star}, {}, [&](const Endpoint& e) {
+    EXPECT_TRUE(is_success(e.result.code));
+    back = e.result.x;
+  });
+  const auto found =
+      std::count_if(start.begin(), start.end(), [&](const auto& y) { return distance(y, back) < 1e-10; });
+  EXPECT_EQ(found, 1);
+}
+
+TEST(Tracker, DoubleDoublePassRescuesPathsThatFailInDouble) {
+  const NoisyQuadratic f(1e13);
+  SolveOptions no_dd;
+  no_dd.tracker.double_double_pass = false;
+  const Collected without = solve_all(f, {}, no_dd);
+  EXPECT_EQ(without.summary.nonsingular_finite, 0u);
+  EXPECT_EQ(without.summary.failed, 2u);
+  const Collected with = solve_all(f, {});
+  EXPECT_EQ(with.summary.nonsingular_finite, 2u);
+  EXPECT_EQ(with.summary.double_double, 2u);
+  for (const Endpoint& e : with.endpoints) {
+    EXPECT_TRUE(e.result.used_double_double);
+    const double root = std::abs(e.result.x[0] - 1.1) < 0.5 ? 1.1 : 2.3;
+    EXPECT_LT(std::abs(e.result.x[0] - root), 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace sixbar::homotopy
