@@ -6,7 +6,9 @@ function(sixbar_configure_target target)
     -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference)
   if(SIXBAR_NATIVE)
-    target_compile_options(${target} PRIVATE -march=native)
+    # AVX-512 is left out: GCC 12 raises false -Wmaybe-uninitialized warnings inside Eigen's AVX-512
+    # complex kernels, and the small fixed-size work here gains nothing from it over AVX2 + FMA.
+    target_compile_options(${target} PRIVATE -march=native -mno-avx512f)
   endif()
 endfunction()
 
