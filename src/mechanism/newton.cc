@@ -1,0 +1,75 @@
+#include "mechanism/newton.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace sixbar::mechanism {
+
+namespace {
+
+using homotopy::Complex;
+
+// Solves J dx = -f in place by Gaussian elimination with partial pivoting (J column-major n x n, f
+// overwritten by dx). Returns the ratio of the smallest to the largest pivot magnitude.
+double solve_newton_step(int n, Complex* J, Complex* f) {
+  double largest = 0, smallest = 1e300;
+  for (int k = 0; k < n; ++k) {
+    int pivot = k;
+    for (int r = k + 1; r < n; ++r)
+      if (std::abs(J[r + n * k]) > std::abs(J[pivot + n * k])) pivot = r;
+    if (pivot != k) {
+      for (int c = 0; c < n; ++c) std::swap(J[k + n * c], J[pivot + n * c]);
+      std::swap(f[k], f[pivot]);
+    }
+    const Complex d = J[k + n * k];
+    largest = std::max(largest, std::abs(d));
+    smallest = std::min(smallest, std::abs(d));
+    if (d == Complex(0.0)) return 0;
+    for (int r = k + 1; r < n; ++r) {
+      const Complex m = J[r + n * k] / d;
+      if (m == Complex(0.0)) continue;
+      for (int c = k + 1; c < n; ++c) J[r + n * c] -= m * J[k + n * c];
+      f[r] -= m * f[k];
+    }
+  }
+  for (int k = n - 1; k >= 0; --k) {
+    Complex s = f[k];
+    for (int c = k + 1; c < n; ++c) s -= J[k + n * c] * f[c];
+    f[k] = s / J[k + n * k];
+  }
+  for (int k = 0; k < n; ++k) f[k] = -f[k];
+  return largest > 0 ? smallest / largest : 0;
+}
+
+}  // namespace
+
+NewtonResult newton_refine(const homotopy::System& system, const Complex* p, Complex* x,
+                           const NewtonOptions& options) {
+  const int n = system.num_variables();
+  const auto size_n = static_cast<std::size_t>(n);
+  std::vector<Complex> f(size_n), jx(size_n * size_n);  // once per call
+  NewtonResult result;
+  for (int it = 1; it <= options.max_iterations; ++it) {
+    system.evaluate(x, p, f.data(), jx.data(), nullptr);
+    if (!(solve_newton_step(n, jx.data(), f.data()) > 1e-15)) {
+      result.code = NewtonCode::singular_jacobian;
+      return result;
+    }
+    double size = 0, step = 0;
+    for (int k = 0; k < n; ++k) {
+      x[k] += f[k];
+      size = std::max(size, std::abs(x[k]));
+      step = std::max(step, std::abs(f[k]));
+    }
+    result.iterations = it;
+    result.last_step = step;
+    if (step <= options.step_tolerance * (1 + size)) {
+      result.code = NewtonCode::converged;
+      return result;
+    }
+  }
+  return result;
+}
+
+}  // namespace sixbar::mechanism
