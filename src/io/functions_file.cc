@@ -1,5 +1,9 @@
 #include "io/functions_file.h"
 
+#include <fstream>
+
+#include "io/motion_file.h"
+
 namespace sixbar::io {
 
 Json functions_to_json(const trajectory::JointFunctions& functions) {
@@ -13,7 +17,23 @@ Json functions_to_json(const trajectory::JointFunctions& functions) {
 }
 
 void write_functions_file(const std::filesystem::path& path, const trajectory::JointFunctions& functions) {
-  save_json_file(path, functions_to_json(functions));
+  // Written with the keys in the documented order (order, constant, cos, sin) for people reading it.
+  nlohmann::ordered_json joints = nlohmann::ordered_json::object();
+  for (trajectory::Joint j : trajectory::kJoints) {
+    const trajectory::FourierSeries& f = functions[j];
+    nlohmann::ordered_json entry;
+    entry["order"] = f.order();
+    entry["constant"] = f.constant();
+    entry["cos"] = f.a();
+    entry["sin"] = f.b();
+    joints[std::string(1, trajectory::joint_letter(j))] = entry;
+  }
+  nlohmann::ordered_json document;
+  document["joints"] = joints;
+  std::ofstream out(path);
+  if (!out) throw InputError(path.string() + ": cannot write file");
+  out << document.dump(2) << '\n';
+  if (!out) throw InputError(path.string() + ": write failed");
 }
 
 trajectory::JointFunctions parse_functions(const Json& json, const std::string& origin) {
@@ -34,7 +54,7 @@ trajectory::JointFunctions parse_functions(const Json& json, const std::string& 
 }
 
 trajectory::JointFunctions read_functions_file(const std::filesystem::path& path) {
-  return parse_functions(load_json_file(path), path.string());
+  return parse_functions(load_json_file_checked(path), path.string());
 }
 
 }  // namespace sixbar::io
