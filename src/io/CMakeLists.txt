@@ -1,3 +1,3 @@
 sixbar_library(io
-  SOURCES json_file.cc svg.cc motion_file.cc functions_file.cc
+  SOURCES json_file.cc svg.cc motion_file.cc functions_file.cc solutions_file.cc
   DEPS nlohmann_json::nlohmann_json sixbar_kinematics sixbar_trajectory)
