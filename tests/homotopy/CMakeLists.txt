@@ -4,6 +4,9 @@ sixbar_test(homotopy_test
 sixbar_test(homotopy_input_test
   SOURCES bertini_parser_test.cc polynomial_system_test.cc
   DEPS sixbar_homotopy)
+sixbar_test(solve_system_test
+  SOURCES solve_system_test.cc
+  DEPS sixbar_homotopy)
 
 # The tracker, homotopies and batches (issue 3).
 sixbar_test(tracker_test
