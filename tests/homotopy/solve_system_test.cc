@@ -98,7 +98,11 @@ std::string phc_input(const PolynomialSystem& system) {
   auto expanded = expand(system.parsed().graph, system.parsed().function_roots, n, {});
   if (!expanded) return "";
   std::vector<std::string> names;
-  for (int k = 0; k < n; ++k) names.push_back("v" + std::to_string(k + 1));
+  for (int k = 0; k < n; ++k) {
+    std::string name = "v";
+    name += std::to_string(k + 1);
+    names.push_back(name);
+  }
   std::string text = std::to_string(n) + "\n";
   for (const auto& p : *expanded) text += to_phc_text(p, names) + "\n";
   return text;
