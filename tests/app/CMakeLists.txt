@@ -1,1 +1,9 @@
 # Tests of the sixbar command line, run as a user would.
+sixbar_test(fit_cli_test
+  SOURCES fit_cli_test.cc
+  DEPS nlohmann_json::nlohmann_json)
+add_dependencies(fit_cli_test sixbar)
+sixbar_test(solve_system_cli_test
+  SOURCES solve_system_cli_test.cc
+  DEPS nlohmann_json::nlohmann_json sixbar_io)
+add_dependencies(solve_system_cli_test sixbar)

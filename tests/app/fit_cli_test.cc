@@ -1,0 +1,215 @@
+// `sixbar fit` run as a user would: the built binary on good and bad motion files.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+struct CommandRun {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+CommandRun run_sixbar(const std::string& arguments) {
+  const std::string command = std::string("'") + SIXBAR_BINARY_DIR + "/sixbar' " + arguments + " 2>&1";
+  CommandRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return run;
+  std::array<char, 4096> buffer;
+  std::size_t got;
+  while ((got = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), got);
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / "sixbar_fit_cli_test" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+Json magpie() {
+  std::ifstream in(std::string(SIXBAR_SOURCE_DIR) + "/data/magpie/motion.json");
+  return Json::parse(in);
+}
+
+Json paper_tables() {
+  std::ifstream in(std::string(SIXBAR_SOURCE_DIR) + "/tests/data/magpie-paper-tables.json");
+  return Json::parse(in);
+}
+
+fs::path write_motion(const fs::path& dir, const std::string& text) {
+  const fs::path path = dir / "motion.json";
+  std::ofstream(path) << text;
+  return path;
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(FitCli, BuiltInMagpieReproducesTable2AndWritesEveryOutput) {
+  const fs::path out = scratch("magpie") / "out";
+  const CommandRun run = run_sixbar("fit --out '" + out.string() + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(contains(run.output, "n = 252 discretized points")) << run.output;
+  EXPECT_TRUE(contains(run.output, "psi_A: order 4, 252 samples, RMS residual")) << run.output;
+  EXPECT_TRUE(contains(run.output, "psi_D: order 6, 24 samples, RMS residual")) << run.output;
+  EXPECT_TRUE(contains(run.output, "wingtip")) << run.output;
+  EXPECT_FALSE(contains(run.output, "nan")) << run.output;
+
+  std::ifstream functions_in(out / "functions.json");
+  const Json functions = Json::parse(functions_in);
+  const Json table2 = paper_tables()["table2"];
+  for (const char* joint : {"A", "B", "C", "D"}) {
+    const Json& f = functions["joints"][joint];
+    const Json& printed = table2[joint];
+    const double tolerance = std::string(joint) == "D" ? 1e-6 : 0.015;  // DESIGN.md §2.1
+    ASSERT_EQ(f["order"], printed["order"]) << joint;
+    EXPECT_NEAR(f["constant"].get<double>(), printed["constant"].get<double>(), tolerance) << joint;
+    for (std::size_t m = 0; m < printed["cos"].size(); ++m) {
+      EXPECT_NEAR(f["cos"][m].get<double>(), printed["cos"][m].get<double>(), tolerance) << joint << m;
+      EXPECT_NEAR(f["sin"][m].get<double>(), printed["sin"][m].get<double>(), tolerance) << joint << m;
+    }
+  }
+
+  const std::string csv = read_text(out / "samples.csv");
+  EXPECT_EQ(csv.rfind("joint,k,phi,sample,fit\n", 0), 0u);
+  std::size_t lines = 0;
+  for (char c : csv) lines += c == '\n';
+  EXPECT_EQ(lines, 1u + 3 * 252 + 24);
+  for (const char* figure : {"wrist_path.svg", "joint_functions.svg"}) {
+    const std::string svg = read_text(out / figure);
+    EXPECT_EQ(svg.rfind("<?xml", 0), 0u) << figure;
+    EXPECT_TRUE(contains(svg, "</svg>")) << figure;
+    EXPECT_FALSE(contains(svg, "nan")) << figure;
+  }
+}
+
+TEST(FitCli, MotionFileOptionIsRead) {
+  const fs::path dir = scratch("plus_branch");
+  Json m = magpie();
+  m["branch"] = "plus";
+  m["orders"]["C"] = 3;
+  const CommandRun run = run_sixbar("fit --motion '" + write_motion(dir, m.dump()).string() + "' --out '" +
+                             (dir / "out").string() + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(contains(run.output, "branch plus")) << run.output;
+  std::ifstream in(dir / "out" / "functions.json");
+  EXPECT_EQ(Json::parse(in)["joints"]["C"]["order"], 3);
+}
+
+// Runs `sixbar fit` on `text` and checks: exit code 2, one clear error naming the item, nothing written.
+std::string expect_refused(const std::string& name, const std::string& text, const std::string& message) {
+  const fs::path dir = scratch(name);
+  const fs::path motion = write_motion(dir, text);
+  const CommandRun run = run_sixbar("fit --motion '" + motion.string() + "' --out '" + (dir / "out").string() + "'");
+  EXPECT_EQ(run.exit_code, 2) << name << ": " << run.output;
+  EXPECT_TRUE(contains(run.output, "sixbar: error: " + motion.string() + ": " + message)) << name << ": " << run.output;
+  EXPECT_FALSE(contains(run.output, "nan")) << run.output;
+  EXPECT_FALSE(fs::exists(dir / "out" / "functions.json")) << name;
+  return run.output;
+}
+
+TEST(FitCli, MalformedJsonIsRefusedWithItsPosition) {
+  expect_refused("malformed", "{\"chain\": {\"type\": \"TRR\"]}", "line 1, column 25: malformed JSON");
+}
+
+TEST(FitCli, MissingFieldIsRefused) {
+  Json m = magpie();
+  m.erase("wrist");
+  expect_refused("missing", m.dump(), "missing field 'wrist'");
+}
+
+TEST(FitCli, MistypedFieldIsRefused) {
+  Json m = magpie();
+  m["chain"]["l3"] = "long";
+  expect_refused("mistyped", m.dump(), "chain.l3: expected a number, found string");
+}
+
+TEST(FitCli, InfinityIsRefused) {
+  std::string text = magpie().dump(2);
+  text.replace(text.find("2.24"), 4, "1e999");
+  const std::string output = expect_refused("infinity", text, "line ");
+  EXPECT_TRUE(contains(output, ", column 7: number 1e999 is not a finite number")) << output;
+}
+
+TEST(FitCli, FewerThanThreeWristPointsAreRefused) {
+  Json m = magpie();
+  m["wrist"] = Json::parse("[[1, 0, 1], [2, 0, 1]]");
+  m.erase("wingtip");
+  expect_refused("two_points", m.dump(), "wrist: a closed path needs at least 3 points, found 2");
+}
+
+TEST(FitCli, ConsecutiveDuplicatePointsAreRefused) {
+  Json m = magpie();
+  m["wrist"][2] = m["wrist"][1];
+  expect_refused("duplicate", m.dump(), "wrist[2]: repeats wrist[1]");
+}
+
+TEST(FitCli, WristPointOutOfReachIsRefused) {
+  Json m = magpie();
+  m["wrist"][6] = {5, 0, 0};
+  expect_refused("out_of_reach", m.dump(),
+                 "wrist[6]: point (5, 0, 0) is out of reach: its distance from the shoulder is 5, the chain "
+                 "reaches [|l1 - l2|, l1 + l2] = [0.5, 4.1]");
+}
+
+TEST(FitCli, WristPointOnTheYAxisIsRefused) {
+  Json m = magpie();
+  m["wrist"][0] = {0, 1.5, 0};
+  expect_refused("y_axis", m.dump(), "wrist[0]: point (0, 1.5, 0) lies on the y-axis");
+}
+
+TEST(FitCli, NonPositiveLengthIsRefused) {
+  Json m = magpie();
+  m["chain"]["l1"] = -1.8;
+  expect_refused("length", m.dump(), "chain.l1: must be positive, found -1.8");
+}
+
+TEST(FitCli, NonPositiveSpacingIsRefused) {
+  Json m = magpie();
+  m["spacing"] = 0;
+  expect_refused("spacing", m.dump(), "spacing: must be positive, found 0");
+}
+
+TEST(FitCli, SegmentThroughTheYAxisIsRefused) {
+  Json m = magpie();
+  m["wrist"] = Json::parse("[[1, 1, 0], [-1, 1, 0], [2, 0, 1]]");
+  m.erase("wingtip");
+  expect_refused("segment", m.dump(), "wrist: the segment from wrist[0] to wrist[1] passes through (0, 1, 0)");
+}
+
+TEST(FitCli, MissingMotionFileIsRefused) {
+  const CommandRun run = run_sixbar("fit --motion does-not-exist.json --out " + (scratch("absent") / "out").string());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(contains(run.output, "sixbar: error: does-not-exist.json: cannot open file")) << run.output;
+}
+
+TEST(FitCli, OutputFolderThatIsAFileIsRefused) {
+  const fs::path dir = scratch("out_is_file");
+  std::ofstream(dir / "taken") << "x";
+  const CommandRun run = run_sixbar("fit --out '" + (dir / "taken").string() + "'");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_TRUE(contains(run.output, "cannot create the output folder")) << run.output;
+}
+
+}  // namespace
