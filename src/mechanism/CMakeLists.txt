@@ -11,8 +11,3 @@ sixbar_library(mechanism
     newton.cc
     planting.cc
   DEPS sixbar_homotopy Eigen3::Eigen)
-# GCC 12 reports a false -Wmaybe-uninitialized inside its own AVX-512 intrinsics when Eigen's eigenvalue
-# solver is built with -march=native (GCC bug 105593); only the file that uses that solver opts out.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(position_analysis.cc PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-endif()

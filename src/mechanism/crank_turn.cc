@@ -25,6 +25,13 @@ double chordal(Complex z, Complex w) {
   return std::abs(z - w) / std::sqrt((1 + std::norm(z)) * (1 + std::norm(w)));
 }
 
+// Configurations are compared on S and R together, so that two branches that cross in psi (the same S,
+// different coupler angles) pass through each other instead of swapping.
+double configuration_distance(const Configuration& a, const Configuration& b) {
+  const double dr = std::isfinite(std::abs(a.R)) && std::isfinite(std::abs(b.R)) ? chordal(a.R, b.R) : 0.0;
+  return chordal(a.S, b.S) + dr;
+}
+
 Slots solve_slots(const Linkage& linkage, double phi, const PositionOptions& options) {
   const Positions p = solve_positions(linkage, phi, options);
   Slots s;
@@ -43,7 +50,7 @@ Slots solve_slots(const Linkage& linkage, double phi, const PositionOptions& opt
 std::array<int, kSlots> best_matching(const Slots& from, const Slots& to, double* max_move) {
   double cost[kSlots][kSlots];
   for (int i = 0; i < kSlots; ++i)
-    for (int k = 0; k < kSlots; ++k) cost[i][k] = chordal(from[i].S, to[k].S);
+    for (int k = 0; k < kSlots; ++k) cost[i][k] = configuration_distance(from[i], to[k]);
   std::array<int, kSlots> perm, best;
   std::iota(perm.begin(), perm.end(), 0);
   double best_cost = std::numeric_limits<double>::infinity();
@@ -68,7 +75,7 @@ double min_separation(const Slots& s) {
   for (int i = 0; i < kSlots; ++i)
     for (int k = i + 1; k < kSlots; ++k) {
       if (!s[i].is_real && !s[k].is_real) continue;
-      d = std::min(d, chordal(s[i].S, s[k].S));
+      d = std::min(d, configuration_distance(s[i], s[k]));
     }
   return d;
 }

@@ -69,7 +69,10 @@ Configuration configuration_at(const Linkage& linkage, double phi, Complex S, do
   conf.T = (e.b + conf.R * e.a) / e.f;  // eq. 27
   conf.U = (e.d + conf.R * e.c) / e.g;  // eq. 28
   auto on_circle = [&](Complex z) { return std::abs(std::abs(z) - 1.0) <= real_tolerance; };
-  conf.is_real = on_circle(conf.S) && on_circle(conf.R) && on_circle(conf.T) && on_circle(conf.U);
+  // For a physical linkage |S| = 1 implies |R| = |T| = |U| = 1 (DESIGN.md §2.5), so S alone decides;
+  // R, T, U lose accuracy where two configurations share psi (Delta -> 0) and would only add noise.
+  auto finite = [](Complex z) { return std::isfinite(z.real()) && std::isfinite(z.imag()); };
+  conf.is_real = on_circle(conf.S) && finite(conf.R) && finite(conf.T) && finite(conf.U);
   return conf;
 }
 

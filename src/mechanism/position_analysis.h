@@ -23,7 +23,7 @@ Sextic position_sextic(const Linkage& linkage, double phi);
 // the dyads DG (T) and FH (U) relative to the initial configuration (paper eq. 27-31).
 struct Configuration {
   Complex S, R, T, U;
-  bool is_real = false;  // |S| = |R| = |T| = |U| = 1 within the tolerance of PositionOptions
+  bool is_real = false;  // |S| = 1 within the tolerance of PositionOptions (then |R| = |T| = |U| = 1)
   double psi() const;    // arg S in (-pi, pi]
 };
 
@@ -43,7 +43,7 @@ struct Positions {
 Positions solve_positions(const Linkage& linkage, double phi, const PositionOptions& options = {});
 
 // The configuration that belongs to a given output rotation S (a root of the sextic): R, T and U from
-// eq. 38 and 27-28. is_real is set with `real_tolerance`.
+// eq. 38 and 27-28. is_real is set with `real_tolerance` on | |S| - 1 |.
 Configuration configuration_at(const Linkage& linkage, double phi, Complex S, double real_tolerance = 1e-6);
 
 // The residual of the loop equations (paper eq. 27-28) in a configuration, for checks.

@@ -78,4 +78,14 @@ std::array<Linkage, 3> cognates(const Linkage& linkage) {
   return {linkage, linkage_from_unknowns(kappa1(x)), linkage_from_unknowns(kappa2(x))};
 }
 
+bool StephensonGroupAction::orbit(const homotopy::Complex* x, homotopy::Complex* out) const {
+  Unknowns u;
+  for (int k = 0; k < 10; ++k) u[k] = out[k] = x[k];
+  if (u[kH] == u[kG] || u[kHb] == u[kGb]) return false;
+  const Orbit members = mechanism::orbit(u);
+  for (int m = 1; m < 6; ++m)
+    for (int k = 0; k < 10; ++k) out[10 * m + k] = members[m][k];
+  return true;
+}
+
 }  // namespace sixbar::mechanism

@@ -6,6 +6,7 @@
 // The maps act on the general complex x; the barred half uses lambda_b = (Cb - Gb) / (Hb - Gb).
 #include <array>
 
+#include "homotopy/group_action.h"
 #include "mechanism/linkage.h"
 
 namespace sixbar::mechanism {
@@ -36,5 +37,14 @@ Unknowns canonical(const Unknowns& x, double tolerance = 1e-6);
 // The cognate triple of a physical linkage: [linkage, kappa1, kappa2], all with the same input-output
 // function on every branch.
 std::array<Linkage, 3> cognates(const Linkage& linkage);
+
+// The group as a homotopy::GroupAction for monodromy and parameter homotopies: order 6, the members in
+// the order of orbit(). orbit() returns false where H = G in either half (lambda undefined).
+class StephensonGroupAction final : public homotopy::GroupAction {
+ public:
+  int order() const override { return 6; }
+  int num_variables() const override { return 10; }
+  bool orbit(const homotopy::Complex* x, homotopy::Complex* out) const override;
+};
 
 }  // namespace sixbar::mechanism
