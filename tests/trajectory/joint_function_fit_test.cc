@@ -44,6 +44,17 @@ TEST(JointFunctionFit, ReproducesTable2FromTheBuiltInMagpie) {
   EXPECT_LT(max_coefficient_error(fit.functions.psi_D, paper["table2"]["D"]), 1e-6);
 }
 
+TEST(JointFunctionFit, Table2FollowsTheLiteralConventionOfEq22And25) {
+  // With samples spaced on [0, 2 pi) and the 2/n normalization the psi_A coefficients drift further from
+  // the print than with the paper's phi_n = 2 pi and 2/(n - 1): the literal reading is the paper's own.
+  const nlohmann::json paper = paper_tables();
+  Motion motion = magpie();
+  const double literal = max_coefficient_error(fit_joint_functions(motion).functions.psi_A, paper["table2"]["A"]);
+  motion.convention = FourierConvention::kPeriodic;
+  const double periodic = max_coefficient_error(fit_joint_functions(motion).functions.psi_A, paper["table2"]["A"]);
+  EXPECT_LT(literal, periodic);
+}
+
 TEST(JointFunctionFit, Table2PsiDFollowsFromTable3Alone) {
   const nlohmann::json paper = paper_tables();
   const auto phi = paper["table3_wrist_angle"]["phi"].get<std::vector<double>>();
