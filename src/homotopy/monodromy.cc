@@ -30,8 +30,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// The graph: main nodes 0..K-1 on a cycle, edge e joining e and (e+1) % K along a gamma arc, carried in
-// both directions (the reverse of (p_u -> p_w, gamma) is (p_w -> p_u, 1 / gamma): the same arc, so a path
+// The graph: main nodes 0..K-1, every pair joined by a gamma arc (the complete graph: for K = 4 every node
+// has three edges, so each new solution spawns two tasks and the frontier grows, and the graph has three
+// independent loops), carried in both directions (the reverse of (p_u -> p_w, gamma) is (p_w -> p_u, 1 / gamma): the same arc, so a path
 // carried back retraces itself). Each verification loop adds two nodes v1, v2 and the one-way triangle
 // 0 -> v1 -> v2 -> 0 of fresh arcs.
 struct Edge {
@@ -74,13 +75,6 @@ Complex random_gamma(std::mt19937_64& rng) {
   return std::polar(1.0, u(rng));
 }
 
-double residual_of(const System& system, const Complex* x, const Complex* p, std::vector<Complex>& f) {
-  system.evaluate(x, p, f.data(), nullptr, nullptr);
-  double r = 0;
-  for (const auto& v : f) r = std::max(r, std::abs(v));
-  return r;
-}
-
 class Monodromy {
  public:
   Monodromy(const System& system, const GroupAction* group, const MonodromyOptions& options)
@@ -95,9 +89,11 @@ class Monodromy {
   std::vector<Complex> draw_parameters() {
     return options_.random_parameters ? options_.random_parameters(rng_) : gaussian_parameters(rng_, m_);
   }
+  // The main edges, in a fixed order, and each main node's incident ones; slot = position in that list.
+  void make_main_edges(const std::vector<Complex>& gammas);
   int slot_of(int node, int edge) const {
-    const Edge& e = edges_[static_cast<std::size_t>(edge)];
-    return (e.u == node && edge == node) ? 0 : 1;
+    const auto& list = incident_[static_cast<std::size_t>(node)];
+    return static_cast<int>(std::find(list.begin(), list.end(), edge) - list.begin());
   }
   std::size_t lookup(int node, const Complex* x);
   void add_solution(int node, const Complex* x, int arrival_edge, bool from_verification);
@@ -122,6 +118,7 @@ class Monodromy {
   std::deque<Node> nodes_;
   std::deque<Edge> edges_;
   int main_nodes_ = 0;
+  std::vector<std::vector<int>> incident_;
 
   std::mutex mutex_;
   std::condition_variable work_ready_, result_ready_;
@@ -143,14 +140,25 @@ class Monodromy {
 
 void Monodromy::build_graph(const std::vector<Complex>& base) {
   rng_.seed(options_.seed);
-  main_nodes_ = std::max(3, options_.nodes);
+  main_nodes_ = std::clamp(options_.nodes, 3, 8);
   nodes_.clear();
-  edges_.clear();
   nodes_.emplace_back(base, n_, options_.duplicate_tolerance);
   for (int k = 1; k < main_nodes_; ++k) nodes_.emplace_back(draw_parameters(), n_, options_.duplicate_tolerance);
-  for (int e = 0; e < main_nodes_; ++e) {
-    edges_.push_back({e, (e + 1) % main_nodes_, random_gamma(rng_), false});
-  }
+  std::vector<Complex> gammas(static_cast<std::size_t>(main_nodes_ * (main_nodes_ - 1) / 2));
+  for (auto& g : gammas) g = random_gamma(rng_);
+  make_main_edges(gammas);
+}
+
+void Monodromy::make_main_edges(const std::vector<Complex>& gammas) {
+  edges_.clear();
+  incident_.assign(static_cast<std::size_t>(main_nodes_), {});
+  for (int u = 0; u < main_nodes_; ++u)
+    for (int w = u + 1; w < main_nodes_; ++w) {
+      int id = static_cast<int>(edges_.size());
+      edges_.push_back({u, w, gammas.at(static_cast<std::size_t>(id)), false});
+      incident_[static_cast<std::size_t>(u)].push_back(id);
+      incident_[static_cast<std::size_t>(w)].push_back(id);
+    }
 }
 
 std::size_t Monodromy::lookup(int node, const Complex* x) {
@@ -178,9 +186,7 @@ void Monodromy::add_solution(int node, const Complex* x, int arrival_edge, bool 
   if (main) target.done.push_back(0);
   std::vector<Complex> point(x, x + n_);
   if (main) {
-    for (int edge = 0; edge < main_nodes_; ++edge) {
-      const Edge& e = edges_[static_cast<std::size_t>(edge)];
-      if (e.u != node && e.w != node) continue;
+    for (int edge : incident_[static_cast<std::size_t>(node)]) {
       if (edge == arrival_edge) {
         target.done[index] |= static_cast<std::uint8_t>(1u << slot_of(node, edge));
         continue;
@@ -319,7 +325,8 @@ void Monodromy::save_checkpoint() const {
                  {"paths_failed", failed_},
                  {"seconds", progress(0).seconds}};
   std::vector<Complex> gammas;
-  for (int e = 0; e < main_nodes_; ++e) gammas.push_back(edges_[static_cast<std::size_t>(e)].gamma);
+  for (const Edge& e : edges_)
+    if (!e.verification) gammas.push_back(e.gamma);
   file.complex_blocks["edges.gamma"] = gammas;
   for (int k = 0; k < main_nodes_; ++k) {
     const Node& node = nodes_[static_cast<std::size_t>(k)];
@@ -345,10 +352,8 @@ bool Monodromy::load_checkpoint(const std::vector<Complex>& base) {
   // The random stream continues past what the saved graph used.
   rng_.seed(options_.seed ^ (0x9e3779b97f4a7c15ull * (tracked_ + 1)));
   nodes_.clear();
-  edges_.clear();
-  const auto& gammas = file.complex_blocks.at("edges.gamma");
-  for (int e = 0; e < main_nodes_; ++e)
-    edges_.push_back({e, (e + 1) % main_nodes_, gammas.at(static_cast<std::size_t>(e)), false});
+  if (main_nodes_ < 3 || main_nodes_ > 8) throw io::InputError(options_.checkpoint.string() + ": bad node count");
+  make_main_edges(file.complex_blocks.at("edges.gamma"));
   for (int k = 0; k < main_nodes_; ++k) {
     std::string prefix = "node" + std::to_string(k) + ".";
     nodes_.emplace_back(file.complex_blocks.at(prefix + "parameters"), n_, options_.duplicate_tolerance);
@@ -368,9 +373,7 @@ bool Monodromy::load_checkpoint(const std::vector<Complex>& base) {
   for (int k = 0; k < main_nodes_; ++k) {
     Node& node = nodes_[static_cast<std::size_t>(k)];
     for (std::size_t i = 0; i < node.store.size(); ++i)
-      for (int edge = 0; edge < main_nodes_; ++edge) {
-        const Edge& e = edges_[static_cast<std::size_t>(edge)];
-        if (e.u != k && e.w != k) continue;
+      for (int edge : incident_[static_cast<std::size_t>(k)]) {
         if (node.done[i] & (1u << slot_of(k, edge))) continue;
         tasks_.push_back({edge, k, i, std::vector<Complex>(node.store[i], node.store[i] + n_)});
       }
@@ -384,18 +387,19 @@ MonodromyResult Monodromy::run(const std::vector<Complex>& base, const std::vect
   result.group_order = order_;
   result.base_parameters = base;
   start_time_ = Clock::now();
-  std::vector<Complex> f(static_cast<std::size_t>(n_));
   if (resume) {
     load_checkpoint(base);
   } else {
     build_graph(base);
+    // Each start point is refined by Newton at the base parameters; only those that converge count.
+    ParameterHomotopy at_base(system_, base, base, Complex(1.0));
+    Tracker refiner(at_base, options_.tracker);
     bool any = false;
     for (const auto& x : starts) {
       if (static_cast<int>(x.size()) != n_) continue;
-      double scale = 1;
-      for (const auto& v : x) scale = std::max(scale, std::abs(v));
-      if (residual_of(system_, x.data(), base.data(), f) > 1e-8 * scale) continue;
-      add_solution(0, x.data(), -1, false);
+      PathResult refined = refiner.refine(x.data(), 0.0);
+      if (!is_success(refined.code)) continue;
+      add_solution(0, refined.x.data(), -1, false);
       any = true;
     }
     if (!any) {

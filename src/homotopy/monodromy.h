@@ -23,7 +23,7 @@
 namespace sixbar::homotopy {
 
 struct MonodromyOptions {
-  int nodes = 3;                  // parameter points of the loop graph, the base point included (>= 2)
+  int nodes = 4;                  // parameter points of the complete loop graph, the base included (3..8)
   // Saturation: this many consecutive fresh loops, carrying together at least verification_min_paths
   // sampled solutions (at most verification_sample per loop), must find nothing new.
   int verification_loops = 2;

@@ -1,0 +1,96 @@
+// `sixbar generic` computes the generic solution set of the Stephenson II system by monodromy, and
+// `sixbar export` writes a stored set as CSV and Bertini-style text (issue 5, DESIGN.md §3).
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "app/command.h"
+#include "app/duration.h"
+#include "io/input_error.h"
+#include "synthesis/generic_set.h"
+
+namespace sixbar::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct GenericFlags {
+  std::string out, checkpoint, budget;
+  int threads = 0;
+  std::uint64_t seed = 1;
+  std::size_t target_orbits = 0;
+  bool resume = false, quiet = false;
+};
+
+void print_progress(const homotopy::MonodromyProgress& p) {
+  double eta = 0;
+  if (p.estimated_orbits > static_cast<double>(p.orbits) && p.paths_per_second > 0)
+    eta = 3.0 * (p.estimated_orbits - static_cast<double>(p.orbits)) / p.paths_per_second;
+  std::fprintf(stderr, "\r[%s] orbits %zu (%zu solutions) | est. %s | %zu paths, %.0f/s, %zu failed | queue %zu%s%s   ",
+               format_duration(p.seconds).c_str(), p.orbits, 6 * p.orbits,
+               p.estimated_orbits > 0 ? std::to_string(static_cast<long long>(p.estimated_orbits)).c_str() : "-",
+               p.paths_tracked, p.paths_per_second, p.paths_failed, p.pending,
+               p.verification_loops_done > 0 ? " | verifying" : "",
+               eta > 0 ? (" | ETA " + format_duration(eta)).c_str() : "");
+  std::fflush(stderr);
+}
+
+void run_generic(const GenericFlags& flags) {
+  synthesis::GenericSetOptions options;
+  fs::path out = flags.out.empty() ? synthesis::default_generic_set_path() : fs::path(flags.out);
+  options.threads = flags.threads;
+  options.seed = flags.seed;
+  options.target_orbits = flags.target_orbits;
+  options.checkpoint = flags.checkpoint.empty() ? fs::path(out.string() + ".checkpoint") : fs::path(flags.checkpoint);
+  options.resume = flags.resume;
+  if (!flags.budget.empty()) options.budget_seconds = parse_duration_seconds(flags.budget, "--budget");
+  if (flags.resume && !fs::exists(options.checkpoint))
+    throw io::InputError("--resume: no checkpoint at " + options.checkpoint.string());
+  if (!flags.quiet) options.progress = print_progress;
+  if (out.has_parent_path()) fs::create_directories(out.parent_path());
+
+  std::fprintf(stderr, "sixbar generic: monodromy on the Stephenson II system, checkpoints in %s\n",
+               options.checkpoint.c_str());
+  synthesis::GenericSet set = synthesis::compute_generic_set(options);
+  if (!flags.quiet) std::fputc('\n', stderr);
+  synthesis::save_generic_set(out, set);
+  std::printf("status: %s\norbits: %zu\nsolutions: %zu\nestimated orbits: %.0f\npaths tracked: %s\npaths failed: %s\n"
+              "seconds: %.1f\nwritten: %s\n",
+              set.status.c_str(), set.orbits(), set.solutions(), set.estimated_orbits,
+              set.statistics["paths_tracked"].dump().c_str(), set.statistics["paths_failed"].dump().c_str(),
+              set.statistics["seconds"].get<double>(), out.c_str());
+  if (set.status == "budget_exhausted")
+    std::printf("the budget ran out before saturation: continue with `sixbar generic --resume%s%s`\n",
+                flags.out.empty() ? "" : " --out ", flags.out.c_str());
+}
+
+const CommandRegistration generic_registration({"generic", 40, [](CLI::App& app) {
+  auto flags = std::make_shared<GenericFlags>();
+  auto* command = app.add_subcommand("generic", "Compute the generic solution set of the Stephenson II system (monodromy)");
+  command->add_option("--out", flags->out, "Output file (default: the cache, see docs/generic-set.md)");
+  command->add_option("--threads", flags->threads, "Worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  command->add_option("--budget", flags->budget, "Wall-time budget, e.g. 90s, 15m, 2h (default: none)");
+  command->add_flag("--resume", flags->resume, "Continue from the checkpoint of an interrupted run");
+  command->add_option("--checkpoint", flags->checkpoint, "Checkpoint file (default: OUT.checkpoint)");
+  command->add_option("--seed", flags->seed, "Random seed of the start pair and the loops");
+  command->add_option("--target-orbits", flags->target_orbits, "Stop once this many orbits are known");
+  command->add_flag("--quiet", flags->quiet, "No progress line on stderr");
+  command->callback([flags] { run_generic(*flags); });
+}});
+
+const CommandRegistration export_registration({"export", 41, [](CLI::App& app) {
+  auto file = std::make_shared<std::string>();
+  auto dir = std::make_shared<std::string>();
+  auto* command = app.add_subcommand("export", "Export a generic solution set as CSV and Bertini-style text");
+  command->add_option("FILE", *file, "Generic set file (default: the cache)");
+  command->add_option("--csv", *dir, "Output folder for solutions.csv, parameters.csv, finite_solutions")->required();
+  command->callback([file, dir] {
+    fs::path path = file->empty() ? synthesis::default_generic_set_path() : fs::path(*file);
+    synthesis::GenericSet set = synthesis::load_generic_set(path);
+    synthesis::export_generic_set(set, *dir);
+    std::printf("exported %zu solutions (%zu orbits) to %s\n", set.solutions(), set.orbits(), dir->c_str());
+  });
+}});
+
+}  // namespace
+}  // namespace sixbar::app

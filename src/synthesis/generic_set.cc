@@ -1,0 +1,161 @@
+#include "synthesis/generic_set.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+
+#include "homotopy/set_file.h"
+#include "homotopy/solve.h"
+#include "io/input_error.h"
+#include "mechanism/synthesis_system.h"
+#include "synthesis/start_pair.h"
+#include "synthesis/stephenson_group.h"
+
+namespace sixbar::synthesis {
+namespace {
+
+constexpr const char* kKind = "generic-solution-set";
+
+const char* kUnknownNames[10] = {"C", "D", "F", "G", "H", "Cb", "Db", "Fb", "Gb", "Hb"};
+
+std::string parameter_name(int k) {
+  static const char* groups[4] = {"Q", "S", "Qb", "Sb"};
+  return std::string(groups[k / 10]) + std::to_string(k % 10 + 1);
+}
+
+void write_row(std::FILE* f, const Complex* x, int count) {
+  for (int k = 0; k < count; ++k) std::fprintf(f, "%s%.17g,%.17g", k ? "," : "", x[k].real(), x[k].imag());
+  std::fputc('\n', f);
+}
+
+}  // namespace
+
+GenericSet compute_generic_set(const GenericSetOptions& options) {
+  mechanism::SynthesisSystem system;
+  StephensonGroup group;
+  homotopy::MonodromyOptions mono;
+  mono.threads = options.threads;
+  mono.seed = options.seed;
+  mono.time_budget_seconds = options.budget_seconds;
+  mono.target_orbits = options.target_orbits;
+  mono.verification_loops = options.verification_loops;
+  mono.checkpoint = options.checkpoint;
+  mono.checkpoint_seconds = options.checkpoint_seconds;
+  mono.progress = options.progress;
+  mono.tracker = options.tracker;
+  mono.random_parameters = [](std::mt19937_64& rng) { return random_stephenson_parameters(rng); };
+
+  homotopy::MonodromyResult result;
+  if (options.resume) {
+    result = homotopy::solve_monodromy(system, {}, {}, &group, mono, /*resume=*/true);
+  } else {
+    StartPair start = random_start_pair(options.seed);
+    result = homotopy::solve_monodromy(system, start.parameters, {start.x}, &group, mono);
+  }
+  GenericSet set;
+  set.parameters = result.base_parameters;
+  set.representatives = result.representatives;
+  set.status = homotopy::to_string(result.status);
+  set.estimated_orbits = result.statistics.estimated_orbits;
+  set.statistics = {{"paths_tracked", result.statistics.paths_tracked},
+                    {"paths_failed", result.statistics.paths_failed},
+                    {"seconds", result.statistics.seconds},
+                    {"paths_per_second", result.statistics.paths_per_second},
+                    {"orbits_per_node", result.statistics.orbits_per_node},
+                    {"verification_loops", result.statistics.verification_loops_done},
+                    {"threads", homotopy::resolve_threads(options.threads)},
+                    {"seed", options.seed}};
+  return set;
+}
+
+void save_generic_set(const std::filesystem::path& path, const GenericSet& set) {
+  homotopy::SetFile file;
+  file.header = {{"kind", kKind},
+                 {"system", mechanism::SynthesisSystem().name()},
+                 {"variables", 10},
+                 {"parameters", 40},
+                 {"group_order", 6},
+                 {"orbits", set.orbits()},
+                 {"solutions", set.solutions()},
+                 {"status", set.status},
+                 {"estimated_orbits", set.estimated_orbits},
+                 {"statistics", set.statistics}};
+  file.complex_blocks["parameters"] = set.parameters;
+  file.complex_blocks["representatives"] = set.representatives;
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  homotopy::write_set_file(path, file);
+}
+
+GenericSet load_generic_set(const std::filesystem::path& path) {
+  homotopy::SetFile file = homotopy::read_set_file(path);
+  const auto& h = file.header;
+  const std::string where = path.string() + ": ";
+  if (h.value("kind", "") != kKind) throw io::InputError(where + "not a generic solution set (kind '" + h.value("kind", "") + "')");
+  if (h.value("system", "") != mechanism::SynthesisSystem().name())
+    throw io::InputError(where + "solution set of another system ('" + h.value("system", "") + "')");
+  GenericSet set;
+  auto p = file.complex_blocks.find("parameters");
+  auto r = file.complex_blocks.find("representatives");
+  if (p == file.complex_blocks.end() || r == file.complex_blocks.end() || p->second.size() != 40 ||
+      r->second.size() % 10 != 0 || r->second.size() / 10 != h.value("orbits", std::size_t{0}))
+    throw io::InputError(where + "inconsistent blocks (expected 40 parameters and orbits x 10 unknowns)");
+  set.parameters = p->second;
+  set.representatives = r->second;
+  set.status = h.value("status", "");
+  set.estimated_orbits = h.value("estimated_orbits", 0.0);
+  set.statistics = h.value("statistics", nlohmann::json::object());
+  return set;
+}
+
+std::vector<Complex> expand_orbits(const GenericSet& set) {
+  StephensonGroup group;
+  std::vector<Complex> out(set.solutions() * 10);
+  for (std::size_t i = 0; i < set.orbits(); ++i) group.orbit(&set.representatives[10 * i], &out[60 * i]);
+  return out;
+}
+
+std::filesystem::path default_generic_set_path() {
+  namespace fs = std::filesystem;
+  fs::path dir;
+  if (const char* v = std::getenv("SIXBAR_CACHE_DIR"); v && *v) {
+    dir = v;
+  } else if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) {
+    dir = fs::path(x) / "sixbar";
+  } else if (const char* home = std::getenv("HOME"); home && *home) {
+    dir = fs::path(home) / ".cache" / "sixbar";
+  } else {
+    dir = ".sixbar-cache";
+  }
+  return dir / "stephenson2-generic.sxs";
+}
+
+void export_generic_set(const GenericSet& set, const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  std::vector<Complex> all = expand_orbits(set);
+  auto open = [&](const char* name) {
+    std::FILE* f = std::fopen((dir / name).c_str(), "w");
+    if (!f) throw io::InputError((dir / name).string() + ": cannot write file");
+    return f;
+  };
+  std::FILE* f = open("solutions.csv");
+  for (int k = 0; k < 10; ++k) std::fprintf(f, "%sre_%s,im_%s", k ? "," : "", kUnknownNames[k], kUnknownNames[k]);
+  std::fputc('\n', f);
+  for (std::size_t i = 0; i < set.solutions(); ++i) write_row(f, &all[10 * i], 10);
+  std::fclose(f);
+
+  f = open("parameters.csv");
+  for (int k = 0; k < 40; ++k) std::fprintf(f, "%sre_%s,im_%s", k ? "," : "", parameter_name(k).c_str(), parameter_name(k).c_str());
+  std::fputc('\n', f);
+  write_row(f, set.parameters.data(), 40);
+  std::fclose(f);
+
+  f = open("finite_solutions");
+  std::fprintf(f, "%zu\n\n", set.solutions());
+  for (std::size_t i = 0; i < set.solutions(); ++i) {
+    for (int k = 0; k < 10; ++k) std::fprintf(f, "%.17e %.17e\n", all[10 * i + k].real(), all[10 * i + k].imag());
+    std::fputc('\n', f);
+  }
+  std::fclose(f);
+}
+
+}  // namespace sixbar::synthesis

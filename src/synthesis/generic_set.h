@@ -1,0 +1,63 @@
+#pragma once
+// The generic solution set of the 11-position Stephenson II problem (paper §8, DESIGN.md §2.4, §3): all
+// isolated solutions of the synthesis system at one random complex parameter point, computed once by
+// monodromy (one representative per orbit of the order-6 group), stored in a checksummed binary file
+// (docs/solution-set-format.md) and reused by every synthesis.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "homotopy/monodromy.h"
+
+namespace sixbar::synthesis {
+
+using homotopy::Complex;
+
+struct GenericSet {
+  std::vector<Complex> parameters;       // 40, the order of mechanism::SynthesisSystem
+  std::vector<Complex> representatives;  // orbit representatives, row-major, orbits() x 10
+  std::string status;                    // homotopy::to_string(MonodromyStatus)
+  double estimated_orbits = 0;           // capture-recapture estimate when it was computed (0: none)
+  nlohmann::json statistics = nlohmann::json::object();  // paths, failures, seconds, threads, ...
+
+  std::size_t orbits() const { return representatives.size() / 10; }
+  std::size_t solutions() const { return 6 * orbits(); }
+};
+
+struct GenericSetOptions {
+  int threads = 0;
+  std::uint64_t seed = 1;
+  double budget_seconds = 1e300;
+  std::size_t target_orbits = 0;      // 0: run to saturation
+  int verification_loops = 2;
+  std::filesystem::path checkpoint;   // empty: no checkpoints
+  double checkpoint_seconds = 30;
+  bool resume = false;                // continue from `checkpoint`
+  std::function<void(const homotopy::MonodromyProgress&)> progress;
+  homotopy::TrackerOptions tracker;
+};
+
+// Runs monodromy from a random start pair (or resumes). Throws io::InputError for a bad checkpoint.
+GenericSet compute_generic_set(const GenericSetOptions& options);
+
+// Atomic write / verified read; read throws io::InputError naming the file and what is wrong with it.
+void save_generic_set(const std::filesystem::path& path, const GenericSet& set);
+GenericSet load_generic_set(const std::filesystem::path& path);
+
+// Every solution: each representative's orbit of 6, row-major (6 orbits()) x 10.
+std::vector<Complex> expand_orbits(const GenericSet& set);
+
+// Where sixbar keeps the generic set: $SIXBAR_CACHE_DIR, else $XDG_CACHE_HOME/sixbar, else
+// $HOME/.cache/sixbar, then the file stephenson2-generic.sxs.
+std::filesystem::path default_generic_set_path();
+
+// Writes DIR/solutions.csv (every solution, 20 real columns), DIR/parameters.csv (one row, 80 real
+// columns Q_1..Q_10, S_1..S_10, Qb_1..Qb_10, Sb_1..Sb_10) and DIR/finite_solutions in Bertini's text
+// layout (count, then each solution as one "re im" line per unknown).
+void export_generic_set(const GenericSet& set, const std::filesystem::path& dir);
+
+}  // namespace sixbar::synthesis

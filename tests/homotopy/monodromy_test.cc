@@ -1,0 +1,187 @@
+#include "homotopy/monodromy.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "homotopy/solve.h"
+
+namespace sixbar::homotopy {
+namespace {
+
+// cyclic-n with generic constant terms as parameters: F_i = sum_j prod_{k<i} x_{(j+k) mod n} - p_i
+// (i < n), F_n = x_1 ... x_n - p_n. Every equation is invariant under the dihedral group D_n acting by
+// cyclic shifts and reversal of the variables, so D_n acts on the solutions for every p.
+class CyclicWithConstants final : public System {
+ public:
+  explicit CyclicWithConstants(int n) : n_(n) {}
+  int num_variables() const override { return n_; }
+  int num_parameters() const override { return n_; }
+  std::string name() const override { return "cyclic-" + std::to_string(n_) + "-constants"; }
+  std::vector<int> degrees() const override {
+    std::vector<int> d(static_cast<std::size_t>(n_));
+    for (int i = 0; i < n_; ++i) d[static_cast<std::size_t>(i)] = i + 1;
+    return d;
+  }
+  void evaluate(const Complex* x, const Complex* p, Complex* f, Complex* jx, Complex* jp) const override {
+    eval(x, p, f, jx, jp);
+  }
+  void evaluate(const ComplexDD* x, const ComplexDD* p, ComplexDD* f, ComplexDD* jx, ComplexDD* jp) const override {
+    eval(x, p, f, jx, jp);
+  }
+
+ private:
+  template <typename T>
+  void eval(const T* x, const T* p, T* f, T* jx, T* jp) const {
+    const int n = n_;
+    for (int i = 0; i < n; ++i) {
+      int len = i + 1;
+      int starts = (len == n) ? 1 : n;
+      T sum(0.0);
+      if (jx)
+        for (int m = 0; m < n; ++m) jx[i + n * m] = T(0.0);
+      for (int j = 0; j < starts; ++j) {
+        T prod(1.0);
+        for (int k = 0; k < len; ++k) prod = prod * x[(j + k) % n];
+        sum = sum + prod;
+        if (jx)
+          for (int k = 0; k < len; ++k) {
+            T partial(1.0);
+            for (int l = 0; l < len; ++l)
+              if (l != k) partial = partial * x[(j + l) % n];
+            int m = (j + k) % n;
+            jx[i + n * m] = jx[i + n * m] + partial;
+          }
+      }
+      f[i] = sum - p[i];
+      if (jp)
+        for (int l = 0; l < n; ++l) jp[i + n * l] = T(l == i ? -1.0 : 0.0);
+    }
+  }
+  int n_;
+};
+
+class Dihedral final : public GroupAction {
+ public:
+  explicit Dihedral(int n) : n_(n) {}
+  int order() const override { return 2 * n_; }
+  int num_variables() const override { return n_; }
+  bool orbit(const Complex* x, Complex* out) const override {
+    for (int s = 0; s < n_; ++s)
+      for (int k = 0; k < n_; ++k) {
+        out[s * n_ + k] = x[(k + s) % n_];
+        out[(n_ + s) * n_ + k] = x[(n_ - 1 - k + s) % n_];
+      }
+    return true;
+  }
+
+ private:
+  int n_;
+};
+
+// A start pair: a random x, and constants that make it a solution.
+std::pair<std::vector<Complex>, std::vector<Complex>> start_pair(const System& system, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g;
+  int n = system.num_variables();
+  std::vector<Complex> x(static_cast<std::size_t>(n)), p(static_cast<std::size_t>(n), 0.0), f(x.size());
+  for (auto& v : x) v = {g(rng), g(rng)};
+  system.evaluate(x.data(), p.data(), f.data(), nullptr, nullptr);
+  return {x, f};  // F(x; 0) = f, so F(x; f) = 0
+}
+
+// x^6 + p0 x + p1: six roots for generic p.
+class Sextic final : public System {
+ public:
+  int num_variables() const override { return 1; }
+  int num_parameters() const override { return 2; }
+  std::vector<int> degrees() const override { return {6}; }
+  void evaluate(const Complex* x, const Complex* p, Complex* f, Complex* jx, Complex* jp) const override {
+    eval(x, p, f, jx, jp);
+  }
+  void evaluate(const ComplexDD* x, const ComplexDD* p, ComplexDD* f, ComplexDD* jx, ComplexDD* jp) const override {
+    eval(x, p, f, jx, jp);
+  }
+
+ private:
+  template <typename T>
+  static void eval(const T* x, const T* p, T* f, T* jx, T* jp) {
+    T x2 = x[0] * x[0], x4 = x2 * x2, x5 = x4 * x[0];
+    f[0] = x5 * x[0] + p[0] * x[0] + p[1];
+    if (jx) jx[0] = T(6.0) * x5 + p[0];
+    if (jp) jp[0] = x[0], jp[1] = T(1.0);
+  }
+};
+
+TEST(Monodromy, FindsEveryRootOfAUnivariatePolynomialFromOne) {
+  Sextic system;
+  std::vector<Complex> x0{Complex(0.3, -0.8)}, p{Complex(0.7, 0.2), 0.0};
+  Complex f;
+  system.evaluate(x0.data(), p.data(), &f, nullptr, nullptr);
+  p[1] = -f;
+  MonodromyOptions options;
+  options.threads = 2;
+  MonodromyResult result = solve_monodromy(system, p, {x0}, nullptr, options);
+  EXPECT_EQ(result.status, MonodromyStatus::saturated);
+  ASSERT_EQ(result.orbits, 6u);
+  for (std::size_t i = 0; i < 6; ++i) {
+    system.evaluate(&result.representatives[i], p.data(), &f, nullptr, nullptr);
+    EXPECT_LT(std::abs(f), 1e-10);
+  }
+}
+
+TEST(Monodromy, CyclicFiveWithDihedralGroupGivesSevenOrbitsOfTen) {
+  CyclicWithConstants system(5);
+  Dihedral group(5);
+  auto [x0, p] = start_pair(system, 3);
+  MonodromyOptions options;
+  options.threads = 2;
+  MonodromyResult result = solve_monodromy(system, p, {x0}, &group, options);
+  EXPECT_EQ(result.status, MonodromyStatus::saturated);
+  ASSERT_EQ(result.orbits, 7u);
+
+  // Independent count: a total-degree solve of the same system finds 70 finite nonsingular solutions,
+  // and each lies in the orbit of one representative.
+  SolveOptions solve_options;
+  solve_options.threads = 2;
+  std::vector<std::vector<Complex>> finite;
+  SolveSummary summary = solve_total_degree(system, p, solve_options, [&](const Endpoint& e) {
+    if (e.result.code == PathCode::success) finite.push_back(e.result.x);
+  });
+  EXPECT_EQ(summary.nonsingular_finite, 70u) << "paths " << summary.paths << ", singular " << summary.singular
+                                            << ", at infinity " << summary.at_infinity << ", failed " << summary.failed;
+  std::vector<Complex> orbit(10 * 5);
+  SolutionStore expanded(5, 1e-6);
+  for (std::size_t r = 0; r < result.orbits; ++r) {
+    ASSERT_TRUE(group.orbit(&result.representatives[5 * r], orbit.data()));
+    for (int k = 0; k < 10; ++k) EXPECT_TRUE(expanded.insert(orbit.data() + 5 * k).second);
+  }
+  EXPECT_EQ(expanded.size(), 70u);
+  for (const auto& x : finite) EXPECT_NE(expanded.find(x.data()), SolutionStore::npos);
+}
+
+TEST(Monodromy, ResumesFromACheckpointWithoutLosingSolutions) {
+  CyclicWithConstants system(5);
+  auto [x0, p] = start_pair(system, 5);
+  auto checkpoint = std::filesystem::temp_directory_path() / ("sixbar-monodromy-" + std::to_string(::getpid()) + ".ckpt");
+  MonodromyOptions options;
+  options.threads = 1;
+  options.checkpoint = checkpoint;
+  options.target_orbits = 20;  // stop early, as a kill would
+  MonodromyResult partial = solve_monodromy(system, p, {x0}, nullptr, options);
+  EXPECT_EQ(partial.status, MonodromyStatus::target_reached);
+  EXPECT_GE(partial.orbits, 20u);
+  options.target_orbits = 0;
+  MonodromyResult resumed = solve_monodromy(system, p, {}, nullptr, options, /*resume=*/true);
+  EXPECT_EQ(resumed.status, MonodromyStatus::saturated);
+  EXPECT_EQ(resumed.orbits, 70u);
+  // Nothing found before the stop is lost.
+  SolutionStore all(5, 1e-7);
+  for (std::size_t i = 0; i < resumed.orbits; ++i) all.insert(&resumed.representatives[5 * i]);
+  for (std::size_t i = 0; i < partial.orbits; ++i)
+    EXPECT_NE(all.find(&partial.representatives[5 * i]), SolutionStore::npos);
+  std::filesystem::remove(checkpoint);
+}
+
+}  // namespace
+}  // namespace sixbar::homotopy
