@@ -23,6 +23,7 @@ add_subdirectory(src/kinematics)
 add_subdirectory(src/trajectory)
 add_subdirectory(src/homotopy)
 add_subdirectory(src/mechanism)
+add_subdirectory(src/synthesis)
 add_subdirectory(src/app)
 
 if(SIXBAR_BUILD_TESTS)

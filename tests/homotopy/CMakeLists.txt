@@ -8,6 +8,11 @@ sixbar_test(solve_system_test
   SOURCES solve_system_test.cc
   DEPS sixbar_homotopy)
 
+# Monodromy, solution store and set files (issue 5).
+sixbar_test(monodromy_test
+  SOURCES monodromy_test.cc solution_store_test.cc set_file_test.cc
+  DEPS sixbar_homotopy)
+
 # The tracker, homotopies and batches (issue 3).
 sixbar_test(tracker_test
   SOURCES tracker_test.cc

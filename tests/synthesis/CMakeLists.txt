@@ -1,0 +1,1 @@
+# Tests of src/synthesis (generic set, start pairs, synthesis from planted linkages).
