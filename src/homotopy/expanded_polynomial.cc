@@ -1,5 +1,6 @@
 #include "homotopy/expanded_polynomial.h"
 
+#include <cmath>
 #include <cstdio>
 
 namespace sixbar::homotopy {
@@ -156,7 +157,12 @@ std::string to_phc_text(const SparsePolynomial& polynomial, const std::vector<st
   std::string out;
   char buf[96];
   for (const auto& [m, c] : polynomial) {
-    std::snprintf(buf, sizeof buf, " + (%.17e %+.17e*i)", double(c.re), double(c.im));
+    const double re = double(c.re), im = double(c.im);
+    if (im == 0) {
+      std::snprintf(buf, sizeof buf, " %c %.17e", re < 0 ? '-' : '+', std::abs(re));
+    } else {
+      std::snprintf(buf, sizeof buf, " + (%.17e %+.17e*i)", re, im);
+    }
     out += buf;
     for (std::size_t k = 0; k < m.size(); ++k) {
       if (m[k] == 0) continue;
