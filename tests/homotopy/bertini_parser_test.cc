@@ -100,6 +100,8 @@ struct BadInput {
   const char* position;      // "line L, column C"
 };
 
+void PrintTo(const BadInput& c, std::ostream* os) { *os << '"' << c.message_part << '"'; }
+
 class BertiniParserErrors : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(BertiniParserErrors, NameLineColumnAndCause) {

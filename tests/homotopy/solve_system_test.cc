@@ -51,6 +51,8 @@ struct KnownCount {
   std::size_t paths, solutions;
 };
 
+void PrintTo(const KnownCount& k, std::ostream* os) { *os << k.name; }
+
 class SolveSystemKnownCounts : public ::testing::TestWithParam<KnownCount> {};
 
 TEST_P(SolveSystemKnownCounts, FindsEverySolutionWithSmallResidual) {
