@@ -1,5 +1,6 @@
 // `sixbar fit` run as a user would: the built binary on good and bad motion files.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -35,7 +36,8 @@ CommandRun run_sixbar(const std::string& arguments) {
 }
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "sixbar_fit_cli_test" / name;
+  // One folder per process, so concurrent runs of the suite (two build folders) do not collide.
+  const fs::path dir = fs::temp_directory_path() / ("sixbar_fit_cli_test_" + std::to_string(getpid())) / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -56,6 +58,17 @@ fs::path write_motion(const fs::path& dir, const std::string& text) {
   std::ofstream(path) << text;
   return path;
 }
+
+// Removes this process's scratch folder when the suite ends.
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(fs::temp_directory_path() / ("sixbar_fit_cli_test_" + std::to_string(getpid())), ignored);
+  }
+};
+[[maybe_unused]] ::testing::Environment* const scratch_cleanup =
+    ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 

@@ -1,5 +1,7 @@
 #include "io/motion_file.h"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -31,10 +33,21 @@ std::string motion_error(const Json& json) {
   return error_of([&] { parse_motion(json, "m.json"); });
 }
 
+// Removes this process's scratch folder when the suite ends.
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(fs::temp_directory_path() / ("sixbar_motion_file_test_" + std::to_string(getpid())), ignored);
+  }
+};
+[[maybe_unused]] ::testing::Environment* const scratch_cleanup =
+    ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 fs::path temp_file(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "sixbar_motion_file_test";
+  const fs::path dir = fs::temp_directory_path() / ("sixbar_motion_file_test_" + std::to_string(getpid()));
   fs::create_directories(dir);
   const fs::path path = dir / name;
   std::ofstream(path) << text;
