@@ -7,3 +7,7 @@ sixbar_test(solve_system_cli_test
   SOURCES solve_system_cli_test.cc
   DEPS nlohmann_json::nlohmann_json sixbar_io)
 add_dependencies(solve_system_cli_test sixbar)
+sixbar_test(analyze_cli_test
+  SOURCES analyze_cli_test.cc
+  DEPS nlohmann_json::nlohmann_json)
+add_dependencies(analyze_cli_test sixbar)
