@@ -297,9 +297,12 @@ void throw_if_failed(const trajectory::JointFunctionFit& fit, const Motion& m, c
                                     : "near " + point_text(fit.samples.points[fit.bad_point]) + " (P_" +
                                           std::to_string(fit.bad_point + 1) + ", on the segment from " +
                                           item("wrist", i) + " to " + item("wrist", next) + ")";
+      const std::string cause =
+          fit.bad_point == 0 ? "the path winds around the y-axis, so psi_" + joint + " is not periodic"
+                             : "the path passes too close to the y-axis (or the spacing is too coarse for "
+                               "the motion), so psi_" + joint + " would not be continuous";
       throw InputError(origin + ": wrist: psi_" + joint + " jumps by " + num(fit.bad_step) + " rad " + where +
-                       ": the path passes too close to the y-axis or winds around it, and the joint "
-                       "function would not be continuous and periodic");
+                       " (more than pi/4 between consecutive points): " + cause);
     }
     case StageStatus::kFitFailed: {
       const std::string joint(1, trajectory::joint_letter(fit.bad_joint));

@@ -30,7 +30,7 @@ enum class StageStatus {
   kInverseKinematicsFailed,
   // A joint angle turns by more than kMaxJointStep between consecutive points P_k (or between P_n and
   // P_1, closing the period): the path passes too close to the y-axis, where psi_A flips by pi, or winds
-  // around it. A periodic Fourier series cannot follow either.
+  // around it, or the spacing is too coarse for the motion. A periodic Fourier series cannot follow it.
   kDiscontinuous,
   kFitFailed,
 };

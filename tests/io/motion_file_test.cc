@@ -235,6 +235,15 @@ TEST(MotionFile, StageFailureBetweenReachablePointsNamesTheSegment) {
   EXPECT_TRUE(contains(msg, "on the y-axis")) << msg;
 }
 
+TEST(MotionFile, PathWindingAroundTheYAxisIsNamed) {
+  trajectory::Motion m = parse_motion(magpie_json(), "m.json");
+  m.wrist = {{2, 0, 0}, {0, 0, -2}, {-2, 0, 0}, {0, 0, 2}};
+  const trajectory::JointFunctionFit fit = trajectory::fit_joint_functions(m);
+  const std::string msg = error_of([&] { throw_if_failed(fit, m, "m.json"); });
+  EXPECT_TRUE(contains(msg, "m.json: wrist: psi_A jumps by")) << msg;
+  EXPECT_TRUE(contains(msg, "winds around the y-axis")) << msg;
+}
+
 TEST(FunctionsFile, WriteThenReadGivesTheSameFunctions) {
   trajectory::JointFunctions f;
   f.psi_A = trajectory::FourierSeries(-0.4, {0.1, 0.2}, {0.3, -0.4});
