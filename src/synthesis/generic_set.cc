@@ -9,7 +9,7 @@
 #include "io/input_error.h"
 #include "mechanism/synthesis_system.h"
 #include "synthesis/start_pair.h"
-#include "synthesis/stephenson_group.h"
+#include "mechanism/symmetry.h"
 
 namespace sixbar::synthesis {
 namespace {
@@ -32,7 +32,7 @@ void write_row(std::FILE* f, const Complex* x, int count) {
 
 GenericSet compute_generic_set(const GenericSetOptions& options) {
   mechanism::SynthesisSystem system;
-  StephensonGroup group;
+  mechanism::StephensonGroupAction group;
   homotopy::MonodromyOptions mono;
   mono.threads = options.threads;
   mono.seed = options.seed;
@@ -108,7 +108,7 @@ GenericSet load_generic_set(const std::filesystem::path& path) {
 }
 
 std::vector<Complex> expand_orbits(const GenericSet& set) {
-  StephensonGroup group;
+  mechanism::StephensonGroupAction group;
   std::vector<Complex> out(set.solutions() * 10);
   for (std::size_t i = 0; i < set.orbits(); ++i) group.orbit(&set.representatives[10 * i], &out[60 * i]);
   return out;

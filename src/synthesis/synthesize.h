@@ -12,13 +12,23 @@
 
 namespace sixbar::synthesis {
 
+// The path is tracked in two stretches of one gamma arc: from the generic parameters to a point near the
+// task with the tracker's defaults, then the final stretch with tight step control and no endgame. The
+// physical solutions of a real task are badly conditioned (condition numbers 1e8 to 1e12 are typical), and
+// a Cauchy endgame circling t = 0 there mixes nearby paths; careful tracking straight in, then
+// double-double refinement, keeps them (measured on planted linkages, tests/synthesis).
 struct SynthesisOptions {
   int threads = 0;
   std::uint64_t seed = 1;  // the gamma of the homotopy
   bool progress = false;
   double physical_tolerance = 1e-6;    // relative, mechanism::is_physical
   double duplicate_tolerance = 1e-7;   // relative, distinct finite solutions
-  homotopy::TrackerOptions tracker;
+  double final_stretch = 0.05;         // the last fraction of the arc (in t) tracked with `final_tracker`
+  double divergence_norm = 1e4;        // a final-stretch path beyond this |x|_inf (|AB| = 1) is at infinity
+  homotopy::TrackerOptions tracker;    // the first stretch
+  homotopy::TrackerOptions final_tracker = careful_tracker_options();
+
+  static homotopy::TrackerOptions careful_tracker_options();
 };
 
 struct SynthesisSummary {

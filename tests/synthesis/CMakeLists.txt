@@ -1,1 +1,4 @@
-# Tests of src/synthesis (generic set, start pairs, synthesis from planted linkages).
+# Tests of src/synthesis (start pairs, the generic set and its file, synthesis from planted linkages).
+sixbar_test(synthesis_test
+  SOURCES synthesis_test.cc
+  DEPS sixbar_synthesis)

@@ -1,0 +1,93 @@
+// `sixbar synthesize TASKS.json [--generic FILE] [--out DIR]`: every Stephenson II linkage through 11
+// task positions, by the parameter homotopy from the generic set (paper §8, issue 5).
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "app/command.h"
+#include "io/input_error.h"
+#include "io/json_file.h"
+#include "io/linkage_file.h"
+#include "mechanism/task_positions.h"
+#include "synthesis/generic_set.h"
+#include "synthesis/synthesize.h"
+
+namespace sixbar::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SynthesizeFlags {
+  std::string tasks, generic, out = "out/synthesis";
+  int threads = 0;
+  std::uint64_t seed = 1;
+  bool progress = true;
+};
+
+void write_linkages_csv(const fs::path& path, const synthesis::SynthesisResult& result) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw io::InputError(path.string() + ": cannot write file");
+  std::fprintf(f, "re_C,im_C,re_D,im_D,re_F,im_F,re_G,im_G,re_H,im_H\n");
+  for (const auto& s : result.linkages) {
+    const auto& L = s.linkage;
+    std::fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", L.C.real(), L.C.imag(),
+                 L.D.real(), L.D.imag(), L.F.real(), L.F.imag(), L.G.real(), L.G.imag(), L.H.real(), L.H.imag());
+  }
+  if (std::fclose(f) != 0) throw io::InputError(path.string() + ": write failed");
+}
+
+void run_synthesize(const SynthesizeFlags& flags) {
+  io::TaskList list = io::load_tasks_file(flags.tasks);
+  mechanism::TaskPositions tasks;
+  for (int j = 0; j < mechanism::kTaskPositions; ++j) {
+    tasks.phi[static_cast<std::size_t>(j)] = list.phi[static_cast<std::size_t>(j)];
+    tasks.psi[static_cast<std::size_t>(j)] = list.psi[static_cast<std::size_t>(j)];
+  }
+  fs::path generic_path = flags.generic.empty() ? synthesis::default_generic_set_path() : fs::path(flags.generic);
+  if (!fs::exists(generic_path))
+    throw io::InputError("no generic solution set at " + generic_path.string() +
+                         ": compute it once with `sixbar generic` (see docs/generic-set.md), or pass --generic FILE");
+  synthesis::GenericSet generic = synthesis::load_generic_set(generic_path);
+  if (generic.status != "saturated")
+    std::fprintf(stderr, "sixbar synthesize: warning: the generic set is %s (%zu orbits, estimated %.0f): "
+                 "solutions outside it will be missed\n", generic.status.c_str(), generic.orbits(), generic.estimated_orbits);
+
+  synthesis::SynthesisOptions options;
+  options.threads = flags.threads;
+  options.seed = flags.seed;
+  options.progress = flags.progress;
+  synthesis::SynthesisResult result = synthesis::synthesize(mechanism::task_parameters(tasks), generic, options);
+
+  fs::create_directories(flags.out);
+  write_linkages_csv(fs::path(flags.out) / "linkages.csv", result);
+  const auto& s = result.summary;
+  io::Json summary = {{"paths", s.paths},
+                      {"finite_nonsingular", s.finite_nonsingular},
+                      {"physical", s.physical},
+                      {"at_infinity", s.at_infinity},
+                      {"singular", s.singular},
+                      {"failed", s.failed},
+                      {"double_double", s.double_double},
+                      {"seconds", s.seconds},
+                      {"generic_set", {{"file", generic_path.string()}, {"orbits", generic.orbits()}, {"status", generic.status}}}};
+  io::save_json_file(fs::path(flags.out) / "summary.json", summary);
+  std::printf("paths %zu (one per orbit): %zu finite nonsingular solutions, %zu physical, %zu at infinity, "
+              "%zu singular, %zu failed, %.1f s\nwritten: %s/linkages.csv, %s/summary.json\n",
+              s.paths, s.finite_nonsingular, s.physical, s.at_infinity, s.singular, s.failed, s.seconds,
+              flags.out.c_str(), flags.out.c_str());
+}
+
+const CommandRegistration registration({"synthesize", 50, [](CLI::App& app) {
+  auto flags = std::make_shared<SynthesizeFlags>();
+  auto* command = app.add_subcommand("synthesize", "Every Stephenson II linkage through 11 task positions (parameter homotopy)");
+  command->add_option("TASKS", flags->tasks, "TASKS.json: {\"phi\": [...], \"psi\": [...]}, 11 entries from (0, 0)")->required();
+  command->add_option("--generic", flags->generic, "Generic solution set (default: the cache, see docs/generic-set.md)");
+  command->add_option("--out", flags->out, "Output folder")->capture_default_str();
+  command->add_option("--threads", flags->threads, "Worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  command->add_option("--seed", flags->seed, "Seed of the homotopy's gamma");
+  command->add_flag("!--no-progress", flags->progress, "No progress line on stderr");
+  command->callback([flags] { run_synthesize(*flags); });
+}});
+
+}  // namespace
+}  // namespace sixbar::app

@@ -1,0 +1,156 @@
+// The synthesis layer: start pairs, the generic set and its file, and synthesis of planted tasks.
+#include <algorithm>
+#include <fstream>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "homotopy/parameter_homotopy.h"
+#include "homotopy/solution_store.h"
+#include "homotopy/tracker.h"
+#include "io/input_error.h"
+#include "mechanism/planting.h"
+#include "mechanism/symmetry.h"
+#include "mechanism/synthesis_system.h"
+#include "synthesis/generic_set.h"
+#include "synthesis/start_pair.h"
+#include "synthesis/synthesize.h"
+
+namespace sixbar::synthesis {
+namespace {
+
+mechanism::Parameters as_parameters(const std::vector<Complex>& p) {
+  mechanism::Parameters out;
+  std::copy(p.begin(), p.end(), out.begin());
+  return out;
+}
+
+mechanism::Unknowns as_unknowns(const Complex* x) {
+  mechanism::Unknowns u;
+  std::copy(x, x + 10, u.begin());
+  return u;
+}
+
+std::filesystem::path temp_file(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("sixbar-synthesis-" + std::to_string(::getpid()) + "-" + name);
+}
+
+TEST(StartPair, SolvesTheSystemAtItsParameters) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    StartPair pair = random_start_pair(seed);
+    ASSERT_EQ(pair.x.size(), 10u);
+    ASSERT_EQ(pair.parameters.size(), 40u);
+    EXPECT_LT(mechanism::relative_residual(as_unknowns(pair.x.data()), as_parameters(pair.parameters)), 1e-12)
+        << "seed " << seed;
+  }
+}
+
+// A small generic set: monodromy stopped after a few orbits (tests never run the full set).
+GenericSet small_generic_set(std::size_t orbits) {
+  GenericSetOptions options;
+  options.threads = 2;
+  options.seed = 7;
+  options.target_orbits = orbits;
+  return compute_generic_set(options);
+}
+
+TEST(GenericSet, MonodromyOrbitsSolveTheSystemAndAreDistinct) {
+  GenericSet set = small_generic_set(12);
+  EXPECT_EQ(set.status, "target_reached");
+  ASSERT_GE(set.orbits(), 12u);
+  std::vector<Complex> all = expand_orbits(set);
+  homotopy::SolutionStore distinct(10, 1e-6);
+  for (std::size_t i = 0; i < set.solutions(); ++i) {
+    EXPECT_LT(mechanism::relative_residual(as_unknowns(&all[10 * i]), as_parameters(set.parameters)), 1e-9);
+    EXPECT_TRUE(distinct.insert(&all[10 * i]).second) << "solution " << i << " repeats";
+  }
+}
+
+TEST(GenericSet, FileRoundTripAndExport) {
+  GenericSet set = small_generic_set(4);
+  auto path = temp_file("set.sxs");
+  save_generic_set(path, set);
+  GenericSet back = load_generic_set(path);
+  EXPECT_EQ(back.parameters, set.parameters);
+  EXPECT_EQ(back.representatives, set.representatives);
+  EXPECT_EQ(back.status, set.status);
+
+  auto dir = temp_file("export");
+  export_generic_set(back, dir);
+  std::ifstream csv(dir / "solutions.csv");
+  std::string line;
+  std::size_t rows = 0;
+  std::getline(csv, line);
+  EXPECT_EQ(std::count(line.begin(), line.end(), ','), 19);
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, set.solutions());
+  std::ifstream params(dir / "parameters.csv");
+  std::getline(params, line);
+  std::getline(params, line);
+  EXPECT_EQ(std::count(line.begin(), line.end(), ','), 79);
+
+  std::filesystem::resize_file(path, std::filesystem::file_size(path) - 3);
+  EXPECT_THROW(load_generic_set(path), io::InputError);
+  std::filesystem::remove(path);
+  std::filesystem::remove_all(dir);
+}
+
+// The planted linkage is among the physical solutions of its own task. The generic set is small, so
+// the planted linkage's own path is added to it: its preimage at the generic parameters, found by
+// tracking the linkage from the task there along the arc that synthesis then tracks back (gamma and
+// 1 / gamma trace one arc; another arc may permute the endpoints, which only a complete set absorbs).
+TEST(Synthesis, FindsPlantedLinkages) {
+  GenericSet generic = small_generic_set(10);
+  mechanism::SynthesisSystem system;
+  std::mt19937_64 rng(2024);
+  int found = 0, cases = 3;
+  for (int c = 0; c < cases; ++c) {
+    auto planted = mechanism::plant_task(rng);
+    ASSERT_TRUE(planted.has_value());
+    mechanism::Parameters task = mechanism::task_parameters(planted->tasks);
+    mechanism::Unknowns x = planted->linkage.unknowns();
+    ASSERT_LT(mechanism::relative_residual(x, task), 1e-10);
+
+    SynthesisOptions options;
+    options.threads = 2;
+    options.seed = static_cast<std::uint64_t>(c + 1);
+    homotopy::ParameterHomotopy to_generic(system, std::vector<Complex>(task.begin(), task.end()), generic.parameters,
+                                           1.0 / homotopy::gamma_from_seed(options.seed));
+    homotopy::TrackerOptions careful = SynthesisOptions::careful_tracker_options();
+    careful.double_double_pass = true;
+    careful.max_steps = 20000;
+    homotopy::Tracker tracker(to_generic, careful);
+    // The task is rounded to double, and the planted solution is badly conditioned (1e8 to 1e12): the
+    // exact solution of the rounded task, refined in double-double, is what synthesis must return.
+    homotopy::PathResult exact = tracker.refine(x.data(), 1.0);
+    ASSERT_TRUE(homotopy::is_success(exact.code));
+    homotopy::PathResult pre = tracker.track(exact.x.data());
+    ASSERT_TRUE(homotopy::is_success(pre.code)) << homotopy::to_string(pre.code);
+    GenericSet with_planted = generic;
+    with_planted.representatives.insert(with_planted.representatives.end(), pre.x.begin(), pre.x.end());
+
+    SynthesisResult result = synthesize(task, with_planted, options);
+    EXPECT_EQ(result.summary.paths, with_planted.orbits());
+    double best = 1e300;
+    for (const auto& s : result.linkages) {
+      const auto& L = s.linkage;
+      const mechanism::Linkage P = mechanism::linkage_from_unknowns(as_unknowns(exact.x.data()));
+      double d = std::max({std::abs(L.C - P.C), std::abs(L.D - P.D), std::abs(L.F - P.F), std::abs(L.G - P.G),
+                           std::abs(L.H - P.H)});
+      best = std::min(best, d);
+      EXPECT_LT(s.residual, 1e-8);
+    }
+    EXPECT_LT(best, 1e-8) << "case " << c << ": planted linkage (condition " << exact.condition
+                          << ") not among " << result.summary.physical << " physical solutions; paths "
+                          << result.summary.paths << ", finite " << result.summary.finite_nonsingular << ", infinity "
+                          << result.summary.at_infinity << ", singular " << result.summary.singular << ", failed "
+                          << result.summary.failed;
+    if (best < 1e-8) ++found;
+    // The physical solutions come in labelled pairs (sigma) and each is a real linkage.
+    EXPECT_EQ(result.summary.physical % 2, 0u);
+  }
+  EXPECT_EQ(found, cases);
+}
+
+}  // namespace
+}  // namespace sixbar::synthesis
