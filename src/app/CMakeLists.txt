@@ -6,6 +6,7 @@ add_executable(sixbar
   solve_system_command.cc
   duration.cc
   generic_command.cc
+  synthesize_command.cc
   analyze_command.cc
 )
 target_include_directories(sixbar PRIVATE ${PROJECT_SOURCE_DIR}/src)
