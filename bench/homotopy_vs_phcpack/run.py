@@ -27,9 +27,19 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
+TIMEOUT = None  # seconds per solver run; set from --timeout
+
+
+class TimedOut(Exception):
+    pass
+
+
 def timed(command, cwd, stdin=None):
     t0 = time.monotonic()
-    result = subprocess.run(command, cwd=cwd, input=stdin, capture_output=True, text=True)
+    try:
+        result = subprocess.run(command, cwd=cwd, input=stdin, capture_output=True, text=True, timeout=TIMEOUT)
+    except subprocess.TimeoutExpired:
+        raise TimedOut()
     seconds = time.monotonic() - t0
     if result.returncode != 0:
         sys.exit(f"failed ({result.returncode}): {' '.join(command)}\n{result.stdout[-2000:]}\n{result.stderr[-2000:]}")
@@ -98,20 +108,27 @@ def run_system(name, build, threads, work):
     b = os.path.join(here, "phc_b")
     os.makedirs(b)
     shutil.copy(os.path.join(here, "target.phc"), os.path.join(b, "system.phc"))
-    wall = timed(["phc", "-b", f"-t{threads}", "system.phc", "system.out"], b)
-    found, infinite, other = classify(phc_solution_list(os.path.join(b, "system.phc")))
-    rows.append((f"phc -b -t{threads}", wall, phc_start_count(os.path.join(b, "system.out")), found, infinite, other,
-                 "blackbox: its own start systems"))
+    try:
+        wall = timed(["phc", "-b", f"-t{threads}", "system.phc", "system.out"], b)
+        found, infinite, other = classify(phc_solution_list(os.path.join(b, "system.phc")))
+        rows.append((f"phc -b -t{threads}", wall, phc_start_count(os.path.join(b, "system.out")), found, infinite,
+                     other, "blackbox: its own start systems"))
+    except TimedOut:
+        rows.append((f"phc -b -t{threads}", TIMEOUT, None, "-", "-", "-", f"stopped after {TIMEOUT} s (--timeout)"))
 
     p = os.path.join(here, "phc_p")
     os.makedirs(p)
     for f in ("target.phc", "start.phc"):
         shutil.copy(os.path.join(here, f), p)
     # Answers to phc -p's prompts: target file, output file, start file, homotopy menu, tracker menu, no monitor.
-    wall = timed(["phc", "-p", f"-t{threads}"], p, stdin="target.phc\ntracked.out\nstart.phc\n0\n0\nn\n")
-    endpoints = phc_solution_list(os.path.join(p, "tracked.out"))
-    found, infinite, other = classify(endpoints)
-    rows.append((f"phc -p -t{threads}", wall, len(endpoints), found, infinite, other, "same total-degree start system"))
+    try:
+        wall = timed(["phc", "-p", f"-t{threads}"], p, stdin="target.phc\ntracked.out\nstart.phc\n0\n0\nn\n")
+        endpoints = phc_solution_list(os.path.join(p, "tracked.out"))
+        found, infinite, other = classify(endpoints)
+        rows.append((f"phc -p -t{threads}", wall, len(endpoints), found, infinite, other,
+                     "same total-degree start system"))
+    except TimedOut:
+        rows.append((f"phc -p -t{threads}", TIMEOUT, None, "-", "-", "-", f"stopped after {TIMEOUT} s (--timeout)"))
     return rows
 
 
@@ -121,7 +138,10 @@ def main():
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--systems", nargs="+", default=["katsura-10", "katsura-12", "cyclic-7"])
     parser.add_argument("--keep", action="store_true", help="keep the work directory")
+    parser.add_argument("--timeout", type=float, default=None, help="stop a solver run after this many seconds")
     args = parser.parse_args()
+    global TIMEOUT
+    TIMEOUT = args.timeout
     args.build = os.path.abspath(args.build)
     if shutil.which("phc") is None:
         sys.exit("phc is not on PATH (Debian package phcpack; scripts/install-deps.sh installs it)")
@@ -135,7 +155,8 @@ def main():
     for name in args.systems:
         for solver, wall, paths, found, infinite, other, notes in run_system(name, args.build, args.threads, work):
             rate = f"{paths / wall:.0f}" if paths else "-"
-            print(f"| {name} | {solver} | {wall:.2f} | {paths if paths else '-'} | {rate} | {found} | {infinite} | "
+            wall = f"> {wall:.0f}" if found == "-" else f"{wall:.2f}"
+            print(f"| {name} | {solver} | {wall} | {paths if paths else '-'} | {rate} | {found} | {infinite} | "
                   f"{other} | {notes} |", flush=True)
     print(f"\nload average after {os.getloadavg()[0]:.2f}")
     if not args.keep:
