@@ -28,6 +28,8 @@ struct Tracker::Core {
   DenseLU<S> dense;  // for condition numbers, whatever solver the homotopy supplies
   std::vector<S> x, xp, xtry, k1, k2, k3, k4, dx, h, ht, hx, est, est_prev, xdot;
   std::vector<double> w2;  // squared weights of the scaled norm, max(1, |x_i|^2)
+  std::vector<double> valuation, valuation_previous, abs_previous;
+  std::vector<int> diverging;  // checkpoints in a row at which coordinate i looked divergent
   int steps = 0, rejected = 0;
   double step = 0;         // current step length in |t|
   double path_length = 1;  // |t_start - t_end|
@@ -42,6 +44,10 @@ struct Tracker::Core {
     for (auto* v : {&x, &xp, &xtry, &k1, &k2, &k3, &k4, &dx, &h, &ht, &est, &est_prev, &xdot}) v->resize(n);
     hx.resize(static_cast<std::size_t>(n) * n);
     w2.assign(n, 1.0);
+    valuation.resize(n);
+    valuation_previous.resize(n);
+    abs_previous.resize(n);
+    diverging.resize(n);
   }
 
   void update_weights(const S* v) {
@@ -166,7 +172,7 @@ struct Tracker::Core {
       lin->solve(dx.data());
       const double e = wnorm(dx.data());
       if (!(e < std::numeric_limits<double>::infinity())) return false;
-      if (j > 0 && e > 0.25 * previous) return false;  // linear (singular) or no convergence; keep v
+      if (j > 0 && e > 0.25 * previous && e > tolerance) return false;  // linear (singular) or no convergence
       for (int i = 0; i < n; ++i) v[i] += dx[i];
       if (e < tolerance) return true;
       previous = e;
@@ -200,20 +206,21 @@ struct Tracker::Core {
     return false;
   }
 
-  // min_i Re((t - t_end) x_i' / x_i): the exponent w of x_i ~ (t - t_end)^w, negative when diverging.
-  double min_valuation(S t, S t_end) {
-    if (!velocity(x.data(), t, xdot.data())) return std::numeric_limits<double>::quiet_NaN();
+  // valuation[i] = Re((t - t_end) x_i' / x_i): the exponent w of x_i ~ (t - t_end)^w, negative when x_i
+  // diverges, zero for a finite nonzero limit, positive when x_i goes to zero. False if x' is unavailable.
+  bool valuations(S t, S t_end, double* out) {
+    if (!velocity(x.data(), t, xdot.data())) return false;
     const S dt = t - t_end;
-    double v_min = std::numeric_limits<double>::infinity();
     for (int i = 0; i < n; ++i) {
       const double a2 = abs2(x[i]);
-      if (a2 < 1e-300) continue;
-      v_min = std::min(v_min, real_part(dt * xdot[i] * conj_of(x[i])) / a2);
+      out[i] = a2 < 1e-300 ? 1.0 : real_part(dt * xdot[i] * conj_of(x[i])) / a2;
     }
-    return v_min;
+    return true;
   }
 
-  // max_i |H_i(v, t)| and the 1-norm condition number of dH/dx (dense LU, explicit inverse columns).
+  // max_i |H_i(v, t)| and the condition number ||J^-1||_1 max(1, ||J||_1) of J = dH/dx (dense LU, explicit
+  // inverse columns): the usual 1-norm condition number, floored so that a tiny Jacobian (a 1 x 1 one at a
+  // double root, say) reads as singular too.
   void measure(const S* v, S t, double& residual, double& condition) {
     H.evaluate(v, t, h.data(), hx.data(), nullptr);
     residual = 0;
@@ -236,7 +243,7 @@ struct Tracker::Core {
       for (int i = 0; i < n; ++i) sum += std::sqrt(abs2(dx[i]));
       norm_inv = std::max(norm_inv, sum);
     }
-    if (std::isfinite(norm_a * norm_inv)) condition = norm_a * norm_inv;
+    if (std::isfinite(norm_a * norm_inv)) condition = std::max(1.0, norm_a) * norm_inv;
   }
 
   double max_abs() const {
@@ -260,33 +267,57 @@ struct Tracker::Core {
     double rel = o.endgame_start;
     code = track_segment(x.data(), t_start, t_end + S(rel) * D, o.max_steps);
     if (code != PathCode::success) return Outcome::failed;
-    bool have_v = false, have_est = false;
-    double v_previous = 0;
+    bool have_previous = false, have_est = false;
+    const double log_ratio = std::log(o.endgame_ratio);
+    for (int i = 0; i < n; ++i) diverging[i] = 0;
     for (;;) {
       const S t = t_end + S(rel) * D;
       if (max_abs() > o.max_norm) return Outcome::infinite;
-      const double v_min = min_valuation(t, t_end);
-      if (std::isnan(v_min)) {
+      if (!valuations(t, t_end, valuation.data())) {
         code = PathCode::newton_failed;
         return Outcome::failed;
       }
-      const bool stable = have_v && std::abs(v_min - v_previous) < o.valuation_stability;
+      // A coordinate diverges when both its derivative valuation and its growth since the last checkpoint
+      // (log |x_i| against log |t - t_end|) are clearly negative and the valuation is stable, at two
+      // checkpoints in a row. A finite path cannot keep that up as t -> t_end: its valuations go to >= 0.
+      bool finite_looking = true, infinite = false;
+      for (int i = 0; i < n; ++i) {
+        const double v = valuation[i];
+        finite_looking = finite_looking && v > o.valuation_infinity;
+        bool d = false;
+        if (have_previous && abs_previous[i] > 0) {
+          const double growth = 0.5 * std::log(abs2(x[i]) / abs_previous[i]) / log_ratio;
+          d = v < o.valuation_infinity && growth < o.valuation_infinity &&
+              std::abs(v - valuation_previous[i]) < o.valuation_stability;
+        }
+        diverging[i] = d ? diverging[i] + 1 : 0;
+        infinite = infinite || diverging[i] >= 2;
+        valuation_previous[i] = v;
+        abs_previous[i] = abs2(x[i]);
+      }
+      have_previous = true;
+      const bool decide = rel <= o.endgame_decision_radius;
       // A smooth endpoint: track straight to t_end within a small budget.
-      if (v_min > o.valuation_infinity || !have_v) {
+      if (finite_looking || rel == o.endgame_start) {
         std::copy(x.begin(), x.end(), xtry.begin());
         const double saved_step = step;
         if (track_segment(xtry.data(), t, t_end, o.finish_max_steps) == PathCode::success) {
-          std::copy(xtry.begin(), xtry.end(), x.begin());
-          t_reached = t_end;
-          return Outcome::finite;
+          double residual = 0, condition = 0;
+          measure(xtry.data(), t_end, residual, condition);
+          if (condition <= o.verify_condition) {
+            std::copy(xtry.begin(), xtry.end(), x.begin());
+            t_reached = t_end;
+            return Outcome::finite;
+          }
+          // Ill-conditioned at t_end: possibly singular, so the Cauchy endgame measures it.
         }
         step = saved_step;
       }
-      if (stable && v_min < o.valuation_infinity) return Outcome::infinite;
-      if (stable) {  // a singular endpoint: Cauchy estimates until two agree
+      if (decide && infinite) return Outcome::infinite;
+      if (decide && finite_looking) {  // a singular endpoint: Cauchy estimates until two agree
         int c = 1;
         if (cauchy(x.data(), t_end, D, rel, est.data(), c)) {
-          if (have_est && wdistance(est.data(), est_prev.data()) < o.cauchy_agreement) {
+          if (have_est && wdistance(est.data(), est_prev.data()) < o.cauchy_agreement && plausible(est.data(), t_end)) {
             std::copy(est.begin(), est.end(), x.begin());
             cycle = c;
             t_reached = t_end;
@@ -297,13 +328,11 @@ struct Tracker::Core {
           cycle = c;
         }
       }
-      v_previous = v_min;
-      have_v = true;
       const double next = rel * o.endgame_ratio;
       PathCode seg = next < o.endgame_min_radius ? PathCode::step_too_small
                                                   : track_segment(x.data(), t, t_end + S(next) * D, o.max_steps);
       if (seg != PathCode::success) {
-        if (have_est) {  // the last Cauchy estimate is the best endpoint there is
+        if (have_est && plausible(est_prev.data(), t_end)) {  // the last Cauchy estimate is the best there is
           std::copy(est_prev.begin(), est_prev.end(), x.begin());
           t_reached = t_end;
           return Outcome::finite;
@@ -314,6 +343,15 @@ struct Tracker::Core {
       }
       rel = next;
     }
+  }
+
+  // A Cauchy estimate is a finite endpoint only if H nearly vanishes there (the mean of a divergent
+  // path's samples is not).
+  bool plausible(const S* v, S t_end) {
+    H.evaluate(v, t_end, h.data(), nullptr, nullptr);
+    double m = 0, scale = 1;
+    for (int i = 0; i < n; ++i) m = std::max(m, abs2(h[i])), scale = std::max(scale, abs2(v[i]));
+    return std::sqrt(m) < o.singular_residual * std::sqrt(scale);
   }
 };
 
@@ -331,16 +369,19 @@ PathResult Tracker::refine(const Complex* x, Complex t) {
   Core<Complex>& c = *core_;
   std::copy(x, x + n, c.xtry.begin());
   bool converged = c.newton_refine(c.xtry.data(), t, options_.refine_tolerance, 4);
-  if (converged) {
-    std::copy(c.xtry.begin(), c.xtry.end(), r.x.begin());
-  } else {  // ill-conditioned in double: Newton in double-double (DESIGN.md §3)
-    Core<ComplexDD>& d = *core_dd_;
-    for (int i = 0; i < n; ++i) d.xtry[i] = ComplexDD(x[i]);
-    converged = d.newton_refine(d.xtry.data(), ComplexDD(t), 1e-3 * options_.refine_tolerance, 6);
-    if (converged)
-      for (int i = 0; i < n; ++i) r.x[i] = to_double(d.xtry[i]);
-  }
+  if (converged) std::copy(c.xtry.begin(), c.xtry.end(), r.x.begin());
   c.measure(r.x.data(), t, r.residual, r.condition);
+  if (!converged || r.condition > options_.verify_condition) {
+    // Ill-conditioned, or a residual that vanished in double by luck (near a multiple root): Newton in
+    // double-double decides, converging quadratically at a nonsingular root only (DESIGN.md §3).
+    Core<ComplexDD>& d = *core_dd_;
+    for (int i = 0; i < n; ++i) d.xtry[i] = ComplexDD(r.x[i]);
+    converged = d.newton_refine(d.xtry.data(), ComplexDD(t), 1e-3 * options_.refine_tolerance, 6);
+    if (converged) {
+      for (int i = 0; i < n; ++i) r.x[i] = to_double(d.xtry[i]);
+      c.measure(r.x.data(), t, r.residual, r.condition);
+    }
+  }
   r.code = converged && r.condition < options_.max_condition ? PathCode::success : PathCode::singular;
   return r;
 }
@@ -373,8 +414,10 @@ PathResult Tracker::track(const Complex* x_start, Complex t_start, Complex t_end
     }
   }
   PathResult r;
-  if (out == Outcome::finite && cycle == 1) {
-    r = refine(xe.data(), t_end);
+  if (out == Outcome::finite) {
+    r = refine(xe.data(), t_end);  // a nonsingular endpoint is kept whatever the endgame's loop count
+    if (is_success(r.code)) cycle = 1;
+    if (cycle > 1) r.code = PathCode::singular;
   } else {
     r.x = std::move(xe);
     r.t = t_reached;

@@ -28,13 +28,16 @@ struct TrackerOptions {
   double endgame_min_radius = 1e-13;  // relative; the endgame gives up below it
   double valuation_infinity = -0.05;  // a stable valuation below this means the path diverges
   double valuation_stability = 0.02;  // two successive estimates within this are stable
+  double endgame_decision_radius = 1e-3;  // relative; below it the endgame declares divergence or circles
+  double singular_residual = 1e-6;  // a Cauchy estimate is finite only if max|H| is below this * max(1,|x|)
   double max_norm = 1e10;          // |x|_inf beyond this is at infinity
   int max_cycle_number = 12;       // Cauchy endgame loops at most this many times
   int cauchy_samples = 8;          // samples per loop around t_end
   double cauchy_agreement = 1e-7;  // two Cauchy estimates agreeing this well (weighted) end the endgame
-  int finish_max_steps = 24;       // budget of an attempt to track straight to t_end from a checkpoint
+  int finish_max_steps = 80;       // budget of an attempt to track straight to t_end from a checkpoint
   // Classification and refinement.
   double max_condition = 1e14;     // endpoints with a larger condition number are singular
+  double verify_condition = 1e6;   // above it, nonsingularity is checked by Newton in double-double
   double refine_tolerance = 1e-13; // weighted Newton update that counts as converged
   bool double_double_pass = true;  // retrack failed paths in double-double
 };
