@@ -10,4 +10,5 @@ sixbar_library(mechanism
     function_analysis.cc
     newton.cc
     planting.cc
+    uneliminated_system.cc
   DEPS sixbar_homotopy Eigen3::Eigen)

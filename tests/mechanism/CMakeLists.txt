@@ -7,4 +7,5 @@ sixbar_test(mechanism_test
     position_analysis_test.cc
     crank_turn_test.cc
     function_analysis_test.cc
+    uneliminated_system_test.cc
   DEPS sixbar_mechanism)
