@@ -2,3 +2,7 @@
 add_executable(bench_mechanism mechanism_bench.cc)
 target_link_libraries(bench_mechanism PRIVATE sixbar_mechanism benchmark::benchmark benchmark::benchmark_main)
 sixbar_configure_target(bench_mechanism)
+# Eliminated against uneliminated formulation on identical parameter homotopies (a plain driver).
+add_executable(formulation_bench formulation_bench.cc)
+target_link_libraries(formulation_bench PRIVATE sixbar_mechanism)
+sixbar_configure_target(formulation_bench)
