@@ -2,12 +2,14 @@
 // and double-double; one position analysis (sextic + companion eigenvalues) and one full crank turn.
 #include <array>
 #include <random>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 
 #include "mechanism/function_analysis.h"
 #include "mechanism/planting.h"
 #include "mechanism/synthesis_system.h"
+#include "mechanism/uneliminated_system.h"
 
 namespace sixbar::mechanism {
 namespace {
@@ -82,6 +84,45 @@ void BM_EvaluateFusedDoubleDouble(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_EvaluateFusedDoubleDouble);
+
+void BM_UneliminatedEvaluateFused(benchmark::State& state) {
+  const UneliminatedSystem system;
+  const Point pt = random_point();
+  std::vector<Complex> y = lift_unknowns(pt.x, pt.p), f(70), jy(70 * 70), jp(70 * 40);
+  for (auto _ : state) {
+    system.evaluate(y.data(), pt.p.data(), f.data(), jy.data(), jp.data());
+    benchmark::DoNotOptimize(f.data());
+    benchmark::DoNotOptimize(jy.data());
+    benchmark::DoNotOptimize(jp.data());
+  }
+}
+BENCHMARK(BM_UneliminatedEvaluateFused);
+
+template <class Solver>
+void factor_and_solve(benchmark::State& state, Solver& solver) {
+  const UneliminatedSystem system;
+  const Point pt = random_point();
+  std::vector<Complex> y = lift_unknowns(pt.x, pt.p), f(70), jy(70 * 70), b(70);
+  system.evaluate(y.data(), pt.p.data(), f.data(), jy.data(), nullptr);
+  for (auto _ : state) {
+    b = f;
+    benchmark::DoNotOptimize(solver.factor(jy.data()));
+    solver.solve(b.data());
+    benchmark::DoNotOptimize(b.data());
+  }
+}
+
+void BM_UneliminatedBlockArrowSolve(benchmark::State& state) {
+  BlockArrowSolver<Complex> solver;
+  factor_and_solve(state, solver);
+}
+BENCHMARK(BM_UneliminatedBlockArrowSolve);
+
+void BM_UneliminatedDenseLUSolve(benchmark::State& state) {
+  homotopy::DenseLU<Complex> solver(70);
+  factor_and_solve(state, solver);
+}
+BENCHMARK(BM_UneliminatedDenseLUSolve);
 
 void BM_SolvePositions(benchmark::State& state) {
   std::mt19937_64 rng(6);
