@@ -6,7 +6,9 @@
 // same point.
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <memory>
+#include <string>
 #include <random>
 #include <vector>
 
@@ -55,13 +57,16 @@ bool planted_start(std::mt19937_64& rng, Start* s) {
 
 struct Tally {
   int paths = 0, success = 0;
+  std::map<std::string, int> codes;
   long steps = 0;
   double seconds = 0;
 };
 
 void report(const char* name, const Tally& t) {
-  std::printf("  %-34s %5d %8d %10.1f %12.1f\n", name, t.paths, t.success, double(t.steps) / std::max(1, t.paths),
+  std::printf("  %-34s %5d %8d %10.1f %12.1f  ", name, t.paths, t.success, double(t.steps) / std::max(1, t.paths),
               1e6 * t.seconds / std::max(1, t.paths));
+  for (const auto& [code, count] : t.codes) std::printf(" %s %d", code.c_str(), count);
+  std::printf("\n");
 }
 
 void run(const char* title, const mechanism::Parameters& target, const std::vector<Start>& starts) {
@@ -88,6 +93,7 @@ void run(const char* title, const mechanism::Parameters& target, const std::vect
       ++t.paths;
       t.steps += r.steps + r.rejected_steps;
       if (homotopy::is_success(r.code)) ++t.success;
+      ++t.codes[homotopy::to_string(r.code)];
       return r;
     };
     const homotopy::PathResult re = track(he, s.x.data(), te);
