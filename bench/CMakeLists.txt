@@ -1,6 +1,7 @@
 # Benchmarks (Google Benchmark and side-by-side drivers). Results are recorded in docs/benchmarks.md.
 find_package(benchmark QUIET)
-add_subdirectory(homotopy_vs_phcpack)
 if(benchmark_FOUND)
+  add_subdirectory(homotopy)
   add_subdirectory(mechanism)
 endif()
+add_subdirectory(homotopy_vs_phcpack)

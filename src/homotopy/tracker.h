@@ -21,7 +21,7 @@ struct TrackerOptions {
   int max_newton_iterations = 3;
   double newton_tolerance = 1e-9;  // weighted norm: max_i |dx_i| / max(1, |x_i|)
   double max_first_correction = 1e-2;  // larger first Newton updates are rejected (path-jumping guard)
-  double predictor_target = 1e-5;      // the first Newton update the step control aims for
+  double predictor_target = 1e-4;      // the first Newton update the step control aims for
   // Endgame.
   double endgame_start = 0.1;      // relative distance |t - t_end| / |t_start - t_end| where it begins
   double endgame_ratio = 0.25;     // checkpoints at endgame_start * ratio^k

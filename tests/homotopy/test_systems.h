@@ -168,25 +168,29 @@ class Cyclic : public TestSystem<Cyclic> {
   template <class S>
   void eval(const S* x, const S*, S* f, S* jx, S*) const {
     const int n = n_;
+    S xx[64];  // x twice over, so that windows x_i .. x_{i+k-1} need no index wrap-around
+    for (int i = 0; i < n; ++i) xx[i] = xx[i + n] = x[i];
+    for (int k = 0; k < n; ++k) f[k] = S(0.0);
     if (jx)
       for (int k = 0; k < n * n; ++k) jx[k] = S(0.0);
-    S prefix[32], suffix[33];  // products of a window, for the derivatives of each product term
-    for (int k = 1; k <= n; ++k) {
-      S sum(0.0);
-      const int terms = k < n ? n : 1;
-      for (int i = 0; i < terms; ++i) {
-        // term = prod_{j<k} x_{(i+j) mod n}
-        prefix[0] = S(1.0);
-        for (int j = 0; j < k; ++j) prefix[j + 1] = prefix[j] * x[(i + j) % n];
-        sum += prefix[k];
-        if (jx) {
-          suffix[k] = S(1.0);
-          for (int j = k - 1; j >= 0; --j) suffix[j] = suffix[j + 1] * x[(i + j) % n];
-          for (int j = 0; j < k; ++j) jx[(k - 1) + n * ((i + j) % n)] += prefix[j] * suffix[j + 1];
+    S prefix[33];  // prefix[j] = x_i ... x_{i+j-1}
+    for (int i = 0; i < n; ++i) {
+      prefix[0] = S(1.0);
+      for (int j = 0; j < n; ++j) prefix[j + 1] = prefix[j] * xx[i + j];
+      const int terms_up_to = i == 0 ? n : n - 1;  // the product of all n appears once, in f_n
+      for (int k = 1; k <= terms_up_to; ++k) f[k - 1] += prefix[k];
+      if (!jx) continue;
+      // d(prefix[k]) / d x_{i+j} = prefix[j] * (x_{i+j+1} ... x_{i+k-1}), accumulated over k.
+      for (int j = 0; j < terms_up_to; ++j) {
+        const int column = n * ((i + j) % n);
+        S q(1.0);
+        for (int k = j + 1; k <= terms_up_to; ++k) {
+          jx[(k - 1) + column] += prefix[j] * q;
+          q *= xx[i + k];
         }
       }
-      f[k - 1] = k < n ? sum : sum - S(1.0);
     }
+    f[n - 1] -= S(1.0);
   }
 
  private:
