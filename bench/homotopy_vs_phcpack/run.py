@@ -10,7 +10,8 @@ For each system (Bertini input under examples/systems/) it runs
 and prints a Markdown table: wall time, paths, paths/s, distinct finite nonsingular solutions and the
 paths that ended neither there nor at infinity. PHCpack's endpoints are classified here the same way for
 both PHCpack runs: regular when its inverse condition estimate rco > 1e-8 and its residual < 1e-8,
-at infinity when a coordinate exceeds 1e8; distinct when no earlier regular endpoint is within 1e-6.
+at infinity when a coordinate exceeds 1e8, and only endpoints that reached t = 1 count as solutions;
+distinct when no earlier regular endpoint is within 1e-6.
 
 Usage: python3 bench/homotopy_vs_phcpack/run.py [--build build] [--threads 2] [--systems katsura-10 ...]
 """
@@ -47,30 +48,35 @@ def timed(command, cwd, stdin=None):
 
 
 def phc_solution_list(path):
-    """Endpoints of the last "THE SOLUTIONS" list in a PHCpack file: (coordinates, rco, res)."""
+    """Endpoints of the last "THE SOLUTIONS" list in a PHCpack file: (coordinates, t, rco, res)."""
     text = open(path).read()
     at = text.rfind("THE SOLUTIONS")
     if at < 0:
         return []
-    endpoints, x = [], []
+    endpoints, x, t = [], [], 0
     for line in text[at:].splitlines():
         m = re.match(r"\s*v(\d+)\s*:\s*(\S+)\s+(\S+)", line)
         if m:
             x.append(complex(float(m.group(2)), float(m.group(3))))
             continue
+        m = re.match(r"t :\s*(\S+)\s+(\S+)", line)
+        if m:
+            t = complex(float(m.group(1)), float(m.group(2)))
+            continue
         m = re.match(r"== err :\s*(\S+)\s*= rco :\s*(\S+)\s*= res :\s*(\S+)", line)
         if m:
-            endpoints.append((x, float(m.group(2)), float(m.group(3))))
+            endpoints.append((x, t, float(m.group(2)), float(m.group(3))))
             x = []
     return endpoints
 
 
 def classify(endpoints):
+    """(distinct regular solutions at t = 1, endpoints beyond 1e8, the rest: stopped before t = 1 or not regular)."""
     distinct, infinite, other = [], 0, 0
-    for x, rco, res in endpoints:
+    for x, t, rco, res in endpoints:
         if not x or max(abs(v) for v in x) > 1e8:
             infinite += 1
-        elif rco > 1e-8 and res < 1e-8:
+        elif abs(t.real - 1) < 1e-8 and rco > 1e-8 and res < 1e-8:  # phc keeps other data in Im t
             scale = lambda v: max(1.0, abs(v))
             if not any(max(abs(a - b) / scale(b) for a, b in zip(x, y)) < 1e-6 for y in distinct):
                 distinct.append(x)
