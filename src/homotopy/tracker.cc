@@ -278,8 +278,10 @@ struct Tracker::Core {
         return Outcome::failed;
       }
       // A coordinate diverges when both its derivative valuation and its growth since the last checkpoint
-      // (log |x_i| against log |t - t_end|) are clearly negative and the valuation is stable, at two
-      // checkpoints in a row. A finite path cannot keep that up as t -> t_end: its valuations go to >= 0.
+      // (log |x_i| against log |t - t_end|) are clearly negative, the valuation is stable and |x_i| > 1 (the
+      // scale of the weighted norm), at two checkpoints in a row. A finite path cannot keep that up as
+      // t -> t_end, its valuations go to >= 0; the size test keeps a coordinate that has just passed close
+      // to zero (where valuations swing wildly) from counting as divergent.
       bool finite_looking = true, infinite = false;
       for (int i = 0; i < n; ++i) {
         const double v = valuation[i];
@@ -288,7 +290,7 @@ struct Tracker::Core {
         if (have_previous && abs_previous[i] > 0) {
           const double growth = 0.5 * std::log(abs2(x[i]) / abs_previous[i]) / log_ratio;
           d = v < o.valuation_infinity && growth < o.valuation_infinity &&
-              std::abs(v - valuation_previous[i]) < o.valuation_stability;
+              std::abs(v - valuation_previous[i]) < o.valuation_stability && abs2(x[i]) > 1.0;
         }
         diverging[i] = d ? diverging[i] + 1 : 0;
         infinite = infinite || diverging[i] >= 2;
@@ -298,7 +300,7 @@ struct Tracker::Core {
       have_previous = true;
       const bool decide = rel <= o.endgame_decision_radius;
       // A smooth endpoint: track straight to t_end within a small budget.
-      if (finite_looking || rel == o.endgame_start) {
+      if (finite_looking) {
         std::copy(x.begin(), x.end(), xtry.begin());
         const double saved_step = step;
         if (track_segment(xtry.data(), t, t_end, o.finish_max_steps) == PathCode::success) {

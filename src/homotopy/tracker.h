@@ -24,11 +24,13 @@ struct TrackerOptions {
   double predictor_target = 1e-4;      // the first Newton update the step control aims for
   // Endgame.
   double endgame_start = 0.1;      // relative distance |t - t_end| / |t_start - t_end| where it begins
-  double endgame_ratio = 0.25;     // checkpoints at endgame_start * ratio^k
+  double endgame_ratio = 0.1;      // checkpoints at endgame_start * ratio^k
   double endgame_min_radius = 1e-13;  // relative; the endgame gives up below it
   double valuation_infinity = -0.05;  // a stable valuation below this means the path diverges
   double valuation_stability = 0.02;  // two successive estimates within this are stable
-  double endgame_decision_radius = 1e-3;  // relative; below it the endgame declares divergence or circles
+  // Relative; below it the endgame declares divergence or circles t_end. Finite paths can look divergent
+  // down to 1e-5 (cyclic-7 from its total-degree start: a branch point close to t = 0), hence so small.
+  double endgame_decision_radius = 1e-8;
   double singular_residual = 1e-6;  // a Cauchy estimate is finite only if max|H| is below this * max(1,|x|)
   double max_norm = 1e10;          // |x|_inf beyond this is at infinity
   int max_cycle_number = 12;       // Cauchy endgame loops at most this many times

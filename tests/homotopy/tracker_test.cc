@@ -217,6 +217,17 @@ TEST(Tracker, CyclicFiveAndSixHave70And156Solutions) {
   }
 }
 
+// 4116 of the 5040 paths diverge, and some finite ones look divergent down to |t| ~ 1e-5: the endgame
+// must classify the former without losing any of the 924 solutions.
+TEST(Tracker, CyclicSevenHasAll924SolutionsFromItsTotalDegreeStart) {
+  const Cyclic f(7);
+  const Collected c = solve_all(f, {});
+  EXPECT_EQ(c.summary.nonsingular_finite, 924u);
+  EXPECT_EQ(c.distinct.size(), 924u);
+  EXPECT_EQ(c.summary.at_infinity + c.summary.singular, 5040u - 924u);
+  for (const auto& x : c.distinct) EXPECT_LT(max_residual(f, {}, x), 1e-10);
+}
+
 TEST(Solve, ResultsDoNotDependOnTheThreadCountAndArriveInPathOrder) {
   const Cyclic f(5);
   SolveOptions one, two;
