@@ -19,6 +19,7 @@ struct GenericFlags {
   int threads = 0;
   std::uint64_t seed = 1;
   std::size_t target_orbits = 0;
+  double checkpoint_seconds = 30;
   bool resume = false, quiet = false;
 };
 
@@ -43,6 +44,7 @@ void run_generic(const GenericFlags& flags) {
   options.target_orbits = flags.target_orbits;
   options.checkpoint = flags.checkpoint.empty() ? fs::path(out.string() + ".checkpoint") : fs::path(flags.checkpoint);
   options.resume = flags.resume;
+  options.checkpoint_seconds = flags.checkpoint_seconds;
   if (!flags.budget.empty()) options.budget_seconds = parse_duration_seconds(flags.budget, "--budget");
   if (flags.resume && !fs::exists(options.checkpoint))
     throw io::InputError("--resume: no checkpoint at " + options.checkpoint.string());
@@ -72,6 +74,9 @@ const CommandRegistration generic_registration({"generic", 40, [](CLI::App& app)
   command->add_option("--budget", flags->budget, "Wall-time budget, e.g. 90s, 15m, 2h (default: none)");
   command->add_flag("--resume", flags->resume, "Continue from the checkpoint of an interrupted run");
   command->add_option("--checkpoint", flags->checkpoint, "Checkpoint file (default: OUT.checkpoint)");
+  command->add_option("--checkpoint-every", flags->checkpoint_seconds, "Seconds between checkpoints")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   command->add_option("--seed", flags->seed, "Random seed of the start pair and the loops");
   command->add_option("--target-orbits", flags->target_orbits, "Stop once this many orbits are known");
   command->add_flag("--quiet", flags->quiet, "No progress line on stderr");

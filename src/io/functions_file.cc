@@ -54,7 +54,7 @@ trajectory::JointFunctions parse_functions(const Json& json, const std::string& 
 }
 
 trajectory::JointFunctions read_functions_file(const std::filesystem::path& path) {
-  return parse_functions(load_json_file_checked(path), path.string());
+  return parse_functions(load_json_file(path), path.string());
 }
 
 }  // namespace sixbar::io

@@ -21,6 +21,26 @@ std::string position_of(const std::string& text, std::size_t byte) {
   return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
+// "line L, column C" of the first occurrence of `token` in `text` outside strings, or "" when not found.
+std::string position_of_token(const std::string& text, const std::string& token) {
+  std::size_t line = 1, column = 1;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i, ++column;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (text.compare(i, token.size(), token) == 0) {
+      return "line " + std::to_string(line) + ", column " + std::to_string(column);
+    }
+    if (c == '\n') line += 1, column = 1;
+    else column += 1;
+  }
+  return "";
+}
+
 std::string type_name(const Json& value) {
   return value.is_null() ? "null" : std::string(value.type_name());
 }
@@ -37,6 +57,14 @@ Json parse_json_text(const std::string& text, const std::string& origin) {
     auto colon = what.find("error: ");
     std::string reason = colon == std::string::npos ? what : what.substr(colon + 7);
     throw InputError(origin + ": " + position_of(text, byte) + ": malformed JSON: " + reason);
+  } catch (const Json::out_of_range& e) {
+    // nlohmann refuses numbers that overflow a double (1e999) with out_of_range 406, naming the token.
+    const std::string what = e.what();
+    const std::size_t open = what.find('\''), close = what.rfind('\'');
+    const std::string token = open != std::string::npos && close > open ? what.substr(open + 1, close - open - 1) : "";
+    const std::string position = token.empty() ? "" : position_of_token(text, token);
+    throw InputError(origin + ": " + (position.empty() ? "" : position + ": ") + "number " + token +
+                     " is not a finite number (it overflows a double)");
   }
 }
 

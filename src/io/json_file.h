@@ -12,7 +12,8 @@ namespace sixbar::io {
 
 using Json = nlohmann::json;
 
-// Parses a JSON file. Throws InputError("FILE: line L, column C: ...") when it is malformed or unreadable.
+// Parses a JSON file. Throws InputError("FILE: line L, column C: ...") when it is malformed, unreadable, or
+// holds a number that overflows a double (1e999, JSON's only way to write infinity).
 Json load_json_file(const std::filesystem::path& path);
 
 // Parses JSON text; `origin` names the text in error messages.

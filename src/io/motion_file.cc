@@ -42,26 +42,6 @@ std::string point_text(const Eigen::Vector3d& p) {
   return bracketed("(", {display(p.x()), display(p.y()), display(p.z())}, ")");
 }
 
-// "L, column C" of the first occurrence of `token` in `text` outside strings, or "" when not found.
-std::string position_of_token(const std::string& text, const std::string& token) {
-  std::size_t line = 1, column = 1;
-  bool in_string = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_string) {
-      if (c == '\\') ++i, ++column;
-      else if (c == '"') in_string = false;
-    } else if (c == '"') {
-      in_string = true;
-    } else if (text.compare(i, token.size(), token) == 0) {
-      return "line " + std::to_string(line) + ", column " + std::to_string(column);
-    }
-    if (c == '\n') line += 1, column = 1;
-    else column += 1;
-  }
-  return "";
-}
-
 std::string item(const std::string& array, std::size_t i) { return array + "[" + std::to_string(i) + "]"; }
 
 std::string reach_text(const kinematics::TrrChain& chain) {
@@ -214,25 +194,8 @@ Motion parse_motion(const Json& json, const std::string& origin) {
   return m;
 }
 
-Json load_json_file_checked(const std::filesystem::path& path) {
-  try {
-    return load_json_file(path);
-  } catch (const Json::out_of_range& e) {
-    // nlohmann refuses numbers that overflow a double (1e999) with out_of_range 406, outside of
-    // load_json_file's parse_error handling; report it as the infinity it would be, with its position.
-    const std::string what = e.what();
-    const std::size_t open = what.find('\''), close = what.rfind('\'');
-    const std::string token = open != std::string::npos && close > open ? what.substr(open + 1, close - open - 1) : "";
-    std::ifstream in(path, std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string position = token.empty() ? "" : position_of_token(text, token);
-    throw InputError(path.string() + ": " + (position.empty() ? "" : position + ": ") + "number " + token +
-                     " is not a finite number (it overflows a double)");
-  }
-}
-
 Motion read_motion_file(const std::filesystem::path& path) {
-  return parse_motion(load_json_file_checked(path), path.string());
+  return parse_motion(load_json_file(path), path.string());
 }
 
 Json motion_to_json(const Motion& m) {

@@ -11,10 +11,6 @@
 
 namespace sixbar::io {
 
-// load_json_file, and a number that overflows a double (1e999, JSON's only way to write infinity) is an
-// InputError with its line and column rather than nlohmann's out_of_range exception.
-Json load_json_file_checked(const std::filesystem::path& path);
-
 // Reads and validates a motion file. Throws InputError("FILE: ITEM: what is wrong").
 trajectory::Motion read_motion_file(const std::filesystem::path& path);
 // The same for parsed JSON; `origin` names it in messages.

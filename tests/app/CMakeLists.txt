@@ -11,3 +11,7 @@ sixbar_test(analyze_cli_test
   SOURCES analyze_cli_test.cc
   DEPS nlohmann_json::nlohmann_json)
 add_dependencies(analyze_cli_test sixbar)
+sixbar_test(generic_cli_test
+  SOURCES generic_cli_test.cc
+  DEPS sixbar_synthesis)
+add_dependencies(generic_cli_test sixbar)

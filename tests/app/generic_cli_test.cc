@@ -1,0 +1,104 @@
+// `sixbar generic`, `export` and `synthesize` run as a user would, including a run killed with -9 and
+// resumed from its checkpoint (issue 5, item 3).
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+
+#include <chrono>
+#include <fstream>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "cli_support.h"
+#include "homotopy/set_file.h"
+#include "homotopy/solution_store.h"
+#include "synthesis/generic_set.h"
+
+extern char** environ;
+
+namespace sixbar {
+namespace {
+
+namespace fs = std::filesystem;
+using test::run_sixbar;
+
+std::size_t checkpoint_orbits(const fs::path& checkpoint, std::vector<homotopy::Complex>* reps) {
+  homotopy::SetFile file = homotopy::read_set_file(checkpoint);
+  const auto& sols = file.complex_blocks.at("node0.solutions");
+  if (reps) *reps = sols;
+  return sols.size() / 10;
+}
+
+TEST(GenericCli, KilledRunResumesWithoutLosingOrbits) {
+  fs::path dir = test::scratch_dir("generic_cli_test", "kill");
+  fs::path out = dir / "set.sxs", checkpoint = dir / "set.sxs.checkpoint";
+  std::string binary = test::sixbar_binary();
+  std::vector<std::string> args = {binary, "generic", "--out", out.string(), "--threads", "2", "--seed", "5",
+                                   "--checkpoint-every", "0.3", "--quiet"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  ASSERT_EQ(posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+
+  // Wait for a checkpoint with some orbits in it, then kill the run without warning.
+  std::size_t before = 0;
+  for (int i = 0; i < 600 && before < 8; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (fs::exists(checkpoint)) before = checkpoint_orbits(checkpoint, nullptr);
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  ASSERT_GE(before, 8u) << "no checkpoint appeared";
+  std::vector<homotopy::Complex> saved;
+  std::size_t at_kill = checkpoint_orbits(checkpoint, &saved);  // still readable after the kill
+  EXPECT_FALSE(fs::exists(out));
+
+  auto resumed = run_sixbar("generic --resume --out '" + out.string() + "' --threads 2 --quiet --target-orbits " +
+                            std::to_string(at_kill + 10));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("status: target_reached"), std::string::npos) << resumed.output;
+  synthesis::GenericSet set = synthesis::load_generic_set(out);
+  EXPECT_GE(set.orbits(), at_kill + 10);
+  homotopy::SolutionStore final_set(10, 1e-9);
+  for (std::size_t i = 0; i < set.orbits(); ++i) final_set.insert(&set.representatives[10 * i]);
+  for (std::size_t i = 0; i < at_kill; ++i)
+    EXPECT_NE(final_set.find(&saved[10 * i]), homotopy::SolutionStore::npos) << "orbit " << i << " was lost";
+
+  auto exported = run_sixbar("export '" + out.string() + "' --csv '" + (dir / "csv").string() + "'");
+  ASSERT_EQ(exported.exit_code, 0) << exported.output;
+  std::ifstream csv(dir / "csv" / "solutions.csv");
+  std::string line;
+  std::size_t rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 1 + 6 * set.orbits());
+}
+
+TEST(GenericCli, BadInputIsRefusedClearly) {
+  fs::path dir = test::scratch_dir("generic_cli_test", "bad");
+  auto r = run_sixbar("generic --out '" + (dir / "x.sxs").string() + "' --budget soon");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--budget"), std::string::npos) << r.output;
+  r = run_sixbar("generic --resume --out '" + (dir / "none.sxs").string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no checkpoint"), std::string::npos) << r.output;
+  { std::ofstream(dir / "junk.sxs") << "junk junk junk junk junk junk junk"; }
+  r = run_sixbar("export '" + (dir / "junk.sxs").string() + "' --csv '" + (dir / "csv").string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("not a sixbar solution-set file"), std::string::npos) << r.output;
+  { std::ofstream(dir / "tasks.json") << R"({"phi": [0, 1], "psi": [0, 1]})"; }
+  r = run_sixbar("synthesize '" + (dir / "tasks.json").string() + "' --generic '" + (dir / "none.sxs").string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("11"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace sixbar
