@@ -35,14 +35,16 @@ double weighted_distance(const std::vector<Complex>& a, const Complex* b) {
   return std::sqrt(m);
 }
 
-// Distinct finite solutions, found through a hash of a random real projection quantized to a cell
-// (neighbouring cells are searched, so points within the tolerance are always found).
+// Distinct finite solutions, found through a hash of a random real projection quantized to cells wider
+// than the tolerance (neighbouring cells are searched). The cell width scales with the binary exponent of
+// max(1, |x|_inf), so points within the weighted tolerance of each other always meet: same or adjacent
+// exponent, same or adjacent cell.
 class DistinctSet {
  public:
   DistinctSet(int n, double tolerance, std::uint64_t seed) : n_(n), tolerance_(tolerance), weights_(n) {
     for (int i = 0; i < n; ++i) {
       auto u = [&](int k) { return static_cast<double>(path_seed(seed, 2 * i + k) >> 11) * 0x1.0p-53; };
-      weights_[i] = Complex(u(0) - 0.5, u(1) - 0.5);
+      weights_[i] = Complex(u(0) - 0.5, u(1) - 0.5);  // |w_i| < 1
     }
   }
   // True when x was not in the set (and inserts it).
@@ -51,26 +53,43 @@ class DistinctSet {
     for (const Complex& v : x) scale = std::max(scale, std::abs(v));
     double proj = 0;
     for (int i = 0; i < n_; ++i) proj += (weights_[i] * x[i]).real();
-    // |proj(a) - proj(b)| <= sum |w_i| |a_i - b_i| <= n * tol * scale; cells are wider than that.
-    const double cell = 4 * n_ * tolerance_ * std::max(1.0, scale);
-    const auto key = static_cast<long long>(std::floor(proj / std::max(cell, 1e-300)));
-    for (long long k = key - 1; k <= key + 1; ++k) {
-      auto it = cells_.find(k);
-      if (it == cells_.end()) continue;
-      for (std::size_t index : it->second)
-        if (weighted_distance(x, &points_[index * n_]) < tolerance_) return false;
+    const int exponent = std::ilogb(scale);
+    for (int e = exponent - 1; e <= exponent + 1; ++e) {
+      const long long k = cell_of(proj, e);
+      for (long long c = k - 1; c <= k + 1; ++c) {
+        auto it = cells_.find(Key{e, c});
+        if (it == cells_.end()) continue;
+        for (std::size_t index : it->second)
+          if (weighted_distance(x, &points_[index * n_]) < tolerance_) return false;
+      }
     }
-    cells_[key].push_back(points_.size() / n_);
+    cells_[Key{exponent, cell_of(proj, exponent)}].push_back(points_.size() / n_);
     points_.insert(points_.end(), x.begin(), x.end());
     return true;
   }
 
  private:
+  struct Key {
+    int exponent;
+    long long cell;
+    bool operator==(const Key&) const = default;
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      return std::hash<long long>()(k.cell * 0x9e3779b97f4a7c15LL + k.exponent);
+    }
+  };
+  // |proj(a) - proj(b)| <= sum_i |w_i| |a_i - b_i| < n tol max(1, |a|) <= n tol 2^(e+1); cells 4 n tol 2^(e+1).
+  long long cell_of(double proj, int exponent) const {
+    const double width = 4 * n_ * tolerance_ * std::ldexp(1.0, exponent + 1);
+    return static_cast<long long>(std::floor(proj / width));
+  }
+
   int n_;
   double tolerance_;
   std::vector<Complex> weights_;
   std::vector<Complex> points_;
-  std::unordered_map<long long, std::vector<std::size_t>> cells_;
+  std::unordered_map<Key, std::vector<std::size_t>, KeyHash> cells_;
 };
 
 void print_progress(std::size_t done, std::size_t total, double seconds, bool final_line) {
