@@ -1,13 +1,16 @@
-// `sixbar analyze LINKAGE.json [--tasks TASKS.json] [--out DIR] [--phi RAD]`: a Stephenson II function
-// generator over a full crank turn (branches, turning points, defects, transmission angles) with drawings.
+// `sixbar analyze LINKAGE.json [--tasks TASKS.json] [--functions FILE --joint X] [--out DIR] [--phi RAD]`:
+// a Stephenson II function generator over a full crank turn (branches, turning points, defects,
+// transmission angles) with drawings.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <numbers>
 #include <string>
 
 #include "app/command.h"
+#include "io/functions_file.h"
 #include "io/input_error.h"
 #include "io/json_file.h"
 #include "io/linkage_drawing.h"
@@ -28,17 +31,39 @@ io::Json branch_json(const mechanism::Branch& b) {
                   {"end_turning_point", b.end_turning_point}};
 }
 
-void run_analyze(const std::string& linkage_option, const std::string& tasks_option, const std::string& out_option,
-                 double phi_draw) {
+struct AnalyzeOptions {
+  std::string linkage, tasks, out = "out/analyze", functions, joint;
+  double phi_draw = 0, phi_start = 0;
+};
+
+void run_analyze(const AnalyzeOptions& o) {
+  const std::string& linkage_option = o.linkage;
+  const std::string& tasks_option = o.tasks;
+  const std::string& out_option = o.out;
+  const double phi_draw = o.phi_draw;
   if (!std::isfinite(phi_draw)) throw io::InputError("--phi: not a finite angle");
+  if (!std::isfinite(o.phi_start)) throw io::InputError("--phi-start: not a finite angle");
+  if (o.functions.empty() != o.joint.empty())
+    throw io::InputError("--functions and --joint go together: the target is one joint's function");
+  if (!o.joint.empty() && (o.joint.size() != 1 || o.joint[0] < 'A' || o.joint[0] > 'D'))
+    throw io::InputError("--joint: expected A, B, C or D, found '" + o.joint + "'");
   const io::LinkageJoints joints = io::load_linkage_file(linkage_option);
   const mechanism::Linkage linkage{joints.C, joints.D, joints.F, joints.G, joints.H};
   const std::string why = mechanism::degeneracy(linkage);
   if (!why.empty()) throw io::InputError(linkage_option + ": degenerate linkage: " + why);
 
   mechanism::TaskPositions tasks;
-  const bool have_tasks = !tasks_option.empty();
-  if (have_tasks) {
+  std::optional<mechanism::TargetFunction> target;
+  if (!o.functions.empty()) {
+    const auto functions = std::make_shared<trajectory::JointFunctions>(io::read_functions_file(o.functions));
+    const auto joint = static_cast<trajectory::Joint>(o.joint[0] - 'A');
+    target = mechanism::TargetFunction{[functions, joint](double phi) { return (*functions)[joint].value(phi); },
+                                       o.phi_start};
+    // Without a tasks file the task positions come from the target: 11 equally spaced in phi.
+    if (tasks_option.empty()) tasks = mechanism::task_positions_from_function(target->f, {o.phi_start, {}});
+  }
+  const bool have_tasks = !tasks_option.empty() || target.has_value();
+  if (!tasks_option.empty()) {
     const io::TaskList list = io::load_tasks_file(tasks_option);
     for (int j = 0; j < mechanism::kTaskPositions; ++j) {
       tasks.phi[j] = list.phi[std::size_t(j)];
@@ -46,7 +71,7 @@ void run_analyze(const std::string& linkage_option, const std::string& tasks_opt
     }
   }
   const mechanism::FunctionAnalysis a =
-      mechanism::analyze_function_generator(linkage, have_tasks ? &tasks : nullptr);
+      mechanism::analyze_function_generator(linkage, have_tasks ? &tasks : nullptr, target ? &*target : nullptr);
 
   const fs::path out_dir(out_option);
   std::error_code error;
@@ -66,7 +91,10 @@ void run_analyze(const std::string& linkage_option, const std::string& tasks_opt
                        {"branch", a.defects.branch},
                        {"order", a.defects.order},
                        {"unreached", a.defects.unreached}};
-    json["structural_error"] = a.structural_error_at_tasks;
+    json["structural_error_at_tasks"] = a.structural_error_at_tasks;
+    // Against the target function over the working branch when one is given, else at the task points.
+    json["structural_error"] = a.structural_error ? *a.structural_error : a.structural_error_at_tasks;
+    if (a.structural_error) json["structural_error_phi"] = a.structural_error_phi;
     io::Json list = io::Json::array();
     for (int j = 0; j < mechanism::kTaskPositions; ++j) {
       const auto& t = a.tasks[std::size_t(j)];
@@ -137,6 +165,9 @@ void run_analyze(const std::string& linkage_option, const std::string& tasks_opt
                 a.task_points_reached, a.defects.circuit ? "yes" : "no", a.defects.branch ? "yes" : "no",
                 a.defects.order ? "yes" : "no", a.defects.unreached);
     std::printf("  structural error at the task points: %.3g rad\n", a.structural_error_at_tasks);
+    if (a.structural_error)
+      std::printf("  structural error against f_%s over the working branch: %.3g rad (at phi = %.3f)\n",
+                  o.joint.c_str(), *a.structural_error, a.structural_error_phi);
   }
   std::printf("  transmission angle %.1f..%.1f deg, link-length ratio %.2f, footprint %.2f x %.2f |AB|\n",
               a.transmission.min * 180 / std::numbers::pi, a.transmission.max * 180 / std::numbers::pi, a.link_length_ratio,
@@ -148,16 +179,17 @@ void run_analyze(const std::string& linkage_option, const std::string& tasks_opt
 const CommandRegistration registration({"analyze", 40, [](CLI::App& app) {
   auto* command = app.add_subcommand(
       "analyze", "Analyse a Stephenson II function generator over a full crank turn (branches, defects, drawings)");
-  auto linkage = std::make_shared<std::string>();
-  auto tasks = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>("out/analyze");
-  auto phi = std::make_shared<double>(0.0);
-  command->add_option("linkage", *linkage, "LINKAGE.json: {\"C\": [re, im], ..., \"H\": [...]} with A = 0, B = 1")
+  auto o = std::make_shared<AnalyzeOptions>();
+  command->add_option("linkage", o->linkage, "LINKAGE.json: {\"C\": [re, im], ..., \"H\": [...]} with A = 0, B = 1")
       ->required();
-  command->add_option("--tasks", *tasks, "TASKS.json: {\"phi\": [...], \"psi\": [...]}, 11 entries from (0, 0)");
-  command->add_option("--out", *out, "output folder")->capture_default_str();
-  command->add_option("--phi", *phi, "crank angle of the linkage drawing (radians)")->capture_default_str();
-  command->callback([linkage, tasks, out, phi] { run_analyze(*linkage, *tasks, *out, *phi); });
+  command->add_option("--tasks", o->tasks, "TASKS.json: {\"phi\": [...], \"psi\": [...]}, 11 entries from (0, 0)");
+  command->add_option("--functions", o->functions, "functions file (sixbar fit) holding the target joint function");
+  command->add_option("--joint", o->joint, "which joint function of --functions is the target: A, B, C or D");
+  command->add_option("--phi-start", o->phi_start, "the target's crank angle at the linkage's phi = 0 (radians)")
+      ->capture_default_str();
+  command->add_option("--out", o->out, "output folder")->capture_default_str();
+  command->add_option("--phi", o->phi_draw, "crank angle of the linkage drawing (radians)")->capture_default_str();
+  command->callback([o] { run_analyze(*o); });
 }});
 
 }  // namespace

@@ -2,7 +2,9 @@
 // mechanism, docs/mechanism.md) and on one bad input per kind of mistake.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -150,6 +152,40 @@ TEST(AnalyzeCli, BadInputGetsAClearError) {
                           (dir / "out").string() + "'");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "--phi")) << r.output;
+}
+
+// With a target joint function the structural error is max |psi(phi) - (f(phi_start + phi) - f(phi_start))|
+// over the working branch's samples, which analysis.json lists: recompute it from them.
+TEST(AnalyzeCli, StructuralErrorAgainstATargetFunction) {
+  const fs::path out = scratch("functions");
+  const char* functions = R"({"joints": {
+      "A": {"order": 1, "constant": 0.0, "cos": [0.0], "sin": [0.0]},
+      "B": {"order": 1, "constant": 0.0, "cos": [0.0], "sin": [0.0]},
+      "C": {"order": 1, "constant": 0.0, "cos": [0.0], "sin": [0.0]},
+      "D": {"order": 1, "constant": 0.2, "cos": [0.1], "sin": [0.3]}}})";
+  const std::string file = write(out, "functions.json", functions);
+  const Result r = sixbar("analyze '" + example("linkage.json") + "' --functions " + file +
+                          " --joint D --phi-start 0.5 --out '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Json a = Json::parse(slurp(out / "analysis.json"));
+  const Json& w = a.at("branches").at(a.at("working_branch").get<std::size_t>());
+  auto f = [](double phi) { return 0.2 + 0.1 * std::cos(phi) + 0.3 * std::sin(phi); };
+  double worst = 0;
+  for (std::size_t k = 0; k < w.at("phi").size(); ++k) {
+    const double phi = w.at("phi")[k], psi = w.at("psi")[k];
+    worst = std::max(worst, std::abs(std::remainder(psi - (f(0.5 + phi) - f(0.5)), 2 * 3.141592653589793)));
+  }
+  EXPECT_NEAR(a.at("structural_error").get<double>(), worst, 1e-12);
+  EXPECT_GT(worst, 0.01);  // the example was not made for this target
+  // The 11 task positions came from the target, equally spaced from phi_start.
+  ASSERT_EQ(a.at("tasks").size(), 11u);
+  EXPECT_NEAR(a.at("tasks")[3].at("phi").get<double>(), 2 * 3.141592653589793 * 3 / 11, 1e-12);
+  EXPECT_NEAR(a.at("tasks")[3].at("psi").get<double>(), f(0.5 + 2 * 3.141592653589793 * 3 / 11) - f(0.5), 1e-12);
+
+  const Result bad = sixbar("analyze '" + example("linkage.json") + "' --functions " + file + " --joint E --out '" +
+                            out.string() + "'");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(contains(bad.output, "--joint")) << bad.output;
 }
 
 }  // namespace
