@@ -279,6 +279,46 @@ TEST(ParameterHomotopy, FindsAPlantedSolutionAndTracksItBack) {
   EXPECT_EQ(found, 1);
 }
 
+// A solver that counts its factorizations and delegates to dense LU: the stand-in for a structured one.
+template <class S>
+class CountingSolver final : public LinearSolverT<S> {
+ public:
+  CountingSolver(int n, int* count) : lu_(n), count_(count) {}
+  bool factor(const S* a) override {
+    ++*count_;
+    return lu_.factor(a);
+  }
+  void solve(S* b) const override { lu_.solve(b); }
+
+ private:
+  DenseLU<S> lu_;
+  int* count_;
+};
+
+TEST(ParameterHomotopy, StructuredSolverHookIsUsedAndGivesTheSameEndpoints) {
+  std::mt19937_64 rng(12);
+  const Katsura f(3, true);
+  const auto p_start = random_vector(rng, 4), p_target = random_vector(rng, 4);
+  std::vector<std::vector<Complex>> start;
+  solve_total_degree(f, p_start, {}, [&](const Endpoint& e) {
+    if (is_success(e.result.code) && !e.duplicate) start.push_back(e.result.x);
+  });
+  ASSERT_EQ(start.size(), 8u);
+  ParameterHomotopy plain(f, p_start, p_target, Complex(0.6, 0.8));
+  ParameterHomotopy hooked(f, p_start, p_target, Complex(0.6, 0.8));
+  int count = 0, count_dd = 0;
+  hooked.set_linear_solver_factory(
+      [&](int n) { return std::make_unique<CountingSolver<Complex>>(n, &count); },
+      [&](int n) { return std::make_unique<CountingSolver<ComplexDD>>(n, &count_dd); });
+  Tracker a(plain), b(hooked);
+  for (const auto& x : start) {
+    const PathResult ra = a.track(x.data()), rb = b.track(x.data());
+    EXPECT_EQ(ra.code, rb.code);
+    EXPECT_EQ(ra.x, rb.x);  // the same arithmetic, so bitwise equal
+  }
+  EXPECT_GT(count, 8 * 10);  // every step factors through the hook
+}
+
 TEST(Tracker, DoubleDoublePassRescuesPathsThatFailInDouble) {
   const NoisyQuadratic f(1e13);
   SolveOptions no_dd;
