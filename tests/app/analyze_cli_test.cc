@@ -126,6 +126,8 @@ TEST(AnalyzeCli, BadInputGetsAClearError) {
        nullptr, "link CGH is collinear"},
       {"missing joint", R"({"C": [0.3, 0.2], "D": [1.2, 0.8], "F": [1.6, 0.1], "G": [0.9, 1.4]})", nullptr,
        "missing field 'H'"},
+      {"overflowing coordinate", R"({"C": [0.3, 1e999], "D": [1.2, 0.8], "F": [1.6, 0.1], "G": [0.9, 1.4], "H": [1.5, 1.2]})",
+       nullptr, "not a finite number"},
       {"NaN as a string", R"({"C": [0.3, "NaN"], "D": [1.2, 0.8], "F": [1.6, 0.1], "G": [0.9, 1.4], "H": [1.5, 1.2]})",
        nullptr, "C[1]: expected a number"},
       {"NaN literal", R"({"C": [NaN, 0.2], "D": [1.2, 0.8], "F": [1.6, 0.1], "G": [0.9, 1.4], "H": [1.5, 1.2]})",
