@@ -26,7 +26,7 @@ struct Tracker::Core {
   const int n;
   std::unique_ptr<LinearSolverT<S>> lin;
   DenseLU<S> dense;  // for condition numbers, whatever solver the homotopy supplies
-  std::vector<S> x, xp, xtry, k1, k2, k3, k4, dx, h, ht, hx, est, est_prev, xdot;
+  std::vector<S> x, xp, xtry, k1, k2, k3, k4, dx, h, ht, hx, est, est_prev, xdot, candidate;
   std::vector<double> w2;  // squared weights of the scaled norm, max(1, |x_i|^2)
   std::vector<double> valuation, valuation_previous, abs_previous;
   std::vector<int> diverging;  // checkpoints in a row at which coordinate i looked divergent
@@ -41,7 +41,7 @@ struct Tracker::Core {
       lin = hom.make_linear_solver();
     else
       lin = hom.make_linear_solver_dd();
-    for (auto* v : {&x, &xp, &xtry, &k1, &k2, &k3, &k4, &dx, &h, &ht, &est, &est_prev, &xdot}) v->resize(n);
+    for (auto* v : {&x, &xp, &xtry, &k1, &k2, &k3, &k4, &dx, &h, &ht, &est, &est_prev, &xdot, &candidate}) v->resize(n);
     hx.resize(static_cast<std::size_t>(n) * n);
     w2.assign(n, 1.0);
     valuation.resize(n);
@@ -267,7 +267,7 @@ struct Tracker::Core {
     double rel = o.endgame_start;
     code = track_segment(x.data(), t_start, t_end + S(rel) * D, o.max_steps);
     if (code != PathCode::success) return Outcome::failed;
-    bool have_previous = false, have_est = false;
+    bool have_previous = false, have_est = false, have_candidate = false;
     const double log_ratio = std::log(o.endgame_ratio);
     for (int i = 0; i < n; ++i) diverging[i] = 0;
     for (;;) {
@@ -311,7 +311,10 @@ struct Tracker::Core {
             t_reached = t_end;
             return Outcome::finite;
           }
-          // Ill-conditioned at t_end: possibly singular, so the Cauchy endgame measures it.
+          // Ill-conditioned at t_end: possibly singular, so the Cauchy endgame measures it; the point
+          // stays the fallback should the endgame end undecided.
+          std::copy(xtry.begin(), xtry.end(), candidate.begin());
+          have_candidate = true;
         }
         step = saved_step;
       }
@@ -336,6 +339,11 @@ struct Tracker::Core {
       if (seg != PathCode::success) {
         if (have_est && plausible(est_prev.data(), t_end)) {  // the last Cauchy estimate is the best there is
           std::copy(est_prev.begin(), est_prev.end(), x.begin());
+          t_reached = t_end;
+          return Outcome::finite;
+        }
+        if (have_candidate) {  // an ill-conditioned endpoint reached by tracking: refinement classifies it
+          std::copy(candidate.begin(), candidate.end(), x.begin());
           t_reached = t_end;
           return Outcome::finite;
         }

@@ -186,6 +186,24 @@ TEST(Tracker, DoubleRootIsSingularWithCycleNumberTwoAndSimpleRootIsFound) {
   }
 }
 
+// Two simple roots 1e-7 apart: condition numbers near 1e7, above the double-double verification
+// threshold; both must come out as distinct nonsingular solutions.
+TEST(Tracker, CloseSimpleRootsAreBothNonsingular) {
+  const double delta = 1e-7;
+  const Univariate f({1.0 + delta, -(2.0 + delta), 1.0});  // (x - 1)(x - 1 - delta)
+  const Collected c = solve_all(f, {});
+  EXPECT_EQ(c.summary.nonsingular_finite, 2u);
+  ASSERT_EQ(c.endpoints.size(), 2u);
+  for (const Endpoint& e : c.endpoints) {
+    EXPECT_TRUE(is_success(e.result.code));
+    EXPECT_GT(e.result.condition, 1e6);
+    EXPECT_LT(e.result.residual, 1e-15);
+  }
+  // The roots of the polynomial with double-rounded coefficients: each moves by up to eps / delta.
+  const double gap = std::abs(c.endpoints[0].result.x[0] - c.endpoints[1].result.x[0]);
+  EXPECT_NEAR(gap, delta, 1e-8);
+}
+
 TEST(Tracker, PathsToInfinityAreClassifiedAndTheFiniteSolutionKept) {
   const OneFiniteThreeAtInfinity f;
   const Collected c = solve_all(f, {});
