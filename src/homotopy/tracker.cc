@@ -268,6 +268,7 @@ struct Tracker::Core {
     code = track_segment(x.data(), t_start, t_end + S(rel) * D, o.max_steps);
     if (code != PathCode::success) return Outcome::failed;
     bool have_previous = false, have_est = false, have_candidate = false;
+    int attempts = 0;
     const double log_ratio = std::log(o.endgame_ratio);
     for (int i = 0; i < n; ++i) diverging[i] = 0;
     for (;;) {
@@ -300,7 +301,8 @@ struct Tracker::Core {
       have_previous = true;
       const bool decide = rel <= o.endgame_decision_radius;
       // A smooth endpoint: track straight to t_end within a small budget.
-      if (finite_looking) {
+      if (finite_looking && attempts < o.max_finish_attempts) {
+        ++attempts;
         std::copy(x.begin(), x.end(), xtry.begin());
         const double saved_step = step;
         if (track_segment(xtry.data(), t, t_end, o.finish_max_steps) == PathCode::success) {

@@ -37,6 +37,7 @@ struct TrackerOptions {
   int cauchy_samples = 8;          // samples per loop around t_end
   double cauchy_agreement = 1e-7;  // two Cauchy estimates agreeing this well (weighted) end the endgame
   int finish_max_steps = 80;       // budget of an attempt to track straight to t_end from a checkpoint
+  int max_finish_attempts = 3;     // per path; later checkpoints leave a slow endpoint to the Cauchy endgame
   // Classification and refinement.
   double max_condition = 1e14;     // endpoints with a larger condition number are singular
   double verify_condition = 1e6;   // above it, nonsingularity is checked by Newton in double-double
