@@ -152,6 +152,8 @@ struct BadCase {
   const char* message;     // part of the error
 };
 
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+
 class SolveSystemCliBadInput : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(SolveSystemCliBadInput, ExitsWithCode2AndSaysWhy) {
