@@ -4,7 +4,11 @@ function(sixbar_configure_target target)
   set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF)
   target_compile_options(${target} PRIVATE
     -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
-    -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference)
+    -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference
+    # Complex products and quotients inline, without the C99 Annex G inf/NaN recovery (a branch and a
+    # library call per product otherwise): the numerics keep |z| far below 1e154 and treat non-finite
+    # values as failures themselves. 1.8x on katsura-10 (docs/homotopy.md), 1.9x on Stephenson II paths.
+    -fcx-limited-range)
   if(SIXBAR_NATIVE)
     # AVX-512 is left out: GCC 12 raises false -Wmaybe-uninitialized warnings inside Eigen's AVX-512
     # complex kernels, and the small fixed-size work here gains nothing from it over AVX2 + FMA.

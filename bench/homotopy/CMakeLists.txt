@@ -3,5 +3,3 @@ add_executable(tracker_bench tracker_bench.cc)
 target_include_directories(tracker_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/homotopy)
 target_link_libraries(tracker_bench PRIVATE sixbar_homotopy benchmark::benchmark)
 sixbar_configure_target(tracker_bench)
-# As for the library: the test systems' complex arithmetic without Annex G recovery (src/homotopy).
-target_compile_options(tracker_bench PRIVATE -fcx-limited-range)
