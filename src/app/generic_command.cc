@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 struct GenericFlags {
   std::string out, checkpoint, budget;
-  int threads = 0;
+  int threads = 0, nodes = 4;
   std::uint64_t seed = 1;
   std::size_t target_orbits = 0;
   double checkpoint_seconds = 30;
@@ -45,6 +45,7 @@ void run_generic(const GenericFlags& flags) {
   options.checkpoint = flags.checkpoint.empty() ? fs::path(out.string() + ".checkpoint") : fs::path(flags.checkpoint);
   options.resume = flags.resume;
   options.checkpoint_seconds = flags.checkpoint_seconds;
+  options.nodes = flags.nodes;
   if (!flags.budget.empty()) options.budget_seconds = parse_duration_seconds(flags.budget, "--budget");
   if (flags.resume && !fs::exists(options.checkpoint))
     throw io::InputError("--resume: no checkpoint at " + options.checkpoint.string());
@@ -78,6 +79,9 @@ const CommandRegistration generic_registration({"generic", 40, [](CLI::App& app)
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   command->add_option("--seed", flags->seed, "Random seed of the start pair and the loops");
+  command->add_option("--nodes", flags->nodes, "Parameter points of the complete monodromy graph")
+      ->capture_default_str()
+      ->check(CLI::Range(3, 8));
   command->add_option("--target-orbits", flags->target_orbits, "Stop once this many orbits are known");
   command->add_flag("--quiet", flags->quiet, "No progress line on stderr");
   command->callback([flags] { run_generic(*flags); });

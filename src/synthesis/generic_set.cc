@@ -43,6 +43,7 @@ GenericSet compute_generic_set(const GenericSetOptions& options) {
   mono.checkpoint_seconds = options.checkpoint_seconds;
   mono.progress = options.progress;
   mono.tracker = options.tracker;
+  mono.nodes = options.nodes;
   mono.random_parameters = [](std::mt19937_64& rng) { return random_stephenson_parameters(rng); };
 
   homotopy::MonodromyResult result;

@@ -38,7 +38,17 @@ struct GenericSetOptions {
   double checkpoint_seconds = 30;
   bool resume = false;                // continue from `checkpoint`
   std::function<void(const homotopy::MonodromyProgress&)> progress;
-  homotopy::TrackerOptions tracker;
+  int nodes = 4;  // of the monodromy graph
+  // Looser than the defaults: on generic complex parameters every path was measured to retrace itself
+  // with these (docs/generic-set.md), with about 25% fewer steps; a jump would still land on a solution.
+  homotopy::TrackerOptions tracker = monodromy_tracker_options();
+
+  static homotopy::TrackerOptions monodromy_tracker_options() {
+    homotopy::TrackerOptions o;
+    o.predictor_target = 1e-3;
+    o.max_first_correction = 0.05;
+    return o;
+  }
 };
 
 // Runs monodromy from a random start pair (or resumes). Throws io::InputError for a bad checkpoint.
