@@ -7,7 +7,7 @@ function(sixbar_configure_target target)
     -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference
     # Complex products and quotients inline, without the C99 Annex G inf/NaN recovery (a branch and a
     # library call per product otherwise): the numerics keep |z| far below 1e154 and treat non-finite
-    # values as failures themselves. 1.8x on katsura-10 (docs/homotopy.md), 1.9x on Stephenson II paths.
+    # values as failures themselves. Measured 1.8x on katsura-10 (docs/homotopy.md).
     -fcx-limited-range)
   if(SIXBAR_NATIVE)
     # AVX-512 is left out: GCC 12 raises false -Wmaybe-uninitialized warnings inside Eigen's AVX-512
