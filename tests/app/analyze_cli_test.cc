@@ -14,35 +14,16 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_support.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using Result = sixbar::test::CommandRun;
+Result sixbar(const std::string& arguments) { return sixbar::test::run_sixbar(arguments); }
 using Json = nlohmann::json;
 
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-Result sixbar(const std::string& arguments) {
-  const std::string command = std::string("'") + SIXBAR_BINARY_DIR + "/sixbar' " + arguments + " 2>&1";
-  Result r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buffer;
-  std::size_t got;
-  while ((got = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), got);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "sixbar_analyze_cli_test" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return sixbar::test::scratch_dir("sixbar_analyze_cli_test", name); }
 
 std::string example(const std::string& file) { return std::string(SIXBAR_SOURCE_DIR) + "/examples/" + file; }
 

@@ -12,36 +12,16 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_support.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using CommandRun = sixbar::test::CommandRun;
+using sixbar::test::run_sixbar;
 using Json = nlohmann::json;
 
-struct CommandRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-CommandRun run_sixbar(const std::string& arguments) {
-  const std::string command = std::string("'") + SIXBAR_BINARY_DIR + "/sixbar' " + arguments + " 2>&1";
-  CommandRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer;
-  std::size_t got;
-  while ((got = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), got);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
-
-fs::path scratch(const std::string& name) {
-  // One folder per process, so concurrent runs of the suite (two build folders) do not collide.
-  const fs::path dir = fs::temp_directory_path() / ("sixbar_fit_cli_test_" + std::to_string(getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return sixbar::test::scratch_dir("sixbar_fit_cli_test", name); }
 
 Json magpie() {
   std::ifstream in(std::string(SIXBAR_SOURCE_DIR) + "/data/magpie/motion.json");

@@ -13,40 +13,19 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_support.h"
+
 #include "io/solutions_file.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using CliRun = sixbar::test::CommandRun;
+using sixbar::test::run_sixbar;
 using Json = nlohmann::json;
 using Complex = std::complex<double>;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-CliRun run_sixbar(const std::string& arguments) {
-  const std::string command = std::string("'") + SIXBAR_BINARY_DIR + "/sixbar' " + arguments + " 2>&1";
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer;
-  std::size_t got;
-  while ((got = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), got);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
-
-fs::path scratch(const std::string& name) {
-  std::string base = "sixbar_solve_system_cli_test_";
-  base += std::to_string(::getpid());
-  const fs::path dir = fs::temp_directory_path() / base / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return sixbar::test::scratch_dir("sixbar_solve_system_cli_test", name); }
 
 fs::path write_file(const fs::path& path, const std::string& text) {
   std::ofstream(path) << text;
