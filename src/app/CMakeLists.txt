@@ -8,6 +8,7 @@ add_executable(sixbar
   generic_command.cc
   synthesize_command.cc
   analyze_command.cc
+  verify_command.cc
   mpi_context.cc
 )
 target_include_directories(sixbar PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -15,3 +15,7 @@ sixbar_test(generic_cli_test
   SOURCES generic_cli_test.cc
   DEPS sixbar_synthesis)
 add_dependencies(generic_cli_test sixbar)
+sixbar_test(verify_cli_test
+  SOURCES verify_cli_test.cc
+  DEPS sixbar_synthesis nlohmann_json::nlohmann_json)
+add_dependencies(verify_cli_test sixbar)
