@@ -24,6 +24,7 @@
 #include "mechanism/planting.h"
 #include "mechanism/synthesis_system.h"
 #include "synthesis/generic_set.h"
+#include "synthesis/planted_preimage.h"
 #include "synthesis/synthesize.h"
 
 namespace {
@@ -113,25 +114,14 @@ int main(int argc, char** argv) {
 
     // The exact solution of the task as rounded to double, refined in double-double (condition 1e8 to
     // 1e12: the unrounded linkage can be 1e-5 away from it), and its preimage at the generic parameters
-    // along the arc that synthesis tracks back (gamma and 1 / gamma trace one arc).
-    homotopy::ParameterHomotopy to_generic(system, std::vector<Complex>(task.begin(), task.end()), generic.parameters,
-                                           1.0 / homotopy::gamma_from_seed(options.seed));
-    homotopy::TrackerOptions careful = synthesis::SynthesisOptions::careful_tracker_options();
-    careful.double_double_pass = true;
-    careful.max_steps = 20000;
-    homotopy::Tracker tracker(to_generic, careful);
-    mechanism::Unknowns x = planted->linkage.unknowns();
-    homotopy::PathResult exact = tracker.refine(x.data(), 1.0);
-    const mechanism::Linkage target = homotopy::is_success(exact.code)
-                                          ? mechanism::linkage_from_unknowns([&] {
-                                              mechanism::Unknowns u;
-                                              std::copy(exact.x.begin(), exact.x.end(), u.begin());
-                                              return u;
-                                            }())
-                                          : planted->linkage;
+    // along the arc that synthesis tracks back (synthesis::planted_preimage).
+    const synthesis::PlantedPreimage planted_path =
+        synthesis::planted_preimage(task, planted->linkage, generic, options.seed, /*track_preimage=*/with_preimage);
+    const homotopy::PathResult& exact = planted_path.at_task;
+    const mechanism::Linkage target = homotopy::is_success(exact.code) ? planted_path.linkage() : planted->linkage;
     synthesis::GenericSet set = generic;
     if (with_preimage) {
-      homotopy::PathResult pre = tracker.track(exact.x.data());
+      const homotopy::PathResult& pre = planted_path.preimage;
       if (homotopy::is_success(pre.code))
         set.representatives.insert(set.representatives.end(), pre.x.begin(), pre.x.end());
       else

@@ -6,13 +6,13 @@
 
 #include <gtest/gtest.h>
 
-#include "homotopy/parameter_homotopy.h"
-#include "homotopy/tracker.h"
+#include "homotopy/path_result.h"
 #include "mechanism/planting.h"
 #include "mechanism/synthesis_system.h"
 #include "mpi_test_session.h"
 #include "parallel/mpi_remote_tracking.h"
 #include "synthesis/generic_set.h"
+#include "synthesis/planted_preimage.h"
 #include "synthesis/synthesize.h"
 
 namespace sixbar::parallel {
@@ -49,16 +49,11 @@ TEST(MpiSynthesis, PlantedTaskGivesTheThreadedCountsAndLinkages) {
   options.threads = 2;
   options.seed = 1;
   const mechanism::SynthesisSystem system;
-  homotopy::ParameterHomotopy to_generic(system, std::vector<Complex>(task.begin(), task.end()), generic.parameters,
-                                         1.0 / homotopy::gamma_from_seed(options.seed));
-  homotopy::TrackerOptions careful = synthesis::SynthesisOptions::careful_tracker_options();
-  careful.double_double_pass = true;
-  careful.max_steps = 20000;
-  homotopy::Tracker tracker(to_generic, careful);
-  const mechanism::Unknowns x = planted->linkage.unknowns();
-  const homotopy::PathResult exact = tracker.refine(x.data(), 1.0);
+  const synthesis::PlantedPreimage planted_path =
+      synthesis::planted_preimage(task, planted->linkage, generic, options.seed);
+  const homotopy::PathResult& exact = planted_path.at_task;
   ASSERT_TRUE(homotopy::is_success(exact.code));
-  const homotopy::PathResult pre = tracker.track(exact.x.data());
+  const homotopy::PathResult& pre = planted_path.preimage;
   ASSERT_TRUE(homotopy::is_success(pre.code)) << homotopy::to_string(pre.code);
   generic.representatives.insert(generic.representatives.end(), pre.x.begin(), pre.x.end());
 
@@ -83,11 +78,7 @@ TEST(MpiSynthesis, PlantedTaskGivesTheThreadedCountsAndLinkages) {
     EXPECT_EQ(mixed.linkages[k].path, threaded.linkages[k].path);
     EXPECT_EQ(mixed.linkages[k].member, threaded.linkages[k].member);
   }
-  const mechanism::Linkage exact_linkage = mechanism::linkage_from_unknowns([&] {
-    mechanism::Unknowns u;
-    std::copy(exact.x.begin(), exact.x.end(), u.begin());
-    return u;
-  }());
+  const mechanism::Linkage exact_linkage = planted_path.linkage();
   double best = 1e300;
   for (const auto& s : mixed.linkages) best = std::min(best, distance(s.linkage, exact_linkage));
   EXPECT_LT(best, 1e-8) << "the planted linkage is not among the " << b.physical << " physical solutions";

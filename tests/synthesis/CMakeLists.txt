@@ -2,3 +2,6 @@
 sixbar_test(synthesis_test
   SOURCES synthesis_test.cc
   DEPS sixbar_synthesis)
+sixbar_test(planted_preimage_test
+  SOURCES planted_preimage_test.cc
+  DEPS sixbar_synthesis)

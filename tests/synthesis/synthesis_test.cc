@@ -5,14 +5,13 @@
 
 #include <gtest/gtest.h>
 
-#include "homotopy/parameter_homotopy.h"
 #include "homotopy/solution_store.h"
-#include "homotopy/tracker.h"
 #include "io/input_error.h"
 #include "mechanism/planting.h"
 #include "mechanism/symmetry.h"
 #include "mechanism/synthesis_system.h"
 #include "synthesis/generic_set.h"
+#include "synthesis/planted_preimage.h"
 #include "synthesis/start_pair.h"
 #include "synthesis/synthesize.h"
 
@@ -101,7 +100,6 @@ TEST(GenericSet, FileRoundTripAndExport) {
 // 1 / gamma trace one arc; another arc may permute the endpoints, which only a complete set absorbs).
 TEST(Synthesis, FindsPlantedLinkages) {
   GenericSet generic = small_generic_set(10);
-  mechanism::SynthesisSystem system;
   std::mt19937_64 rng(2024);
   int found = 0, cases = 3;
   for (int c = 0; c < cases; ++c) {
@@ -114,17 +112,12 @@ TEST(Synthesis, FindsPlantedLinkages) {
     SynthesisOptions options;
     options.threads = 2;
     options.seed = static_cast<std::uint64_t>(c + 1);
-    homotopy::ParameterHomotopy to_generic(system, std::vector<Complex>(task.begin(), task.end()), generic.parameters,
-                                           1.0 / homotopy::gamma_from_seed(options.seed));
-    homotopy::TrackerOptions careful = SynthesisOptions::careful_tracker_options();
-    careful.double_double_pass = true;
-    careful.max_steps = 20000;
-    homotopy::Tracker tracker(to_generic, careful);
     // The task is rounded to double, and the planted solution is badly conditioned (1e8 to 1e12): the
     // exact solution of the rounded task, refined in double-double, is what synthesis must return.
-    homotopy::PathResult exact = tracker.refine(x.data(), 1.0);
+    const PlantedPreimage planted_path = planted_preimage(task, planted->linkage, generic, options.seed);
+    const homotopy::PathResult& exact = planted_path.at_task;
     ASSERT_TRUE(homotopy::is_success(exact.code));
-    homotopy::PathResult pre = tracker.track(exact.x.data());
+    const homotopy::PathResult& pre = planted_path.preimage;
     ASSERT_TRUE(homotopy::is_success(pre.code)) << homotopy::to_string(pre.code);
     GenericSet with_planted = generic;
     with_planted.representatives.insert(with_planted.representatives.end(), pre.x.begin(), pre.x.end());
@@ -134,7 +127,7 @@ TEST(Synthesis, FindsPlantedLinkages) {
     double best = 1e300;
     for (const auto& s : result.linkages) {
       const auto& L = s.linkage;
-      const mechanism::Linkage P = mechanism::linkage_from_unknowns(as_unknowns(exact.x.data()));
+      const mechanism::Linkage P = planted_path.linkage();
       double d = std::max({std::abs(L.C - P.C), std::abs(L.D - P.D), std::abs(L.F - P.F), std::abs(L.G - P.G),
                            std::abs(L.H - P.H)});
       best = std::min(best, d);

@@ -1,0 +1,66 @@
+// synthesis::planted_preimage: the planted linkage's path at the generic parameters. Tracked forward by
+// synthesize (a set of that one orbit), it returns the planted linkage; no monodromy is needed.
+#include <algorithm>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "mechanism/planting.h"
+#include "mechanism/synthesis_system.h"
+#include "synthesis/planted_preimage.h"
+#include "synthesis/start_pair.h"
+#include "synthesis/synthesize.h"
+
+namespace sixbar::synthesis {
+namespace {
+
+double distance(const mechanism::Linkage& a, const mechanism::Linkage& b) {
+  return std::max({std::abs(a.C - b.C), std::abs(a.D - b.D), std::abs(a.F - b.F), std::abs(a.G - b.G),
+                   std::abs(a.H - b.H)});
+}
+
+TEST(PlantedPreimage, SynthesisFromThePreimageReturnsThePlantedLinkage) {
+  GenericSet generic;  // the parameters of a generic set (sixbar generic --seed 7), no orbits
+  generic.parameters = random_start_pair(7).parameters;
+  std::mt19937_64 rng(2024);
+  const auto planted = mechanism::plant_task(rng);
+  ASSERT_TRUE(planted.has_value());
+  const mechanism::Parameters task = mechanism::task_parameters(planted->tasks);
+  SynthesisOptions options;
+  options.threads = 1;
+  options.seed = 1;
+
+  const PlantedPreimage p = planted_preimage(task, planted->linkage, generic, options.seed);
+  ASSERT_TRUE(p.ok()) << homotopy::to_string(p.at_task.code) << ", " << homotopy::to_string(p.preimage.code);
+  // At the task: a solution of the rounded task near the planted linkage; at the generic parameters: a
+  // solution there, and not a physical one.
+  EXPECT_GT(p.at_task.condition, 1e3);
+  EXPECT_LT(distance(p.linkage(), planted->linkage), 1e-3);
+  mechanism::Unknowns at_task, pre;
+  std::copy(p.at_task.x.begin(), p.at_task.x.end(), at_task.begin());
+  std::copy(p.preimage.x.begin(), p.preimage.x.end(), pre.begin());
+  EXPECT_LT(mechanism::relative_residual(at_task, task), 1e-12);
+  mechanism::Parameters base;
+  std::copy(generic.parameters.begin(), generic.parameters.end(), base.begin());
+  EXPECT_LT(mechanism::relative_residual(pre, base), 1e-12);
+  EXPECT_FALSE(mechanism::is_physical(pre, 1e-6));
+
+  // Only the refinement: the same point at the task, bit for bit, and no path tracked.
+  const PlantedPreimage only =
+      planted_preimage(task, planted->linkage, generic, options.seed, /*track_preimage=*/false);
+  EXPECT_EQ(only.at_task.x, p.at_task.x);
+  EXPECT_TRUE(only.preimage.x.empty());
+  EXPECT_FALSE(only.ok());
+
+  // Forward along synthesize's arc (the same gamma) from the preimage alone: the planted linkage.
+  GenericSet one = generic;
+  one.representatives = p.preimage.x;
+  const SynthesisResult result = synthesize(task, one, options);
+  EXPECT_EQ(result.summary.paths, 1u);
+  double best = 1e300;
+  for (const auto& s : result.linkages) best = std::min(best, distance(s.linkage, p.linkage()));
+  EXPECT_LT(best, 1e-8) << result.summary.physical << " physical solutions";
+}
+
+}  // namespace
+}  // namespace sixbar::synthesis
