@@ -40,6 +40,7 @@ struct Tracker::Core {
   std::vector<int> sample_count;
   bool noisy = false;  // this path's corrector has met round-off: residuals in double-double from now on
   int steps = 0, rejected = 0;
+  int large_since = -1;    // steps + rejected when |x| first passed large_norm (-1: not yet)
   double step = 0;         // current step length in |t|
   double path_length = 1;  // |t_start - t_end|
   S t_reached;             // where the last segment stopped
@@ -157,6 +158,7 @@ struct Tracker::Core {
     int used = 0;
     while (s < 1) {
       if (used >= budget || steps + rejected >= o.max_steps) return PathCode::too_many_steps;
+      if (large_since >= 0 && steps + rejected - large_since >= o.large_norm_steps) return PathCode::too_many_steps;
       double hs = std::min(std::min(step, o.max_step * L) / L, 1.0 - s);
       const bool last = s + hs >= 1.0 - 1e-12;
       if (last) hs = 1.0 - s;
@@ -196,6 +198,7 @@ struct Tracker::Core {
         lin->solve(k1.data());
         const double norm = max_abs(v);
         if (norm > o.stop_norm) return PathCode::at_infinity;
+        if (large_since < 0 && norm > o.large_norm) large_since = steps + rejected;
         if (before_endgame && norm > o.divergence_test_norm && divergence_test(v, t_new))
           return PathCode::at_infinity;
         // RK4's local error is O(h^5): aim the first Newton update at predictor_target.
@@ -339,6 +342,7 @@ struct Tracker::Core {
   // the last point reached. `code` is set on `failed`.
   Outcome run(S t_start, S t_end, PathCode& code) {
     steps = rejected = 0;
+    large_since = -1;
     cycle = 1;
     noisy = false;
     t_target = t_end;

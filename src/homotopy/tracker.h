@@ -42,6 +42,12 @@ struct TrackerOptions {
   double divergence_test_norm = std::numeric_limits<double>::infinity();
   double divergence_test_ratio = 0.3;
   int divergence_test_samples = 3;
+  // A path whose |x|_inf has passed large_norm gets at most large_norm_steps more steps (accepted and
+  // rejected), then stops as too_many_steps at its last point. Near a real synthesis task, diverging
+  // paths slow down to thousands of steps a decade beyond |x| ~ 1e2..1e3 (close approaches of other
+  // paths, round-off of the degree-8 terms). Infinite norm: off.
+  double large_norm = std::numeric_limits<double>::infinity();
+  int large_norm_steps = 1000;
   // Endgame.
   double endgame_start = 0.1;      // relative distance |t - t_end| / |t_start - t_end| where it begins
   double endgame_ratio = 0.1;      // checkpoints at endgame_start * ratio^k

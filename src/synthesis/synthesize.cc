@@ -21,7 +21,8 @@ homotopy::TrackerOptions SynthesisOptions::first_tracker_options() {
 homotopy::TrackerOptions SynthesisOptions::careful_tracker_options() {
   homotopy::TrackerOptions o;
   // Measured on planted tasks (bench/synthesis/planted_synthesis_bench, docs/benchmarks.md): from 1e-7
-  // to 1e-5 the same endpoints, at half the steps.
+  // to 1e-5 the same endpoints, at half the steps. 1e-4 (0.7 of the steps again) lost one physical
+  // linkage of 20 planted tasks (2000 paths each).
   o.predictor_target = 1e-5;
   o.max_first_correction = 1e-3;
   o.endgame_start = 1e-12;  // no endgame: see the note on SynthesisOptions
@@ -34,6 +35,16 @@ homotopy::TrackerOptions SynthesisOptions::careful_tracker_options() {
   // 100 and 3 samples none of 460 finite endpoints of 1000 paths was lost.
   o.divergence_test_norm = 100;
   o.divergence_test_samples = 3;
+  // Sampling twice a decade (0.5) ends diverging paths ~0.6 decade earlier, but lost 9 finite orbits of
+  // 2000 paths at one planted task: finite endpoints at |x| ~ 1e2..1e3 grow like a power for a decade.
+  // Beyond |x| = 100 (SynthesisOptions::retry_norm) a path gets 3000 more steps; where it then stands
+  // above retry_norm it is counted at infinity. Diverging paths near a real task slow down to thousands
+  // of steps a decade there (close approaches of other paths in t, round-off of the degree-8 terms), and
+  // spent the rest of the 10,000-step budget: 80% of the final stretch's time. Finite endpoints at
+  // |x| ~ 1e3 exist (about 1% of them) and need up to ~2300 steps past |x| = 100: with 300 and 1000,
+  // 3 and 1 of them were lost on 3000 paths of 5 tasks, with 3000 none (docs/benchmarks.md).
+  o.large_norm = 100;
+  o.large_norm_steps = 3000;
   return o;
 }
 
@@ -150,6 +161,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   std::vector<std::size_t> retry;  // indices into near_path
   solve.tracker = options.final_tracker;
   solve.tracker.stop_norm = std::min(solve.tracker.stop_norm, options.divergence_norm);
+  solve.tracker.large_norm = std::min(solve.tracker.large_norm, options.retry_norm);
   auto start_near = [&](const std::vector<std::size_t>& which) {
     return [&, which_ptr = &which](std::size_t i, Complex* x) {
       const auto from = near.begin() + static_cast<std::ptrdiff_t>(10 * near_path[(*which_ptr)[i]]);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -405,6 +406,36 @@ TEST(Tracker, DivergenceTestWhileTrackingStopsDivergingPathsAndKeepsTheFiniteOne
     if (e.result.code != PathCode::at_infinity) continue;
     EXPECT_GT(std::abs(e.result.t), 0.0);  // stopped before t = 0
   }
+}
+
+// The step budget beyond large_norm: a diverging path stops as too_many_steps within large_norm_steps
+// steps of passing it, above it, short of t = 0; the finite solution (|x| = 1.4 < large_norm) is kept.
+TEST(Tracker, LargeNormBudgetStopsDivergingPathsAndKeepsTheFiniteOne) {
+  const OneFiniteThreeAtInfinity f;
+  SolveOptions late;
+  late.tracker.endgame_start = 1e-8;
+  late.tracker.double_double_pass = false;
+  late.tracker.large_norm = 10;
+  late.tracker.large_norm_steps = 3;
+  const Collected c = solve_all(f, {}, late);
+  ASSERT_EQ(c.distinct.size(), 1u);
+  EXPECT_LT(distance(c.distinct[0], {1.0, 1.0}), 1e-12);
+  int budgeted = 0;
+  for (const Endpoint& e : c.endpoints) {
+    if (is_success(e.result.code)) continue;
+    EXPECT_EQ(e.result.code, PathCode::too_many_steps);
+    double norm = 0;
+    for (const Complex& v : e.result.x) norm = std::max(norm, std::abs(v));
+    EXPECT_GT(norm, 10.0);
+    EXPECT_GT(std::abs(e.result.t), 1e-8);
+    ++budgeted;
+  }
+  EXPECT_EQ(budgeted, 3);
+  // Without the budget the same paths run into the endgame (more steps) and are at infinity there.
+  SolveOptions unbudgeted = late;
+  unbudgeted.tracker.large_norm = std::numeric_limits<double>::infinity();
+  const Collected u = solve_all(f, {}, unbudgeted);
+  EXPECT_EQ(u.summary.at_infinity, 3u);
 }
 
 }  // namespace
