@@ -126,7 +126,8 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
   // Remote slots take batches of consecutive paths (one round trip per batch); a batch is small enough
   // that the slots and the local threads all stay busy to the end.
   const auto* parameter_homotopy = dynamic_cast<const ParameterHomotopy*>(&h);
-  const int num_slots = options.remote && parameter_homotopy && num_paths > 0 ? options.remote->slots() : 0;
+  const int num_slots =
+      options.remote && parameter_homotopy && num_paths > 0 && !options.start_time ? options.remote->slots() : 0;
   const std::size_t max_batch =
       std::clamp<std::size_t>(num_paths / (8 * static_cast<std::size_t>(num_threads + num_slots)), 1, 64);
   // The reorder buffer: a ring of `window` slots; a worker takes path i only once i < next + window.
@@ -230,7 +231,7 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
       done[0].path = first;
       try {
         start(first, x0.data());
-        done[0].result = tracker->track(x0.data(), 1.0, 0.0);
+        done[0].result = tracker->track(x0.data(), options.start_time ? options.start_time(first) : Complex(1.0), 0.0);
       } catch (...) {
         return fail();
       }

@@ -29,6 +29,9 @@ struct SolveOptions {
   // consecutive paths. The remote side tracks with the default linear solve of the system. Endpoints, the
   // summary's counts and the sink's calls are the same as without it; only the wall time changes.
   RemoteTracking* remote = nullptr;
+  // Where each path starts, if not at t = 1 (retracking paths from where an earlier pass stopped them).
+  // Such paths are tracked by the local threads only (the remote protocol carries start points, not t).
+  std::function<Complex(std::size_t path)> start_time;
 };
 
 struct Endpoint {

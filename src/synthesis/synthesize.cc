@@ -159,6 +159,8 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
     return n;
   };
   std::vector<std::size_t> retry;  // indices into near_path
+  std::vector<Complex> retry_x;    // where each stopped, 10 values a path
+  std::vector<Complex> retry_t;
   solve.tracker = options.final_tracker;
   solve.tracker.stop_norm = std::min(solve.tracker.stop_norm, options.divergence_norm);
   solve.tracker.large_norm = std::min(solve.tracker.large_norm, options.retry_norm);
@@ -182,12 +184,23 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
           ++at_infinity;  // out of steps while growing (see retry_norm)
         } else {
           retry.push_back(e.path);
+          retry_x.insert(retry_x.end(), r.x.begin(), r.x.end());
+          retry_t.push_back(r.t);
         }
       });
+  // The retry starts where the path stopped: tracking the whole stretch again met the same trouble (a
+  // planted linkage of condition 1.7e12 was lost so, its path stopped at t = 2e-12 short of it in double;
+  // from there the double-double pass reaches it in 100 steps).
   solve.tracker.double_double_pass = true;
   solve.tracker.max_steps = options.retry_max_steps;
+  solve.start_time = [&](std::size_t i) { return retry_t[i]; };
   homotopy::SolveSummary s3 = homotopy::track_paths(
-      final_stretch, retry.size(), start_near(retry), solve, [&](const homotopy::Endpoint& e) {
+      final_stretch, retry.size(),
+      [&](std::size_t i, Complex* x) {
+        std::copy(retry_x.begin() + static_cast<std::ptrdiff_t>(10 * i),
+                  retry_x.begin() + static_cast<std::ptrdiff_t>(10 * i + 10), x);
+      },
+      solve, [&](const homotopy::Endpoint& e) {
         const auto& r = e.result;
         if (r.code == homotopy::PathCode::success) return accept(r, near_path[retry[e.path]]);
         // Without an endgame, a path that stops short of t = 0 near it meets a singular endpoint.

@@ -298,6 +298,46 @@ TEST(ParameterHomotopy, FindsAPlantedSolutionAndTracksItBack) {
   EXPECT_EQ(found, 1);
 }
 
+// SolveOptions::start_time: paths resumed where a first pass stopped them (at t = 0.3, the points that
+// pass reached) end where the uninterrupted paths do.
+TEST(Solve, PathsStartAtTheirOwnStartTime) {
+  std::mt19937_64 rng(21);
+  const Katsura f(3, true);
+  const auto p_start = random_vector(rng, 4), p_target = random_vector(rng, 4);
+  std::vector<std::vector<Complex>> start;
+  solve_total_degree(f, p_start, {}, [&](const Endpoint& e) {
+    if (is_success(e.result.code) && !e.duplicate) start.push_back(e.result.x);
+  });
+  ASSERT_EQ(start.size(), 8u);
+  const ParameterHomotopy h(f, p_start, p_target, Complex(0.6, 0.8));
+  Tracker tracker(h);
+  std::vector<std::vector<Complex>> halfway, full;
+  std::vector<Complex> times;
+  for (const auto& x : start) {
+    halfway.push_back(tracker.track(x.data(), 1.0, 0.3).x);
+    full.push_back(tracker.track(x.data()).x);
+    times.push_back(Complex(0.3));
+  }
+  SolveOptions options;
+  options.threads = 2;
+  options.start_time = [&](std::size_t path) { return times[path]; };
+  auto from_halfway = [&](std::size_t path, Complex* x) { std::copy(halfway[path].begin(), halfway[path].end(), x); };
+  std::size_t count = 0;
+  track_paths(h, start.size(), from_halfway, options, [&](const Endpoint& e) {
+    ASSERT_TRUE(is_success(e.result.code));
+    EXPECT_LT(distance(e.result.x, full[e.path]), 1e-10);
+    ++count;
+  });
+  EXPECT_EQ(count, 8u);
+  // Started at t = 1 from the points at t = 0.3, the paths do not end there.
+  options.start_time = nullptr;
+  std::size_t elsewhere = 0;
+  track_paths(h, start.size(), from_halfway, options, [&](const Endpoint& e) {
+    elsewhere += !is_success(e.result.code) || distance(e.result.x, full[e.path]) > 1e-6;
+  });
+  EXPECT_GT(elsewhere, 0u);
+}
+
 // A solver that counts its factorizations and delegates to dense LU: the stand-in for a structured one.
 template <class S>
 class CountingSolver final : public LinearSolverT<S> {
