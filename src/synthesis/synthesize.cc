@@ -188,12 +188,15 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
           retry_t.push_back(r.t);
         }
       });
-  // The retry starts where the path stopped: tracking the whole stretch again met the same trouble (a
-  // planted linkage of condition 1.7e12 was lost so, its path stopped at t = 2e-12 short of it in double;
-  // from there the double-double pass reaches it in 100 steps).
+  // The retry starts where the path stopped (a planted linkage of condition 1.7e12 was lost when it
+  // retracked the whole stretch: its path stopped at t = 2e-12 short of it in double, and from there the
+  // double-double pass reaches it in 100 steps); a path that does not end finite so is retracked once
+  // more over the whole stretch (that found a finite endpoint the resumed path missed, of 40,000 paths).
   solve.tracker.double_double_pass = true;
   solve.tracker.max_steps = options.retry_max_steps;
   solve.start_time = [&](std::size_t i) { return retry_t[i]; };
+  std::vector<std::size_t> again;  // indices into retry
+  std::vector<homotopy::PathResult> resumed(retry.size());
   homotopy::SolveSummary s3 = homotopy::track_paths(
       final_stretch, retry.size(),
       [&](std::size_t i, Complex* x) {
@@ -201,9 +204,20 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
                   retry_x.begin() + static_cast<std::ptrdiff_t>(10 * i + 10), x);
       },
       solve, [&](const homotopy::Endpoint& e) {
-        const auto& r = e.result;
-        if (r.code == homotopy::PathCode::success) return accept(r, near_path[retry[e.path]]);
-        // Without an endgame, a path that stops short of t = 0 near it meets a singular endpoint.
+        if (e.result.code == homotopy::PathCode::success) return accept(e.result, near_path[retry[e.path]]);
+        resumed[e.path] = e.result;
+        again.push_back(e.path);
+      });
+  solve.start_time = nullptr;
+  std::vector<std::size_t> again_near(again.size());
+  for (std::size_t k = 0; k < again.size(); ++k) again_near[k] = retry[again[k]];
+  homotopy::SolveSummary s4 = homotopy::track_paths(
+      final_stretch, again.size(), start_near(again_near), solve, [&](const homotopy::Endpoint& e) {
+        const auto& whole = e.result;
+        if (whole.code == homotopy::PathCode::success) return accept(whole, near_path[again_near[e.path]]);
+        // Classified by the resumed attempt, which got further. Without an endgame, a path that stops
+        // short of t = 0 near it meets a singular endpoint.
+        const auto& r = resumed[again[e.path]];
         if (r.code == homotopy::PathCode::at_infinity || norm_of(r.x) > options.divergence_norm) {
           ++at_infinity;
         } else if (r.code == homotopy::PathCode::singular || std::abs(r.t) < 1e-3 * c) {
@@ -213,14 +227,15 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
         }
       });
   summary.final_retried = retry.size();
-  summary.seconds_final = s2.seconds + s3.seconds;
+  summary.seconds_final = s2.seconds + s3.seconds + s4.seconds;
   result.summary.paths = starts.size();
   result.summary.finite_nonsingular = finite.size();
   result.summary.physical = result.linkages.size();
   result.summary.at_infinity = at_infinity;
   result.summary.singular = singular;
   result.summary.failed = failed;
-  result.summary.double_double = s1.double_double + s1b.double_double + s2.double_double + s3.double_double;
+  result.summary.double_double =
+      s1.double_double + s1b.double_double + s2.double_double + s3.double_double + s4.double_double;
   result.summary.seconds = summary.seconds_first + summary.seconds_final;
   return result;
 }
