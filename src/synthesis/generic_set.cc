@@ -7,6 +7,7 @@
 #include "homotopy/set_file.h"
 #include "homotopy/solve.h"
 #include "io/input_error.h"
+#include "mechanism/newton.h"
 #include "mechanism/synthesis_system.h"
 #include "synthesis/start_pair.h"
 #include "mechanism/symmetry.h"
@@ -15,6 +16,8 @@ namespace sixbar::synthesis {
 namespace {
 
 constexpr const char* kKind = "generic-solution-set";
+// Group images with a larger mechanism::relative_residual are refined by Newton (OrbitExpander).
+constexpr double kImageResidual = 1e-10;
 
 const char* kUnknownNames[10] = {"C", "D", "F", "G", "H", "Cb", "Db", "Fb", "Gb", "Hb"};
 
@@ -118,10 +121,40 @@ GenericSet load_generic_set(const std::filesystem::path& path) {
   return set;
 }
 
+OrbitExpander::OrbitExpander(const std::vector<Complex>& parameters)
+    : p_dd_(parameters.begin(), parameters.end()) {
+  std::copy(parameters.begin(), parameters.end(), p_.begin());
+}
+
+int OrbitExpander::expand(const Complex* representative, Complex* out) const {
+  if (!group_.orbit(representative, out)) {
+    std::copy(representative, representative + 10, out);
+    return 1;
+  }
+  mechanism::NewtonOptions dd_newton;
+  dd_newton.step_tolerance = 1e-28;
+  dd_newton.max_iterations = 8;
+  homotopy::ComplexDD x_dd[10];
+  for (int k = 1; k < 6; ++k) {
+    Complex* x = out + 10 * k;
+    mechanism::Unknowns u;
+    std::copy(x, x + 10, u.begin());
+    const double before = mechanism::relative_residual(u, p_);
+    if (!(before > kImageResidual)) continue;
+    // Newton in double-double, kept where it converged to a smaller residual.
+    for (int j = 0; j < 10; ++j) x_dd[j] = homotopy::ComplexDD(x[j]);
+    if (mechanism::newton_refine(system_, p_dd_.data(), x_dd, dd_newton).code != mechanism::NewtonCode::converged)
+      continue;
+    for (int j = 0; j < 10; ++j) u[j] = homotopy::to_double(x_dd[j]);
+    if (mechanism::relative_residual(u, p_) < before) std::copy(u.begin(), u.end(), x);
+  }
+  return 6;
+}
+
 std::vector<Complex> expand_orbits(const GenericSet& set) {
-  mechanism::StephensonGroupAction group;
+  const OrbitExpander expander(set.parameters);
   std::vector<Complex> out(set.solutions() * 10);
-  for (std::size_t i = 0; i < set.orbits(); ++i) group.orbit(&set.representatives[10 * i], &out[60 * i]);
+  for (std::size_t i = 0; i < set.orbits(); ++i) expander.expand(&set.representatives[10 * i], &out[60 * i]);
   return out;
 }
 

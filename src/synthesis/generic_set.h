@@ -12,6 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "homotopy/monodromy.h"
+#include "mechanism/symmetry.h"
+#include "mechanism/synthesis_system.h"
 
 namespace sixbar::synthesis {
 
@@ -66,7 +68,25 @@ GenericSet compute_generic_set(const GenericSetOptions& options);
 void save_generic_set(const std::filesystem::path& path, const GenericSet& set);
 GenericSet load_generic_set(const std::filesystem::path& path);
 
-// Every solution: each representative's orbit of 6, row-major (6 orbits()) x 10.
+// The orbit of a representative at the set's parameters, as sixbar stores and exports it: the group
+// images (mechanism::StephensonGroupAction order), those whose relative residual exceeds 1e-10 refined by
+// Newton in double-double (the rational maps lose accuracy at badly conditioned representatives: up to
+// 8e-6 on the complete set). The representative itself is copied as it is. Thread-safe.
+class OrbitExpander {
+ public:
+  explicit OrbitExpander(const std::vector<Complex>& parameters);
+  // Writes the members to out (60 values) and returns 6, or, where a group map is undefined (H = G),
+  // the representative alone and 1.
+  int expand(const Complex* representative, Complex* out) const;
+
+ private:
+  mechanism::SynthesisSystem system_;
+  mechanism::StephensonGroupAction group_;
+  mechanism::Parameters p_;
+  std::vector<homotopy::ComplexDD> p_dd_;
+};
+
+// Every solution: each representative's orbit of 6 (OrbitExpander), row-major (6 orbits()) x 10.
 std::vector<Complex> expand_orbits(const GenericSet& set);
 
 // Where sixbar keeps the generic set: $SIXBAR_CACHE_DIR, else $XDG_CACHE_HOME/sixbar, else

@@ -63,12 +63,12 @@ class ConditionNumber {
 template <class Repeat>
 void store_orbits(const GenericSet& set, homotopy::SolutionStore& store, std::vector<std::size_t>& owner,
                   Repeat repeat) {
-  mechanism::StephensonGroupAction group;
+  const OrbitExpander expander(set.parameters);
   Complex members[6 * kN];
   store.reserve(set.solutions());
   owner.reserve(set.solutions());
   for (std::size_t i = 0; i < set.orbits(); ++i) {
-    const int count = group.orbit(&set.representatives[kN * i], members) ? 6 : 1;
+    const int count = expander.expand(&set.representatives[kN * i], members);
     for (int m = 0; m < count; ++m) {
       auto [index, inserted] = store.insert(members + kN * m);
       if (inserted)
@@ -81,11 +81,11 @@ void store_orbits(const GenericSet& set, homotopy::SolutionStore& store, std::ve
 
 // Orbits of `queried` none of whose members is in `store`.
 std::vector<std::size_t> unmatched_orbits(const GenericSet& queried, const homotopy::SolutionStore& store) {
-  mechanism::StephensonGroupAction group;
+  const OrbitExpander expander(queried.parameters);
   Complex members[6 * kN];
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < queried.orbits(); ++i) {
-    const int count = group.orbit(&queried.representatives[kN * i], members) ? 6 : 1;
+    const int count = expander.expand(&queried.representatives[kN * i], members);
     bool found = false;
     for (int m = 0; m < count && !found; ++m) found = store.find(members + kN * m) != homotopy::SolutionStore::npos;
     if (!found) out.push_back(i);
@@ -108,7 +108,7 @@ GenericSetVerification verify_generic_set(const GenericSet& set, const VerifyOpt
   v.orbits = set.orbits();
   v.solutions = set.solutions();
   const mechanism::SynthesisSystem system;
-  const mechanism::StephensonGroupAction group;
+  const OrbitExpander expander(set.parameters);
   ConditionNumber condition(system);
   mechanism::Parameters p;
   std::copy(set.parameters.begin(), set.parameters.end(), p.begin());
@@ -117,9 +117,8 @@ GenericSetVerification verify_generic_set(const GenericSet& set, const VerifyOpt
   // the store below).
   Complex members[6 * kN];
   for (std::size_t i = 0; i < set.orbits(); ++i) {
-    const bool defined = group.orbit(&set.representatives[kN * i], members);
-    if (!defined) ++v.degenerate_orbits;
-    const int count = defined ? 6 : 1;
+    const int count = expander.expand(&set.representatives[kN * i], members);
+    if (count != 6) ++v.degenerate_orbits;
     for (int m = 0; m < count; ++m) {
       const std::size_t index = 6 * i + static_cast<std::size_t>(m);
       mechanism::Unknowns x;
