@@ -18,6 +18,7 @@ namespace {
 constexpr const char* kKind = "generic-solution-set";
 // Group images with a larger mechanism::relative_residual are refined by Newton (OrbitExpander).
 constexpr double kImageResidual = 1e-10;
+constexpr double kRepresentativeResidual = 1e-6;  // ... when the representative's is at most this
 
 const char* kUnknownNames[10] = {"C", "D", "F", "G", "H", "Cb", "Db", "Fb", "Gb", "Hb"};
 
@@ -131,6 +132,11 @@ int OrbitExpander::expand(const Complex* representative, Complex* out) const {
     std::copy(representative, representative + 10, out);
     return 1;
   }
+  // Only the images of a representative that solves the system are refined: Newton would carry the
+  // images of a wrong point onto true solutions and hide it from an orbit-by-orbit comparison.
+  mechanism::Unknowns r;
+  std::copy(representative, representative + 10, r.begin());
+  if (!(mechanism::relative_residual(r, p_) <= kRepresentativeResidual)) return 6;
   mechanism::NewtonOptions dd_newton;
   dd_newton.step_tolerance = 1e-28;
   dd_newton.max_iterations = 8;

@@ -71,7 +71,8 @@ GenericSet load_generic_set(const std::filesystem::path& path);
 // The orbit of a representative at the set's parameters, as sixbar stores and exports it: the group
 // images (mechanism::StephensonGroupAction order), those whose relative residual exceeds 1e-10 refined by
 // Newton in double-double (the rational maps lose accuracy at badly conditioned representatives: up to
-// 8e-6 on the complete set). The representative itself is copied as it is. Thread-safe.
+// 8e-6 on the complete set), provided the representative's own is at most 1e-6 (the images of a wrong
+// point are left wrong). The representative itself is copied as it is. Thread-safe.
 class OrbitExpander {
  public:
   explicit OrbitExpander(const std::vector<Complex>& parameters);

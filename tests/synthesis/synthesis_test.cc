@@ -65,6 +65,34 @@ TEST(GenericSet, MonodromyOrbitsSolveTheSystemAndAreDistinct) {
   }
 }
 
+// OrbitExpander: images that the rational maps computed inaccurately (here: of a representative moved by
+// 1e-9, still a solution to 1e-9) are refined onto solutions; the images of a wrong representative (moved
+// by 1e-3) are left as the maps give them, so that a comparison of sets cannot match a wrong orbit.
+TEST(GenericSet, OrbitExpanderRefinesInaccurateImagesOnly) {
+  const StartPair pair = random_start_pair(7);
+  const OrbitExpander expander(pair.parameters);
+  const mechanism::StephensonGroupAction group;
+  const auto p = as_parameters(pair.parameters);
+  for (double shift : {1e-9, 1e-3}) {
+    std::vector<Complex> x = pair.x;
+    x[1] += shift;
+    std::vector<Complex> raw(60), refined(60);
+    ASSERT_TRUE(group.orbit(x.data(), raw.data()));
+    ASSERT_EQ(expander.expand(x.data(), refined.data()), 6);
+    EXPECT_EQ(std::vector<Complex>(refined.begin(), refined.begin() + 10), x);  // the representative as it is
+    for (int k = 1; k < 6; ++k) {
+      const double r_raw = mechanism::relative_residual(as_unknowns(&raw[10 * k]), p);
+      const double r = mechanism::relative_residual(as_unknowns(&refined[10 * k]), p);
+      EXPECT_GT(r_raw, 1e-10);
+      if (shift < 1e-6) {
+        EXPECT_LT(r, 1e-13) << "member " << k;
+      } else {
+        EXPECT_EQ(r, r_raw) << "member " << k;
+      }
+    }
+  }
+}
+
 TEST(GenericSet, FileRoundTripAndExport) {
   GenericSet set = small_generic_set(4);
   auto path = temp_file("set.sxs");
