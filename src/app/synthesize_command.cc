@@ -71,6 +71,7 @@ void run_synthesize(const SynthesizeFlags& flags) {
                       {"singular", s.singular},
                       {"failed", s.failed},
                       {"double_double", s.double_double},
+                      {"duplicate_paths", s.duplicate_paths},
                       {"seconds", s.seconds},
                       {"mpi_ranks", mpi_session().size()},
                       {"tracked_on_other_ranks", remote ? remote->paths_tracked() : 0},

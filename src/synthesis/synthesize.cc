@@ -144,7 +144,11 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
     int members = group.orbit(r.x.data(), orbit.data()) ? 6 : 1;
     for (int k = 0; k < members; ++k) {
       const Complex* x = orbit.data() + 10 * k;
-      if (!finite.insert(x).second) continue;
+      if (!finite.insert(x).second) {
+        // Two paths cannot end at one nonsingular point: one of them jumped, and a solution was missed.
+        if (k == 0) ++result.summary.duplicate_paths;
+        continue;
+      }
       mechanism::Unknowns u;
       std::copy(x, x + 10, u.begin());
       if (!mechanism::is_physical(u, options.physical_tolerance)) continue;

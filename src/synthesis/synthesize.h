@@ -53,6 +53,9 @@ struct SynthesisSummary {
   std::size_t double_double = 0;       // paths retracked in double-double
   std::size_t first_retracked = 0;     // first-stretch paths retracked (failed, or landed on another's point)
   std::size_t final_retried = 0;       // final-stretch paths retried from where they stopped
+  // Paths whose finite nonsingular endpoint another path had reached first (counted in neither
+  // finite_nonsingular nor the other columns): each is a path that jumped, and a solution missed.
+  std::size_t duplicate_paths = 0;
   double seconds = 0;
   double seconds_first = 0, seconds_final = 0;  // the two stretches (retries included)
 };

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "mechanism/planting.h"
+#include "mechanism/symmetry.h"
 #include "mechanism/synthesis_system.h"
 #include "synthesis/planted_preimage.h"
 #include "synthesis/start_pair.h"
@@ -60,6 +61,19 @@ TEST(PlantedPreimage, SynthesisFromThePreimageReturnsThePlantedLinkage) {
   double best = 1e300;
   for (const auto& s : result.linkages) best = std::min(best, distance(s.linkage, p.linkage()));
   EXPECT_LT(best, 1e-8) << result.summary.physical << " physical solutions";
+  EXPECT_EQ(result.summary.duplicate_paths, 0u);
+
+  // The same orbit stored twice (through another member): both paths end in one orbit, and the second
+  // is counted as a duplicate path, not as 6 more solutions.
+  GenericSet twice = one;
+  std::vector<Complex> members(60);
+  ASSERT_TRUE(mechanism::StephensonGroupAction().orbit(p.preimage.x.data(), members.data()));
+  twice.representatives.insert(twice.representatives.end(), members.begin() + 30, members.begin() + 40);
+  const SynthesisResult doubled = synthesize(task, twice, options);
+  EXPECT_EQ(doubled.summary.paths, 2u);
+  EXPECT_EQ(doubled.summary.duplicate_paths, 1u);
+  EXPECT_EQ(doubled.summary.finite_nonsingular, result.summary.finite_nonsingular);
+  EXPECT_EQ(doubled.summary.physical, result.summary.physical);
 }
 
 }  // namespace
