@@ -64,6 +64,15 @@ Collected solve_all(const System& f, const std::vector<Complex>& p, SolveOptions
   return c;
 }
 
+// The distinct nonsingular solutions of f at p, from the total-degree start system.
+std::vector<std::vector<Complex>> distinct_solutions(const System& f, const std::vector<Complex>& p) {
+  std::vector<std::vector<Complex>> out;
+  solve_total_degree(f, p, {}, [&](const Endpoint& e) {
+    if (is_success(e.result.code) && !e.duplicate) out.push_back(e.result.x);
+  });
+  return out;
+}
+
 TEST(DenseLU, SolvesRandomSystemsInDoubleAndDoubleDouble) {
   std::mt19937_64 rng(3);
   for (int n : {1, 2, 5, 11}) {
@@ -269,10 +278,7 @@ TEST(ParameterHomotopy, FindsAPlantedSolutionAndTracksItBack) {
   const Katsura f(3, true);
   const auto p_start = random_vector(rng, 4);
   // The generic start set: all 8 solutions at p_start.
-  std::vector<std::vector<Complex>> start;
-  solve_total_degree(f, p_start, {}, [&](const Endpoint& e) {
-    if (is_success(e.result.code) && !e.duplicate) start.push_back(e.result.x);
-  });
+  const std::vector<std::vector<Complex>> start = distinct_solutions(f, p_start);
   ASSERT_EQ(start.size(), 8u);
   // Plant x*: p_target makes it a solution, F(x*; p) = katsura(x*) + p = 0.
   const auto x_star = random_vector(rng, 4);
@@ -304,10 +310,7 @@ TEST(Solve, PathsStartAtTheirOwnStartTime) {
   std::mt19937_64 rng(21);
   const Katsura f(3, true);
   const auto p_start = random_vector(rng, 4), p_target = random_vector(rng, 4);
-  std::vector<std::vector<Complex>> start;
-  solve_total_degree(f, p_start, {}, [&](const Endpoint& e) {
-    if (is_success(e.result.code) && !e.duplicate) start.push_back(e.result.x);
-  });
+  const std::vector<std::vector<Complex>> start = distinct_solutions(f, p_start);
   ASSERT_EQ(start.size(), 8u);
   const ParameterHomotopy h(f, p_start, p_target, Complex(0.6, 0.8));
   Tracker tracker(h);
@@ -358,10 +361,7 @@ TEST(ParameterHomotopy, StructuredSolverHookIsUsedAndGivesTheSameEndpoints) {
   std::mt19937_64 rng(12);
   const Katsura f(3, true);
   const auto p_start = random_vector(rng, 4), p_target = random_vector(rng, 4);
-  std::vector<std::vector<Complex>> start;
-  solve_total_degree(f, p_start, {}, [&](const Endpoint& e) {
-    if (is_success(e.result.code) && !e.duplicate) start.push_back(e.result.x);
-  });
+  const std::vector<std::vector<Complex>> start = distinct_solutions(f, p_start);
   ASSERT_EQ(start.size(), 8u);
   ParameterHomotopy plain(f, p_start, p_target, Complex(0.6, 0.8));
   ParameterHomotopy hooked(f, p_start, p_target, Complex(0.6, 0.8));
