@@ -146,7 +146,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
       const Complex* x = orbit.data() + 10 * k;
       if (!finite.insert(x).second) {
         // Two paths cannot end at one nonsingular point: one of them jumped, and a solution was missed.
-        if (k == 0) ++result.summary.duplicate_paths;
+        if (k == 0) ++summary.duplicate_paths;
         continue;
       }
       mechanism::Unknowns u;
@@ -232,15 +232,15 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
       });
   summary.final_retried = retry.size();
   summary.seconds_final = s2.seconds + s3.seconds + s4.seconds;
-  result.summary.paths = starts.size();
-  result.summary.finite_nonsingular = finite.size();
-  result.summary.physical = result.linkages.size();
-  result.summary.at_infinity = at_infinity;
-  result.summary.singular = singular;
-  result.summary.failed = failed;
-  result.summary.double_double =
+  summary.paths = starts.size();
+  summary.finite_nonsingular = finite.size();
+  summary.physical = result.linkages.size();
+  summary.at_infinity = at_infinity;
+  summary.singular = singular;
+  summary.failed = failed;
+  summary.double_double =
       s1.double_double + s1b.double_double + s2.double_double + s3.double_double + s4.double_double;
-  result.summary.seconds = summary.seconds_first + summary.seconds_final;
+  summary.seconds = summary.seconds_first + summary.seconds_final;
   return result;
 }
 

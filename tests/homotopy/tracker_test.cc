@@ -315,15 +315,13 @@ TEST(Solve, PathsStartAtTheirOwnStartTime) {
   const ParameterHomotopy h(f, p_start, p_target, Complex(0.6, 0.8));
   Tracker tracker(h);
   std::vector<std::vector<Complex>> halfway, full;
-  std::vector<Complex> times;
   for (const auto& x : start) {
     halfway.push_back(tracker.track(x.data(), 1.0, 0.3).x);
     full.push_back(tracker.track(x.data()).x);
-    times.push_back(Complex(0.3));
   }
   SolveOptions options;
   options.threads = 2;
-  options.start_time = [&](std::size_t path) { return times[path]; };
+  options.start_time = [](std::size_t) { return Complex(0.3); };
   auto from_halfway = [&](std::size_t path, Complex* x) { std::copy(halfway[path].begin(), halfway[path].end(), x); };
   std::size_t count = 0;
   track_paths(h, start.size(), from_halfway, options, [&](const Endpoint& e) {
