@@ -93,8 +93,8 @@ int main(int argc, char** argv) {
   std::printf("set %s: %zu orbits (%s); %d cases, seed %llu, %d threads%s\n", set_path.c_str(), generic.orbits(),
               generic.status.c_str(), cases, static_cast<unsigned long long>(seed), threads,
               with_preimage ? ", planted preimage added" : "");
-  std::printf("%4s %8s %8s %8s %8s %8s %6s %6s %8s %8s %8s  %s\n", "case", "paths", "finite", "physical", "infinity",
-              "singular", "failed", "dup", "dd", "seconds", "paths/s", "planted (condition)");
+  std::printf("%4s %8s %8s %8s %8s %8s %6s %6s %6s %8s %8s %8s  %s\n", "case", "paths", "finite", "physical",
+              "infinity", "singular", "failed", "jump", "dup", "dd", "seconds", "paths/s", "planted (condition)");
 
   mechanism::SynthesisSystem system;
   std::mt19937_64 rng(seed);
@@ -138,8 +138,9 @@ int main(int argc, char** argv) {
     const bool hit = best < (homotopy::is_success(exact.code) ? 1e-8 : 1e-5);
     found += hit;
     const auto& s = result.summary;
-    std::printf("%4d %8zu %8zu %8zu %8zu %8zu %6zu %6zu %8zu %8.2f %8.0f  %s (%.1e)\n", c, s.paths,
-                s.finite_nonsingular, s.physical, s.at_infinity, s.singular, s.failed, s.duplicate_paths,
+    std::printf("%4d %8zu %8zu %8zu %8zu %8zu %6zu %6zu %6zu %8zu %8.2f %8.0f  %s (%.1e)\n", c, s.paths,
+                s.finite_nonsingular, s.physical, s.at_infinity, s.singular, s.failed, s.jump_retracked,
+                s.duplicate_paths,
                 s.double_double, s.seconds,
                 static_cast<double>(s.paths) / s.seconds, hit ? "found" : "MISSED", hit ? condition : exact.condition);
     std::fflush(stdout);
@@ -151,11 +152,12 @@ int main(int argc, char** argv) {
     total.failed += s.failed;
     total.double_double += s.double_double;
     total.duplicate_paths += s.duplicate_paths;
+    total.jump_retracked += s.jump_retracked;
     total.seconds += s.seconds;
   }
-  std::printf("total %7zu %8zu %8zu %8zu %8zu %6zu %6zu %8zu %8.2f %8.0f  found %d/%d", total.paths,
+  std::printf("total %7zu %8zu %8zu %8zu %8zu %6zu %6zu %6zu %8zu %8.2f %8.0f  found %d/%d", total.paths,
               total.finite_nonsingular, total.physical, total.at_infinity, total.singular, total.failed,
-              total.duplicate_paths, total.double_double, total.seconds,
+              total.jump_retracked, total.duplicate_paths, total.double_double, total.seconds,
               static_cast<double>(total.paths) / total.seconds, found, cases);
   if (with_preimage) std::printf(" (preimage not tracked in %d)", preimage_failed);
   std::printf("\nmean %.2f s per case\n", total.seconds / std::max(1, cases));

@@ -72,6 +72,7 @@ void run_synthesize(const SynthesizeFlags& flags) {
                       {"failed", s.failed},
                       {"double_double", s.double_double},
                       {"duplicate_paths", s.duplicate_paths},
+                      {"jump_retracked", s.jump_retracked},
                       {"seconds", s.seconds},
                       {"mpi_ranks", mpi_session().size()},
                       {"tracked_on_other_ranks", remote ? remote->paths_tracked() : 0},

@@ -48,6 +48,18 @@ homotopy::TrackerOptions SynthesisOptions::careful_tracker_options() {
   return o;
 }
 
+homotopy::TrackerOptions SynthesisOptions::jump_tracker_options() {
+  // The careful tracker with steps aimed 100 times tighter (about 2.5 times the steps) and a budget to
+  // match, in double-double where double fails: for the few paths that jumped.
+  homotopy::TrackerOptions o = careful_tracker_options();
+  o.predictor_target = 1e-7;
+  o.max_first_correction = 1e-4;
+  o.max_steps = 40000;
+  o.large_norm_steps = 8000;
+  o.double_double_pass = true;
+  return o;
+}
+
 namespace {
 
 // The Moebius reparametrizations that split the arc p(t) = p_t + tau(t) (p_g - p_t),
@@ -138,29 +150,70 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   // paths stopped by the valuation test or divergence_norm); then the paths that stopped short, from where
   // they stopped short, once more with the double-double pass.
   homotopy::SolutionStore finite(10, options.duplicate_tolerance), physical(10, options.duplicate_tolerance);
+  // Per stored finite point: the orbit it was stored with (numbered in order of arrival) and the path
+  // whose endpoint that orbit is.
+  std::vector<std::size_t> orbit_of;
+  std::vector<std::size_t> orbit_path;
+  std::vector<std::size_t> linkage_orbit;  // per linkage
+  std::vector<std::size_t> jumped;  // both paths of every duplicate (a path that ended in a known orbit)
   std::vector<Complex> orbit(60);
   const homotopy::ParameterHomotopy final_stretch(system, middle, target, gamma_of_final_stretch(gamma, c));
-  auto accept = [&](const homotopy::PathResult& r, std::size_t path) {
-    int members = group.orbit(r.x.data(), orbit.data()) ? 6 : 1;
+  // Stores the orbit of a finite nonsingular endpoint of `path`; returns the orbit's number, and whether
+  // the endpoint was new (false: the orbit of another path, whose number is returned).
+  auto store = [&](const homotopy::PathResult& r, std::size_t path) -> std::pair<std::size_t, bool> {
+    const int members = group.orbit(r.x.data(), orbit.data()) ? 6 : 1;
+    const std::size_t id = orbit_path.size();
     for (int k = 0; k < members; ++k) {
       const Complex* x = orbit.data() + 10 * k;
-      if (!finite.insert(x).second) {
-        // Two paths cannot end at one nonsingular point: one of them jumped, and a solution was missed.
-        if (k == 0) ++summary.duplicate_paths;
+      auto [index, inserted] = finite.insert(x);
+      if (!inserted) {
+        if (k == 0) return {orbit_of[index], false};
         continue;
       }
+      if (k == 0) orbit_path.push_back(path);
+      orbit_of.push_back(id);
       mechanism::Unknowns u;
       std::copy(x, x + 10, u.begin());
       if (!mechanism::is_physical(u, options.physical_tolerance)) continue;
       if (!physical.insert(x).second) continue;
       result.linkages.push_back({mechanism::linkage_from_unknowns(u), path, k, mechanism::relative_residual(u, task),
                                  r.condition});
+      linkage_orbit.push_back(id);
     }
+    return {id, true};
+  };
+  // Two paths cannot end at one nonsingular point: one of them jumped, and a solution was missed. Both
+  // are retracked below with tighter step control.
+  auto accept = [&](const homotopy::PathResult& r, std::size_t path) {
+    auto [id, inserted] = store(r, path);
+    if (inserted) return;
+    ++summary.duplicate_paths;
+    jumped.push_back(path);
+    jumped.push_back(orbit_path[id]);
   };
   auto norm_of = [](const std::vector<Complex>& x) {
     double n = 0;
     for (const auto& v : x) n = std::max(n, std::abs(v));
     return n;
+  };
+  // A final-stretch path that did not end finite: at infinity, singular, or stopped short of the task
+  // below retry_norm (retried; if the retries too stop short, failed, or singular close to the task).
+  enum class Stopped { diverged, singular_point, short_of_task };
+  auto classify_stopped = [&](const homotopy::PathResult& r) {
+    if (r.code == homotopy::PathCode::at_infinity || norm_of(r.x) > options.divergence_norm)
+      return Stopped::diverged;
+    if (r.code == homotopy::PathCode::singular) return Stopped::singular_point;
+    if (norm_of(r.x) > options.retry_norm) return Stopped::diverged;  // out of steps while growing
+    return Stopped::short_of_task;
+  };
+  // Counts a path that stopped short of the task for good: without an endgame, one that stops close to
+  // t = 0 meets a singular endpoint.
+  auto count_stopped = [&](const homotopy::PathResult& r) {
+    switch (classify_stopped(r)) {
+      case Stopped::diverged: ++at_infinity; break;
+      case Stopped::singular_point: ++singular; break;
+      case Stopped::short_of_task: std::abs(r.t) < 1e-3 * c ? ++singular : ++failed; break;
+    }
   };
   std::vector<std::size_t> retry;  // indices into near_path
   std::vector<Complex> retry_x;    // where each stopped, 10 values a path
@@ -180,17 +233,11 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
       final_stretch, all.size(), start_near(all), solve, [&](const homotopy::Endpoint& e) {
         const auto& r = e.result;
         if (r.code == homotopy::PathCode::success) return accept(r, near_path[e.path]);
-        if (r.code == homotopy::PathCode::at_infinity || norm_of(r.x) > options.divergence_norm) {
-          ++at_infinity;
-        } else if (r.code == homotopy::PathCode::singular) {
-          ++singular;
-        } else if (norm_of(r.x) > options.retry_norm) {
-          ++at_infinity;  // out of steps while growing (see retry_norm)
-        } else {
-          retry.push_back(e.path);
-          retry_x.insert(retry_x.end(), r.x.begin(), r.x.end());
-          retry_t.push_back(r.t);
-        }
+        const Stopped how = classify_stopped(r);
+        if (how != Stopped::short_of_task) return count_stopped(r);
+        retry.push_back(e.path);
+        retry_x.insert(retry_x.end(), r.x.begin(), r.x.end());
+        retry_t.push_back(r.t);
       });
   // The retry starts where the path stopped (a planted linkage of condition 1.7e12 was lost when it
   // retracked the whole stretch: its path stopped at t = 2e-12 short of it in double, and from there the
@@ -219,19 +266,46 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
       final_stretch, again.size(), start_near(again_near), solve, [&](const homotopy::Endpoint& e) {
         const auto& whole = e.result;
         if (whole.code == homotopy::PathCode::success) return accept(whole, near_path[again_near[e.path]]);
-        // Classified by the resumed attempt, which got further. Without an endgame, a path that stops
-        // short of t = 0 near it meets a singular endpoint.
-        const auto& r = resumed[again[e.path]];
-        if (r.code == homotopy::PathCode::at_infinity || norm_of(r.x) > options.divergence_norm) {
-          ++at_infinity;
-        } else if (r.code == homotopy::PathCode::singular || std::abs(r.t) < 1e-3 * c) {
-          ++singular;
-        } else {
-          ++failed;
-        }
+        count_stopped(resumed[again[e.path]]);  // the resumed attempt got further
       });
+
+  // Jumps: both paths of every duplicate are tracked over the final stretch once more with tighter step
+  // control (SynthesisOptions::jump_tracker). Where the two now end in different orbits, the one not
+  // stored yet is a solution the jump had hidden. Paths that still share an orbit (or meet another
+  // path's) stay duplicates.
+  std::sort(jumped.begin(), jumped.end());
+  jumped.erase(std::unique(jumped.begin(), jumped.end()), jumped.end());
+  std::vector<homotopy::PathResult> retracked(jumped.size());
+  solve.tracker = options.jump_tracker;
+  solve.tracker.stop_norm = std::min(solve.tracker.stop_norm, options.divergence_norm);
+  homotopy::SolveSummary s5 = homotopy::track_paths(
+      final_stretch, jumped.size(),
+      [&](std::size_t i, Complex* x) {
+        const auto from = near.begin() + static_cast<std::ptrdiff_t>(10 * jumped[i]);
+        std::copy(from, from + 10, x);
+      },
+      solve, [&](const homotopy::Endpoint& e) { retracked[e.path] = e.result; });
+  summary.duplicate_paths = 0;
+  std::vector<std::size_t> arrivals;  // retracked paths per orbit number
+  for (std::size_t i = 0; i < jumped.size(); ++i) {
+    const auto& r = retracked[i];
+    if (r.code != homotopy::PathCode::success) {
+      count_stopped(r);
+      continue;
+    }
+    const std::size_t id = store(r, jumped[i]).first;
+    if (arrivals.size() <= id) arrivals.resize(id + 1, 0);
+    const bool retracked_owner = std::binary_search(jumped.begin(), jumped.end(), orbit_path[id]);
+    if (arrivals[id]++ > 0 || !retracked_owner) {
+      ++summary.duplicate_paths;
+    } else {
+      orbit_path[id] = jumped[i];  // the owner may have been the path that jumped
+    }
+  }
+  for (std::size_t j = 0; j < result.linkages.size(); ++j) result.linkages[j].path = orbit_path[linkage_orbit[j]];
+  summary.jump_retracked = jumped.size();
   summary.final_retried = retry.size();
-  summary.seconds_final = s2.seconds + s3.seconds + s4.seconds;
+  summary.seconds_final = s2.seconds + s3.seconds + s4.seconds + s5.seconds;
   summary.paths = starts.size();
   summary.finite_nonsingular = finite.size();
   summary.physical = result.linkages.size();
@@ -239,7 +313,8 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   summary.singular = singular;
   summary.failed = failed;
   summary.double_double =
-      s1.double_double + s1b.double_double + s2.double_double + s3.double_double + s4.double_double;
+      s1.double_double + s1b.double_double + s2.double_double + s3.double_double + s4.double_double +
+      s5.double_double;
   summary.seconds = summary.seconds_first + summary.seconds_final;
   return result;
 }

@@ -37,12 +37,16 @@ struct SynthesisOptions {
   homotopy::TrackerOptions tracker = first_tracker_options();  // the first stretch
   homotopy::TrackerOptions first_retry_tracker;                // first-stretch failures and duplicates
   homotopy::TrackerOptions final_tracker = careful_tracker_options();  // stop_norm = divergence_norm
+  // Both paths of every duplicate (two paths that ended in one orbit) are tracked over the final stretch
+  // once more with this.
+  homotopy::TrackerOptions jump_tracker = jump_tracker_options();
   // Paths tracked in other processes too (MPI ranks serving mechanism::SynthesisSystem, docs/mpi.md);
   // not owned. The result is the same with or without it.
   homotopy::RemoteTracking* remote = nullptr;
 
   static homotopy::TrackerOptions first_tracker_options();
   static homotopy::TrackerOptions careful_tracker_options();
+  static homotopy::TrackerOptions jump_tracker_options();
 };
 
 struct SynthesisSummary {
@@ -54,8 +58,10 @@ struct SynthesisSummary {
   std::size_t first_retracked = 0;     // first-stretch paths retracked (failed, or landed on another's point)
   std::size_t final_retried = 0;       // final-stretch paths retried from where they stopped
   // Paths whose finite nonsingular endpoint another path had reached first (counted in neither
-  // finite_nonsingular nor the other columns): each is a path that jumped, and a solution missed.
+  // finite_nonsingular nor the other columns), after both paths of each were retracked with tighter step
+  // control (jump_retracked of them): each is a path that jumped, and a solution missed.
   std::size_t duplicate_paths = 0;
+  std::size_t jump_retracked = 0;
   double seconds = 0;
   double seconds_first = 0, seconds_final = 0;  // the two stretches (retries included)
 };

@@ -63,8 +63,9 @@ TEST(PlantedPreimage, SynthesisFromThePreimageReturnsThePlantedLinkage) {
   EXPECT_LT(best, 1e-8) << result.summary.physical << " physical solutions";
   EXPECT_EQ(result.summary.duplicate_paths, 0u);
 
-  // The same orbit stored twice (through another member): both paths end in one orbit, and the second
-  // is counted as a duplicate path, not as 6 more solutions.
+  // The same orbit stored twice (through another member): both paths end in one orbit, also when both
+  // are retracked with the jump tracker, and the second is counted as a duplicate path, not as 6 more
+  // solutions.
   GenericSet twice = one;
   std::vector<Complex> members(60);
   ASSERT_TRUE(mechanism::StephensonGroupAction().orbit(p.preimage.x.data(), members.data()));
@@ -72,6 +73,8 @@ TEST(PlantedPreimage, SynthesisFromThePreimageReturnsThePlantedLinkage) {
   const SynthesisResult doubled = synthesize(task, twice, options);
   EXPECT_EQ(doubled.summary.paths, 2u);
   EXPECT_EQ(doubled.summary.duplicate_paths, 1u);
+  EXPECT_EQ(doubled.summary.jump_retracked, 2u);
+  EXPECT_EQ(result.summary.jump_retracked, 0u);
   EXPECT_EQ(doubled.summary.finite_nonsingular, result.summary.finite_nonsingular);
   EXPECT_EQ(doubled.summary.physical, result.summary.physical);
 }
