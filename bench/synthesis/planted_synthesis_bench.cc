@@ -3,26 +3,23 @@
 // whether the planted linkage is among the physical solutions (with its condition number at the task).
 //
 // Usage: planted_synthesis_bench SET [--cases N] [--seed S] [--threads T] [--orbits K] [--node K]
-//                                [--with-preimage] [--progress]
+//                                [--only C] [--max-condition X] [--with-preimage] [--progress]
 // SET is a generic set (`sixbar generic`) or a monodromy checkpoint (its largest node, or --node K).
 // --orbits K uses the set's first K orbits only. --with-preimage adds the planted linkage's own preimage
 // at the generic parameters to the set (as tests/synthesis does), so that a miss means a lost path, not
 // an incomplete set. With a partial set and no preimage, the fraction found measures the set's coverage.
+// --only C synthesizes case C alone (the cases before it are drawn, not synthesized). --max-condition X
+// sets the final stretch's TrackerOptions::max_condition (endpoints above it are singular).
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "homotopy/parameter_homotopy.h"
 #include "homotopy/set_file.h"
-#include "homotopy/solve.h"
-#include "homotopy/tracker.h"
 #include "mechanism/planting.h"
-#include "mechanism/synthesis_system.h"
 #include "synthesis/generic_set.h"
 #include "synthesis/planted_preimage.h"
 #include "synthesis/synthesize.h"
@@ -63,11 +60,12 @@ double max_distance(const mechanism::Linkage& a, const mechanism::Linkage& b) {
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr, "usage: %s SET [--cases N] [--seed S] [--threads T] [--orbits K] [--node K] "
-                         "[--with-preimage] [--progress]\n", argv[0]);
+                         "[--only C] [--max-condition X] [--with-preimage] [--progress]\n", argv[0]);
     return 2;
   }
   std::string set_path = argv[1];
-  int cases = 20, threads = 2, node = -1;
+  int cases = 20, threads = 2, node = -1, only = -1;
+  double max_condition = 0;
   std::uint64_t seed = 2024;
   std::size_t orbits = 0;
   bool with_preimage = false, progress = false;
@@ -81,6 +79,8 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--threads")) threads = std::stoi(next());
     else if (!std::strcmp(argv[i], "--orbits")) orbits = std::stoull(next());
     else if (!std::strcmp(argv[i], "--node")) node = std::stoi(next());
+    else if (!std::strcmp(argv[i], "--only")) only = std::stoi(next());
+    else if (!std::strcmp(argv[i], "--max-condition")) max_condition = std::stod(next());
     else if (!std::strcmp(argv[i], "--with-preimage")) with_preimage = true;
     else if (!std::strcmp(argv[i], "--progress")) progress = true;
     else {
@@ -96,7 +96,6 @@ int main(int argc, char** argv) {
   std::printf("%4s %8s %8s %8s %8s %8s %6s %6s %6s %8s %8s %8s  %s\n", "case", "paths", "finite", "physical",
               "infinity", "singular", "failed", "jump", "dup", "dd", "seconds", "paths/s", "planted (condition)");
 
-  mechanism::SynthesisSystem system;
   std::mt19937_64 rng(seed);
   synthesis::SynthesisSummary total;
   int found = 0, preimage_failed = 0;
@@ -106,8 +105,10 @@ int main(int argc, char** argv) {
       std::printf("%4d  no planted linkage drawn\n", c);
       continue;
     }
+    if (only >= 0 && c != only) continue;
     mechanism::Parameters task = mechanism::task_parameters(planted->tasks);
     synthesis::SynthesisOptions options;
+    if (max_condition > 0) options.final_tracker.max_condition = options.jump_tracker.max_condition = max_condition;
     options.threads = threads;
     options.seed = static_cast<std::uint64_t>(c + 1);
     options.progress = progress;

@@ -127,32 +127,46 @@ OrbitExpander::OrbitExpander(const std::vector<Complex>& parameters)
   std::copy(parameters.begin(), parameters.end(), p_.begin());
 }
 
-int OrbitExpander::expand(const Complex* representative, Complex* out) const {
+int OrbitExpander::expand(const Complex* representative, Complex* out, double* residuals) const {
+  auto residual_of = [&](const Complex* x) {
+    mechanism::Unknowns u;
+    std::copy(x, x + 10, u.begin());
+    return mechanism::relative_residual(u, p_);
+  };
   if (!group_.orbit(representative, out)) {
     std::copy(representative, representative + 10, out);
+    if (residuals) residuals[0] = residual_of(out);
     return 1;
   }
   // Only the images of a representative that solves the system are refined: Newton would carry the
   // images of a wrong point onto true solutions and hide it from an orbit-by-orbit comparison.
-  mechanism::Unknowns r;
-  std::copy(representative, representative + 10, r.begin());
-  if (!(mechanism::relative_residual(r, p_) <= kRepresentativeResidual)) return 6;
+  const double own = residual_of(representative);
+  if (residuals) residuals[0] = own;
+  if (!(own <= kRepresentativeResidual)) {
+    if (residuals)
+      for (int k = 1; k < 6; ++k) residuals[k] = residual_of(out + 10 * k);
+    return 6;
+  }
   mechanism::NewtonOptions dd_newton;
   dd_newton.step_tolerance = 1e-28;
   dd_newton.max_iterations = 8;
   homotopy::ComplexDD x_dd[10];
   for (int k = 1; k < 6; ++k) {
     Complex* x = out + 10 * k;
-    mechanism::Unknowns u;
-    std::copy(x, x + 10, u.begin());
-    const double before = mechanism::relative_residual(u, p_);
+    const double before = residual_of(x);
+    if (residuals) residuals[k] = before;
     if (!(before > kImageResidual)) continue;
     // Newton in double-double, kept where it converged to a smaller residual.
     for (int j = 0; j < 10; ++j) x_dd[j] = homotopy::ComplexDD(x[j]);
     if (mechanism::newton_refine(system_, p_dd_.data(), x_dd, dd_newton).code != mechanism::NewtonCode::converged)
       continue;
-    for (int j = 0; j < 10; ++j) u[j] = homotopy::to_double(x_dd[j]);
-    if (mechanism::relative_residual(u, p_) < before) std::copy(u.begin(), u.end(), x);
+    Complex refined[10];
+    for (int j = 0; j < 10; ++j) refined[j] = homotopy::to_double(x_dd[j]);
+    const double after = residual_of(refined);
+    if (after < before) {
+      std::copy(refined, refined + 10, x);
+      if (residuals) residuals[k] = after;
+    }
   }
   return 6;
 }

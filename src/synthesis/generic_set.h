@@ -77,8 +77,9 @@ class OrbitExpander {
  public:
   explicit OrbitExpander(const std::vector<Complex>& parameters);
   // Writes the members to out (60 values) and returns 6, or, where a group map is undefined (H = G),
-  // the representative alone and 1.
-  int expand(const Complex* representative, Complex* out) const;
+  // the representative alone and 1. With `residuals` (6 values), also each member's relative residual
+  // (mechanism::relative_residual) as written.
+  int expand(const Complex* representative, Complex* out, double* residuals = nullptr) const;
 
  private:
   mechanism::SynthesisSystem system_;

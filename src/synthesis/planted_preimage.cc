@@ -1,6 +1,7 @@
 #include "synthesis/planted_preimage.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "homotopy/parameter_homotopy.h"
 #include "homotopy/solve.h"
@@ -24,6 +25,7 @@ PlantedPreimage planted_preimage(const mechanism::Parameters& task, const mechan
   homotopy::TrackerOptions careful = SynthesisOptions::careful_tracker_options();
   careful.double_double_pass = true;
   careful.max_steps = 20000;
+  careful.stop_norm = std::numeric_limits<double>::infinity();  // a generic target has no endpoint at infinity
   homotopy::Tracker tracker(to_generic, careful);
   const mechanism::Unknowns x = planted.unknowns();
   PlantedPreimage out;

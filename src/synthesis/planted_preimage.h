@@ -19,7 +19,8 @@ struct PlantedPreimage {
   homotopy::PathResult at_task;
   // at_task tracked from the task to the generic parameters along the arc synthesis tracks back (the
   // gamma of `seed` inverted: gamma and 1 / gamma trace one arc), with the careful tracker
-  // (SynthesisOptions::careful_tracker_options) and its double-double pass, up to 20,000 steps. It is
+  // (SynthesisOptions::careful_tracker_options, without its stop norm) and its double-double pass, up to
+  // 20,000 steps. It is
   // tracked from at_task.x even when the refinement failed; not tracked (code newton_failed, no x) when
   // the caller asked for at_task only.
   homotopy::PathResult preimage;

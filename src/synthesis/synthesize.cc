@@ -37,14 +37,17 @@ homotopy::TrackerOptions SynthesisOptions::careful_tracker_options() {
   o.divergence_test_samples = 3;
   // Sampling twice a decade (0.5) ends diverging paths ~0.6 decade earlier, but lost 9 finite orbits of
   // 2000 paths at one planted task: finite endpoints at |x| ~ 1e2..1e3 grow like a power for a decade.
-  // Beyond |x| = 100 (SynthesisOptions::retry_norm) a path gets 3000 more steps; where it then stands
-  // above retry_norm it is counted at infinity. Diverging paths near a real task slow down to thousands
+  // Beyond |x| = large_norm = 100 a path gets 3000 more steps; where it then stands above large_norm it
+  // is counted at infinity (synthesize), not retried: of 68 such paths (1000 paths of a planted task),
+  // every one diverged when retracked in double-double (at up to 4 s each), while the one finite endpoint
+  // double-double ever rescued lay at |x| = 5. Diverging paths near a real task slow down to thousands
   // of steps a decade there (close approaches of other paths in t, round-off of the degree-8 terms), and
   // spent the rest of the 10,000-step budget: 80% of the final stretch's time. Finite endpoints at
   // |x| ~ 1e3 exist (about 1% of them) and need up to ~2300 steps past |x| = 100: with 300 and 1000,
   // 3 and 1 of them were lost on 3000 paths of 5 tasks, with 3000 none (docs/benchmarks.md).
   o.large_norm = 100;
   o.large_norm_steps = 3000;
+  o.stop_norm = 1e4;  // at infinity at once
   return o;
 }
 
@@ -147,7 +150,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   summary.seconds_first = s1.seconds + s1b.seconds;
 
   // Final stretch: into the task in double (residuals in double-double where round-off shows, diverging
-  // paths stopped by the valuation test or divergence_norm); then the paths that stopped short, from where
+  // paths stopped by the valuation test or the stop norm); then the paths that stopped short, from where
   // they stopped short, once more with the double-double pass.
   homotopy::SolutionStore finite(10, options.duplicate_tolerance), physical(10, options.duplicate_tolerance);
   // Per stored finite point: the orbit it was stored with (numbered in order of arrival) and the path
@@ -197,13 +200,13 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
     return n;
   };
   // A final-stretch path that did not end finite: at infinity, singular, or stopped short of the task
-  // below retry_norm (retried; if the retries too stop short, failed, or singular close to the task).
+  // below large_norm (retried; if the retries too stop short, failed, or singular close to the task).
   enum class Stopped { diverged, singular_point, short_of_task };
   auto classify_stopped = [&](const homotopy::PathResult& r) {
-    if (r.code == homotopy::PathCode::at_infinity || norm_of(r.x) > options.divergence_norm)
+    if (r.code == homotopy::PathCode::at_infinity || norm_of(r.x) > options.final_tracker.stop_norm)
       return Stopped::diverged;
     if (r.code == homotopy::PathCode::singular) return Stopped::singular_point;
-    if (norm_of(r.x) > options.retry_norm) return Stopped::diverged;  // out of steps while growing
+    if (norm_of(r.x) > options.final_tracker.large_norm) return Stopped::diverged;  // out of steps, growing
     return Stopped::short_of_task;
   };
   // Counts a path that stopped short of the task for good: without an endgame, one that stops close to
@@ -219,8 +222,6 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   std::vector<Complex> retry_x;    // where each stopped, 10 values a path
   std::vector<Complex> retry_t;
   solve.tracker = options.final_tracker;
-  solve.tracker.stop_norm = std::min(solve.tracker.stop_norm, options.divergence_norm);
-  solve.tracker.large_norm = std::min(solve.tracker.large_norm, options.retry_norm);
   auto start_near = [&](const std::vector<std::size_t>& which) {
     return [&, which_ptr = &which](std::size_t i, Complex* x) {
       const auto from = near.begin() + static_cast<std::ptrdiff_t>(10 * near_path[(*which_ptr)[i]]);
@@ -277,7 +278,6 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   jumped.erase(std::unique(jumped.begin(), jumped.end()), jumped.end());
   std::vector<homotopy::PathResult> retracked(jumped.size());
   solve.tracker = options.jump_tracker;
-  solve.tracker.stop_norm = std::min(solve.tracker.stop_norm, options.divergence_norm);
   homotopy::SolveSummary s5 = homotopy::track_paths(
       final_stretch, jumped.size(),
       [&](std::size_t i, Complex* x) {

@@ -28,15 +28,12 @@ struct SynthesisOptions {
   double physical_tolerance = 1e-6;    // relative, mechanism::is_physical
   double duplicate_tolerance = 1e-7;   // relative, distinct finite solutions
   double final_stretch = 0.05;         // the last fraction of the arc (in t) tracked with `final_tracker`
-  double divergence_norm = 1e4;        // a final-stretch path beyond this |x|_inf (|AB| = 1) is at infinity
   int retry_max_steps = 3000;          // per pass, in the retry (double, then double-double) of a stopped path
-  // A final-stretch path that runs out of steps beyond this |x|_inf is counted at infinity, not retried:
-  // of 68 such paths (1000 paths of a planted task), every one diverged when retracked in double-double
-  // (at up to 4 s each), while the one finite endpoint double-double ever rescued lay at |x| = 5.
-  double retry_norm = 100;
   homotopy::TrackerOptions tracker = first_tracker_options();  // the first stretch
   homotopy::TrackerOptions first_retry_tracker;                // first-stretch failures and duplicates
-  homotopy::TrackerOptions final_tracker = careful_tracker_options();  // stop_norm = divergence_norm
+  // The final stretch. A path that ends beyond its stop_norm (|x|_inf, |AB| = 1), or runs out of steps
+  // beyond its large_norm, is counted at infinity, not retried (careful_tracker_options).
+  homotopy::TrackerOptions final_tracker = careful_tracker_options();
   // Both paths of every duplicate (two paths that ended in one orbit) are tracked over the final stretch
   // once more with this.
   homotopy::TrackerOptions jump_tracker = jump_tracker_options();

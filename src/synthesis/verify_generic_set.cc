@@ -110,20 +110,19 @@ GenericSetVerification verify_generic_set(const GenericSet& set, const VerifyOpt
   const mechanism::SynthesisSystem system;
   const OrbitExpander expander(set.parameters);
   ConditionNumber condition(system);
-  mechanism::Parameters p;
-  std::copy(set.parameters.begin(), set.parameters.end(), p.begin());
 
   // Residuals, conditions and the orbits' own members, orbit by orbit (nothing of size 6N is kept but
   // the store below).
   Complex members[6 * kN];
+  double residuals[6];
   for (std::size_t i = 0; i < set.orbits(); ++i) {
-    const int count = expander.expand(&set.representatives[kN * i], members);
+    const int count = expander.expand(&set.representatives[kN * i], members, residuals);
     if (count != 6) ++v.degenerate_orbits;
     for (int m = 0; m < count; ++m) {
       const std::size_t index = 6 * i + static_cast<std::size_t>(m);
       mechanism::Unknowns x;
       std::copy(members + kN * m, members + kN * (m + 1), x.begin());
-      double r = mechanism::relative_residual(x, p);
+      double r = residuals[m];
       if (!std::isfinite(r)) r = std::numeric_limits<double>::infinity();
       if (!(r <= options.residual_tolerance)) ++v.residuals_above_tolerance;
       if (r > v.max_residual || index == 0) v.max_residual = r, v.worst_residual_solution = index;

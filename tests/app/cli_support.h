@@ -5,8 +5,11 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <set>
 #include <string>
+#include <system_error>
 
 namespace sixbar::test {
 
@@ -34,9 +37,26 @@ inline CommandRun run_sixbar(const std::string& arguments) {
   return run;
 }
 
+// The scratch folders of this process, removed when it exits (kept when SIXBAR_KEEP_TEST_FILES is set, to
+// look at what a failed test left).
+struct ScratchRoots {
+  std::set<std::filesystem::path> roots;
+  ~ScratchRoots() {
+    if (std::getenv("SIXBAR_KEEP_TEST_FILES")) return;
+    std::error_code ignored;
+    for (const auto& root : roots) std::filesystem::remove_all(root, ignored);
+  }
+};
+inline ScratchRoots& scratch_roots() {
+  static ScratchRoots roots;
+  return roots;
+}
+
 // A fresh folder for one test, unique per process so concurrent suites do not collide.
 inline std::filesystem::path scratch_dir(const std::string& suite, const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / (suite + "_" + std::to_string(getpid())) / name;
+  const auto root = std::filesystem::temp_directory_path() / (suite + "_" + std::to_string(getpid()));
+  scratch_roots().roots.insert(root);
+  const auto dir = root / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
