@@ -159,6 +159,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   std::vector<std::size_t> orbit_path;
   std::vector<std::size_t> linkage_orbit;  // per linkage
   std::vector<std::size_t> jumped;  // both paths of every duplicate (a path that ended in a known orbit)
+  std::vector<std::size_t> arrived_twice;  // the second path of each
   std::vector<Complex> orbit(60);
   const homotopy::ParameterHomotopy final_stretch(system, middle, target, gamma_of_final_stretch(gamma, c));
   // Stores the orbit of a finite nonsingular endpoint of `path`; returns the orbit's number, and whether
@@ -191,6 +192,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
     auto [id, inserted] = store(r, path);
     if (inserted) return;
     ++summary.duplicate_paths;
+    arrived_twice.push_back(path);
     jumped.push_back(path);
     jumped.push_back(orbit_path[id]);
   };
@@ -273,7 +275,9 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   // Jumps: both paths of every duplicate are tracked over the final stretch once more with tighter step
   // control (SynthesisOptions::jump_tracker). Where the two now end in different orbits, the one not
   // stored yet is a solution the jump had hidden. Paths that still share an orbit (or meet another
-  // path's) stay duplicates.
+  // path's) stay duplicates; one that does not end finite this time keeps its first result (its orbit
+  // stays stored; a second arrival stays a duplicate).
+  std::sort(arrived_twice.begin(), arrived_twice.end());
   std::sort(jumped.begin(), jumped.end());
   jumped.erase(std::unique(jumped.begin(), jumped.end()), jumped.end());
   std::vector<homotopy::PathResult> retracked(jumped.size());
@@ -290,7 +294,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   for (std::size_t i = 0; i < jumped.size(); ++i) {
     const auto& r = retracked[i];
     if (r.code != homotopy::PathCode::success) {
-      count_stopped(r);
+      if (std::binary_search(arrived_twice.begin(), arrived_twice.end(), jumped[i])) ++summary.duplicate_paths;
       continue;
     }
     const std::size_t id = store(r, jumped[i]).first;
