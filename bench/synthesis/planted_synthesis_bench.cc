@@ -9,7 +9,8 @@
 // at the generic parameters to the set (as tests/synthesis does), so that a miss means a lost path, not
 // an incomplete set. With a partial set and no preimage, the fraction found measures the set's coverage.
 // --only C synthesizes case C alone (the cases before it are drawn, not synthesized). --max-condition X
-// sets the final stretch's TrackerOptions::max_condition (endpoints above it are singular).
+// sets the final stretch's TrackerOptions::max_condition (endpoints above it are singular). Each duplicate
+// arrival (a finite endpoint on another path's point, before the jump pass) is listed under its case.
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -144,6 +145,9 @@ int main(int argc, char** argv) {
                 s.duplicate_paths,
                 s.double_double, s.seconds,
                 static_cast<double>(s.paths) / s.seconds, hit ? "found" : "MISSED", hit ? condition : exact.condition);
+    for (const auto& d : result.duplicates)
+      std::printf("     duplicate: path %zu on the point of path %zu, distance %.1e, condition %.1e\n", d.path,
+                  d.other_path, d.distance, d.condition);
     std::fflush(stdout);
     total.paths += s.paths;
     total.finite_nonsingular += s.finite_nonsingular;

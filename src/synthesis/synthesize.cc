@@ -164,6 +164,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   const homotopy::ParameterHomotopy final_stretch(system, middle, target, gamma_of_final_stretch(gamma, c));
   // Stores the orbit of a finite nonsingular endpoint of `path`; returns the orbit's number, and whether
   // the endpoint was new (false: the orbit of another path, whose number is returned).
+  std::size_t matched = 0;  // the stored point a duplicate endpoint matched
   auto store = [&](const homotopy::PathResult& r, std::size_t path) -> std::pair<std::size_t, bool> {
     const int members = group.orbit(r.x.data(), orbit.data()) ? 6 : 1;
     const std::size_t id = orbit_path.size();
@@ -171,7 +172,10 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
       const Complex* x = orbit.data() + 10 * k;
       auto [index, inserted] = finite.insert(x);
       if (!inserted) {
-        if (k == 0) return {orbit_of[index], false};
+        if (k == 0) {
+          matched = index;
+          return {orbit_of[index], false};
+        }
         continue;
       }
       if (k == 0) orbit_path.push_back(path);
@@ -192,6 +196,12 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
     auto [id, inserted] = store(r, path);
     if (inserted) return;
     ++summary.duplicate_paths;
+    double distance = 0, scale = 1;
+    for (int k = 0; k < 10; ++k) {
+      distance = std::max(distance, std::abs(r.x[k] - finite[matched][k]));
+      scale = std::max(scale, std::abs(r.x[k]));
+    }
+    result.duplicates.push_back({path, orbit_path[id], distance / scale, r.condition});
     arrived_twice.push_back(path);
     jumped.push_back(path);
     jumped.push_back(orbit_path[id]);

@@ -71,9 +71,19 @@ struct PhysicalSolution {
   double condition = 0;   // of the path's endpoint
 };
 
+// A finite nonsingular endpoint that landed on a stored point of another path's orbit (before the jump
+// pass): the data that tells a jump from a singular point or two solutions closer than the tolerance.
+struct DuplicateArrival {
+  std::size_t path = 0;        // the arriving path
+  std::size_t other_path = 0;  // the path whose orbit holds the point
+  double distance = 0;         // max_k |x_k - y_k| / max(1, max_k |x_k|) to the stored point
+  double condition = 0;        // of the arriving endpoint
+};
+
 struct SynthesisResult {
   SynthesisSummary summary;
   std::vector<PhysicalSolution> linkages;
+  std::vector<DuplicateArrival> duplicates;  // every duplicate arrival of the passes before the jump pass
 };
 
 SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& generic, const SynthesisOptions& options);

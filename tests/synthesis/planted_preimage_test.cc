@@ -74,6 +74,14 @@ TEST(PlantedPreimage, SynthesisFromThePreimageReturnsThePlantedLinkage) {
   EXPECT_EQ(doubled.summary.paths, 2u);
   EXPECT_EQ(doubled.summary.duplicate_paths, 1u);
   EXPECT_EQ(doubled.summary.jump_retracked, 2u);
+  // The arrival is recorded: the second path, at the first one's point (one orbit: the same point up to
+  // the group maps' round-off).
+  ASSERT_EQ(doubled.duplicates.size(), 1u);
+  EXPECT_EQ(doubled.duplicates[0].path, 1u);
+  EXPECT_EQ(doubled.duplicates[0].other_path, 0u);
+  EXPECT_LT(doubled.duplicates[0].distance, 1e-9);
+  EXPECT_GT(doubled.duplicates[0].condition, 1.0);
+  EXPECT_TRUE(result.duplicates.empty());
   EXPECT_EQ(result.summary.jump_retracked, 0u);
   EXPECT_EQ(doubled.summary.finite_nonsingular, result.summary.finite_nonsingular);
   EXPECT_EQ(doubled.summary.physical, result.summary.physical);
