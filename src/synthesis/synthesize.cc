@@ -101,7 +101,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   auto& summary = result.summary;
 
   // First stretch: generic parameters to the point `middle` of the arc. Every solution there is isolated
-  // and nonsingular, so two paths that arrive at one point mean a jump: both are retracked, as are the
+  // and nonsingular, so two paths that arrive in one orbit mean a jump: both are retracked, as are the
   // (rare) failures, with the tracker's defaults.
   const std::size_t num_paths = starts.size();
   std::vector<Complex> near(10 * num_paths);
@@ -111,6 +111,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   const homotopy::ParameterHomotopy first(system, generic.parameters, middle, gamma_of_first_stretch(gamma, c));
   homotopy::SolutionStore near_store(10, options.duplicate_tolerance);
   std::vector<std::size_t> near_owner;  // path of each stored point
+  std::vector<Complex> near_orbit(60);
   homotopy::SolveSummary s1 = homotopy::track_paths(
       first, num_paths,
       [&](std::size_t path, Complex* x) { std::copy(starts[path].begin(), starts[path].end(), x); }, solve,
@@ -118,8 +119,16 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
         if (!homotopy::is_success(e.result.code)) return retrack.push_back(e.path);
         std::copy(e.result.x.begin(), e.result.x.end(), near.begin() + static_cast<std::ptrdiff_t>(10 * e.path));
         arrived[e.path] = 1;
-        auto [index, inserted] = near_store.insert(e.result.x.data());
-        if (inserted) return near_owner.push_back(e.path);
+        // A path that jumped onto a group image of another path's track lands on no stored point but on
+        // a member of its orbit: every member is looked up (the store holds the paths' own points).
+        const int members = group.orbit(e.result.x.data(), near_orbit.data()) ? 6 : 1;
+        std::size_t index = homotopy::SolutionStore::npos;
+        for (int k = 0; k < members && index == homotopy::SolutionStore::npos; ++k)
+          index = near_store.find(near_orbit.data() + 10 * k);
+        if (index == homotopy::SolutionStore::npos) {
+          near_store.insert(e.result.x.data());
+          return near_owner.push_back(e.path);
+        }
         retrack.push_back(e.path);
         if (arrived[near_owner[index]] == 1) retrack.push_back(near_owner[index]), arrived[near_owner[index]] = 2;
       });
