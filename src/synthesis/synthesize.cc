@@ -232,8 +232,8 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   };
   // Counts a path that stopped short of the task for good: without an endgame, one that stops close to
   // t = 0 meets a singular endpoint.
-  auto count_stopped = [&](const homotopy::PathResult& r) {
-    switch (classify_stopped(r)) {
+  auto count_stopped = [&](const homotopy::PathResult& r, Stopped how) {
+    switch (how) {
       case Stopped::diverged: ++at_infinity; break;
       case Stopped::singular_point: ++singular; break;
       case Stopped::short_of_task: std::abs(r.t) < 1e-3 * c ? ++singular : ++failed; break;
@@ -256,7 +256,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
         const auto& r = e.result;
         if (r.code == homotopy::PathCode::success) return accept(r, near_path[e.path]);
         const Stopped how = classify_stopped(r);
-        if (how != Stopped::short_of_task) return count_stopped(r);
+        if (how != Stopped::short_of_task) return count_stopped(r, how);
         retry.push_back(e.path);
         retry_x.insert(retry_x.end(), r.x.begin(), r.x.end());
         retry_t.push_back(r.t);
@@ -288,7 +288,8 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
       final_stretch, again.size(), start_near(again_near), solve, [&](const homotopy::Endpoint& e) {
         const auto& whole = e.result;
         if (whole.code == homotopy::PathCode::success) return accept(whole, near_path[again_near[e.path]]);
-        count_stopped(resumed[again[e.path]]);  // the resumed attempt got further
+        const auto& r = resumed[again[e.path]];  // the resumed attempt got further
+        count_stopped(r, classify_stopped(r));
       });
 
   // Jumps: both paths of every duplicate are tracked over the final stretch once more with tighter step
