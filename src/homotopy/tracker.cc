@@ -41,6 +41,9 @@ struct Tracker::Core {
   bool noisy = false;  // this path's corrector has met round-off: residuals in double-double from now on
   int steps = 0, rejected = 0;
   int large_since = -1;    // steps + rejected when |x| first passed large_norm (-1: not yet)
+  // The stall test's last sample (|t - t_end|, |x|_inf; distance 0: none yet) and when the next is due.
+  double stall_distance = 0, stall_norm = 0;
+  int stall_next = 0;
   double step = 0;         // current step length in |t|
   double path_length = 1;  // |t_start - t_end|
   S t_reached;             // where the last segment stopped
@@ -199,6 +202,10 @@ struct Tracker::Core {
         const double norm = max_abs(v);
         if (norm > o.stop_norm) return PathCode::at_infinity;
         if (large_since < 0 && norm > o.large_norm) large_since = steps + rejected;
+        if (before_endgame && o.stall_ratio > 0 && large_since >= 0 && steps + rejected - large_since >= stall_next) {
+          stall_next = steps + rejected - large_since + o.stall_window;
+          if (stall_test(v, t_new, norm)) return PathCode::at_infinity;
+        }
         if (before_endgame && norm > o.divergence_test_norm && divergence_test(v, t_new))
           return PathCode::at_infinity;
         // RK4's local error is O(h^5): aim the first Newton update at predictor_target.
@@ -243,6 +250,26 @@ struct Tracker::Core {
     }
     sample_distance = d;
     return infinite;
+  }
+
+  // The stall test (TrackerOptions::stall_ratio) at an accepted point v at t with |x|_inf = norm, whose
+  // velocity is in k1. True when the path is at infinity.
+  bool stall_test(const S* v, S t, double norm) {
+    const double d = std::sqrt(abs2(t - t_target));
+    int largest = 0;
+    for (int i = 1; i < n; ++i)
+      if (abs2(v[i]) > abs2(v[largest])) largest = i;
+    const double a2 = abs2(v[largest]);
+    const double val = real_part((t - t_target) * k1[largest] * conj_of(v[largest])) / a2;
+    bool stalled = false;
+    if (stall_distance > 0 && d < stall_distance && norm > stall_norm && norm > o.large_norm &&
+        d > o.stall_ratio * stall_distance) {
+      const double growth = std::log(norm / stall_norm) / std::log(d / stall_distance);
+      stalled = val < o.stall_valuation && std::abs(growth - val) < o.stall_tolerance;
+    }
+    stall_distance = d;
+    stall_norm = norm;
+    return stalled;
   }
 
   // Newton refinement at t; true when the updates shrink quadratically below `tolerance`.
@@ -343,6 +370,8 @@ struct Tracker::Core {
   Outcome run(S t_start, S t_end, PathCode& code) {
     steps = rejected = 0;
     large_since = -1;
+    stall_distance = stall_norm = 0;
+    stall_next = 0;
     cycle = 1;
     noisy = false;
     t_target = t_end;

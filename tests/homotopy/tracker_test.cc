@@ -478,3 +478,51 @@ TEST(Tracker, LargeNormBudgetStopsDivergingPathsAndKeepsTheFiniteOne) {
 
 }  // namespace
 }  // namespace sixbar::homotopy
+
+namespace sixbar::homotopy {
+namespace {
+
+// The stall test: the three diverging paths grow like a negative power of t (the valuation agrees with
+// the growth between samples), so with every step a sample and a ratio no step reaches, each is at
+// infinity soon after passing large_norm, before the endgame, in fewer steps; the finite solution is
+// kept. Asking for a steeper power than the paths have turns the test off for them.
+TEST(Tracker, StallTestStopsPathsGrowingLikeAPowerAndKeepsTheFiniteOne) {
+  const OneFiniteThreeAtInfinity f;
+  SolveOptions late;
+  late.tracker.endgame_start = 1e-8;
+  late.tracker.double_double_pass = false;
+  late.tracker.large_norm = 10;
+  late.tracker.large_norm_steps = 100000;
+  const Collected reference = solve_all(f, {}, late);
+  SolveOptions stall = late;
+  stall.tracker.stall_ratio = 0.01;
+  stall.tracker.stall_window = 1;
+  const Collected stalled = solve_all(f, {}, stall);
+  SolveOptions steep = stall;
+  steep.tracker.stall_valuation = -5;
+  const Collected not_stalled = solve_all(f, {}, steep);
+  auto infinite_steps = [](const Collected& c) {
+    int steps = 0;
+    for (const Endpoint& e : c.endpoints)
+      if (e.result.code == PathCode::at_infinity) steps += e.result.steps + e.result.rejected_steps;
+    return steps;
+  };
+  for (const Collected* c : {&reference, &stalled, &not_stalled}) {
+    EXPECT_EQ(c->summary.at_infinity, 3u);
+    ASSERT_EQ(c->distinct.size(), 1u);
+    EXPECT_LT(distance(c->distinct[0], {1.0, 1.0}), 1e-12);
+  }
+  EXPECT_LT(infinite_steps(stalled), infinite_steps(reference));
+  EXPECT_EQ(infinite_steps(not_stalled), infinite_steps(reference));
+  for (const Endpoint& e : stalled.endpoints) {
+    if (e.result.code != PathCode::at_infinity) continue;
+    double norm = 0;
+    for (const Complex& v : e.result.x) norm = std::max(norm, std::abs(v));
+    EXPECT_GT(norm, 10.0);
+    EXPECT_LT(norm, 1e3);
+    EXPECT_GT(std::abs(e.result.t), 1e-8);  // before the endgame
+  }
+}
+
+}  // namespace
+}  // namespace sixbar::homotopy
