@@ -3,7 +3,8 @@
 // whether the planted linkage is among the physical solutions (with its condition number at the task).
 //
 // Usage: planted_synthesis_bench SET [--cases N] [--seed S] [--threads T] [--orbits K] [--node K]
-//                                [--only C] [--max-condition X] [--with-preimage] [--progress]
+//                                [--only C] [--max-condition X] [--with-preimage] [--keep-singular]
+//                                [--progress]
 // SET is a generic set (`sixbar generic`) or a monodromy checkpoint (its largest node, or --node K).
 // --orbits K uses the set's first K orbits only. --with-preimage adds the planted linkage's own preimage
 // at the generic parameters to the set (as tests/synthesis does), so that a miss means a lost path, not
@@ -11,6 +12,10 @@
 // --only C synthesizes case C alone (the cases before it are drawn, not synthesized). --max-condition X
 // sets the final stretch's TrackerOptions::max_condition (endpoints above it are singular). Each duplicate
 // arrival (a finite endpoint on another path's point, before the jump pass) is listed under its case.
+// A planted linkage that is not a nonsingular solution of its own task in double precision (its refinement
+// there fails, or its condition number exceeds the final tracker's max_condition, 1e14: synthesis
+// classifies such an endpoint as singular) is redrawn, and the redraw listed under its case;
+// --keep-singular keeps it instead.
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -61,7 +66,8 @@ double max_distance(const mechanism::Linkage& a, const mechanism::Linkage& b) {
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr, "usage: %s SET [--cases N] [--seed S] [--threads T] [--orbits K] [--node K] "
-                         "[--only C] [--max-condition X] [--with-preimage] [--progress]\n", argv[0]);
+                         "[--only C] [--max-condition X] [--with-preimage] [--keep-singular] [--progress]\n",
+                 argv[0]);
     return 2;
   }
   std::string set_path = argv[1];
@@ -69,7 +75,7 @@ int main(int argc, char** argv) {
   double max_condition = 0;
   std::uint64_t seed = 2024;
   std::size_t orbits = 0;
-  bool with_preimage = false, progress = false;
+  bool with_preimage = false, progress = false, keep_singular = false;
   for (int i = 2; i < argc; ++i) {
     auto next = [&] {
       if (i + 1 >= argc) throw std::runtime_error(std::string("missing value after ") + argv[i]);
@@ -83,6 +89,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--only")) only = std::stoi(next());
     else if (!std::strcmp(argv[i], "--max-condition")) max_condition = std::stod(next());
     else if (!std::strcmp(argv[i], "--with-preimage")) with_preimage = true;
+    else if (!std::strcmp(argv[i], "--keep-singular")) keep_singular = true;
     else if (!std::strcmp(argv[i], "--progress")) progress = true;
     else {
       std::fprintf(stderr, "unknown argument %s\n", argv[i]);
@@ -99,14 +106,28 @@ int main(int argc, char** argv) {
 
   std::mt19937_64 rng(seed);
   synthesis::SynthesisSummary total;
-  int found = 0, preimage_failed = 0;
+  int found = 0, preimage_failed = 0, synthesized = 0;
+  int redrawn = 0;
   for (int c = 0; c < cases; ++c) {
     auto planted = mechanism::plant_task(rng);
+    // Redraws (also for cases --only skips, so that every case is the same draw either way).
+    std::vector<double> singular_conditions;
+    while (planted && !keep_singular) {
+      const mechanism::Parameters drawn = mechanism::task_parameters(planted->tasks);
+      const homotopy::PathResult at_task =
+          synthesis::planted_preimage(drawn, planted->linkage, generic, static_cast<std::uint64_t>(c + 1), false).at_task;
+      if (homotopy::is_success(at_task.code)) break;
+      singular_conditions.push_back(at_task.condition);
+      planted = mechanism::plant_task(rng);
+    }
     if (!planted) {
       std::printf("%4d  no planted linkage drawn\n", c);
       continue;
     }
     if (only >= 0 && c != only) continue;
+    for (double k : singular_conditions)
+      std::printf("%4d  planted linkage singular at its task (condition %.1e): redrawn\n", c, k);
+    redrawn += static_cast<int>(singular_conditions.size());
     mechanism::Parameters task = mechanism::task_parameters(planted->tasks);
     synthesis::SynthesisOptions options;
     if (max_condition > 0) options.final_tracker.max_condition = options.jump_tracker.max_condition = max_condition;
@@ -131,6 +152,7 @@ int main(int argc, char** argv) {
     }
 
     synthesis::SynthesisResult result = synthesis::synthesize(task, set, options);
+    ++synthesized;
     double best = 1e300, condition = 0;
     for (const auto& s : result.linkages) {
       const double d = max_distance(s.linkage, target);
@@ -163,8 +185,9 @@ int main(int argc, char** argv) {
   std::printf("total %7zu %8zu %8zu %8zu %8zu %6zu %6zu %6zu %8zu %8.2f %8.0f  found %d/%d", total.paths,
               total.finite_nonsingular, total.physical, total.at_infinity, total.singular, total.failed,
               total.jump_retracked, total.duplicate_paths, total.double_double, total.seconds,
-              static_cast<double>(total.paths) / total.seconds, found, cases);
+              static_cast<double>(total.paths) / total.seconds, found, synthesized);
   if (with_preimage) std::printf(" (preimage not tracked in %d)", preimage_failed);
-  std::printf("\nmean %.2f s per case\n", total.seconds / std::max(1, cases));
+  if (redrawn > 0) std::printf(", %d singular planted linkages redrawn", redrawn);
+  std::printf("\nmean %.2f s per case\n", total.seconds / std::max(1, synthesized));
   return 0;
 }

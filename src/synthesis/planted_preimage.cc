@@ -22,15 +22,23 @@ PlantedPreimage planted_preimage(const mechanism::Parameters& task, const mechan
   // Task (t = 1) to generic parameters (t = 0): the arc of synthesize's gamma, run backwards.
   const homotopy::ParameterHomotopy to_generic(system, std::vector<Complex>(task.begin(), task.end()),
                                                generic.parameters, 1.0 / homotopy::gamma_from_seed(seed));
-  homotopy::TrackerOptions careful = SynthesisOptions::careful_tracker_options();
-  careful.double_double_pass = true;
-  careful.max_steps = 20000;
-  careful.stop_norm = std::numeric_limits<double>::infinity();  // a generic target has no endpoint at infinity
-  homotopy::Tracker tracker(to_generic, careful);
+  homotopy::Tracker tracker(to_generic, SynthesisOptions::preimage_tracker_options());
   const mechanism::Unknowns x = planted.unknowns();
   PlantedPreimage out;
   out.at_task = tracker.refine(x.data(), 1.0);
-  if (track_preimage) out.preimage = tracker.track(out.at_task.x.data());
+  if (!track_preimage) return out;
+  out.preimage = tracker.track(out.at_task.x.data());
+  if (!homotopy::is_success(out.preimage.code)) {
+    // Once more with steps aimed 100 times tighter and no step budget beyond |x| = 100: a planted path
+    // (condition 4e11 at its task) that stopped at the start took 115,000 such steps (about 3 s).
+    homotopy::TrackerOptions tight = SynthesisOptions::preimage_tracker_options();
+    tight.predictor_target = 1e-7;
+    tight.max_first_correction = 1e-4;
+    tight.large_norm = std::numeric_limits<double>::infinity();
+    tight.max_steps = 200000;
+    homotopy::Tracker retry(to_generic, tight);
+    out.preimage = retry.track(out.at_task.x.data());
+  }
   return out;
 }
 

@@ -18,11 +18,10 @@ struct PlantedPreimage {
   // planted linkage, is what synthesis must return; `at_task.condition` is its condition number.
   homotopy::PathResult at_task;
   // at_task tracked from the task to the generic parameters along the arc synthesis tracks back (the
-  // gamma of `seed` inverted: gamma and 1 / gamma trace one arc), with the careful tracker
-  // (SynthesisOptions::careful_tracker_options, without its stop norm) and its double-double pass, up to
-  // 20,000 steps. It is
-  // tracked from at_task.x even when the refinement failed; not tracked (code newton_failed, no x) when
-  // the caller asked for at_task only.
+  // gamma of `seed` inverted: gamma and 1 / gamma trace one arc), with
+  // SynthesisOptions::preimage_tracker_options, and where that fails once more with steps aimed 100 times
+  // tighter (up to 200,000 of them). It is tracked from at_task.x even when the refinement failed; not
+  // tracked (code newton_failed, no x) when the caller asked for at_task only.
   homotopy::PathResult preimage;
 
   bool ok() const { return homotopy::is_success(at_task.code) && homotopy::is_success(preimage.code); }

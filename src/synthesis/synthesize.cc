@@ -1,6 +1,7 @@
 #include "synthesis/synthesize.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "homotopy/parameter_homotopy.h"
 #include "homotopy/solution_store.h"
@@ -15,6 +16,9 @@ homotopy::TrackerOptions SynthesisOptions::first_tracker_options() {
   o.predictor_target = 1e-3;
   o.max_first_correction = 0.05;
   o.endgame_start = 1e-6;
+  // Every endpoint there is nonsingular: kept straight, whatever its condition (refinement checks it), not
+  // circled (7% of the first stretch's time on 24,000 paths, the same endpoints).
+  o.finish_condition = std::numeric_limits<double>::infinity();
   return o;
 }
 
@@ -26,6 +30,10 @@ homotopy::TrackerOptions SynthesisOptions::careful_tracker_options() {
   o.predictor_target = 1e-5;
   o.max_first_correction = 1e-3;
   o.endgame_start = 1e-12;  // no endgame: see the note on SynthesisOptions
+  // An endpoint tracked straight to the task is kept whatever its condition, for refinement to classify:
+  // the default (1e6) sent nearly every finite endpoint of a real task (condition 1e6..1e12) on to two
+  // Cauchy loops at |t| = 1e-12 and 1e-13, 60 to 80 steps more per path.
+  o.finish_condition = std::numeric_limits<double>::infinity();
   // Paths to badly conditioned physical solutions (condition 1e11) were measured to need up to ~4000
   // steps; diverging paths are stopped long before this by the valuation test.
   o.max_steps = 10000;
@@ -47,6 +55,12 @@ homotopy::TrackerOptions SynthesisOptions::careful_tracker_options() {
   // 3 and 1 of them were lost on 3000 paths of 5 tasks, with 3000 none (docs/benchmarks.md).
   o.large_norm = 100;
   o.large_norm_steps = 3000;
+  // Most paths that spent those 3000 steps stall on a power law: |x| ~ |t|^-1 with steps of 1e-4 |t|. On
+  // 40,000 paths of 20 planted tasks the stall test ended all 1312 of them, after a median of ~300 steps
+  // past large_norm, and no path with a finite endpoint (1110 passed large_norm): the finite paths closest
+  // to it shrank |t| 4 times over a window, or their valuation did not match their growth (docs/benchmarks.md).
+  o.stall_ratio = 0.5;
+  o.stall_window = 200;
   o.stop_norm = 1e4;  // at infinity at once
   return o;
 }
@@ -60,6 +74,15 @@ homotopy::TrackerOptions SynthesisOptions::jump_tracker_options() {
   o.max_steps = 40000;
   o.large_norm_steps = 8000;
   o.double_double_pass = true;
+  return o;
+}
+
+homotopy::TrackerOptions SynthesisOptions::preimage_tracker_options() {
+  homotopy::TrackerOptions o = careful_tracker_options();
+  o.double_double_pass = true;
+  o.max_steps = 20000;
+  o.stop_norm = std::numeric_limits<double>::infinity();
+  o.stall_ratio = 0;
   return o;
 }
 
@@ -243,16 +266,15 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   std::vector<Complex> retry_x;    // where each stopped, 10 values a path
   std::vector<Complex> retry_t;
   solve.tracker = options.final_tracker;
-  auto start_near = [&](const std::vector<std::size_t>& which) {
-    return [&, which_ptr = &which](std::size_t i, Complex* x) {
-      const auto from = near.begin() + static_cast<std::ptrdiff_t>(10 * near_path[(*which_ptr)[i]]);
+  // The start of the i-th path of a pass over the final stretch: the middle point of path paths[i].
+  auto start_at = [&](const std::vector<std::size_t>& paths) {
+    return [&, paths_ptr = &paths](std::size_t i, Complex* x) {
+      const auto from = near.begin() + static_cast<std::ptrdiff_t>(10 * (*paths_ptr)[i]);
       std::copy(from, from + 10, x);
     };
   };
-  std::vector<std::size_t> all(near_path.size());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
   homotopy::SolveSummary s2 = homotopy::track_paths(
-      final_stretch, all.size(), start_near(all), solve, [&](const homotopy::Endpoint& e) {
+      final_stretch, near_path.size(), start_at(near_path), solve, [&](const homotopy::Endpoint& e) {
         const auto& r = e.result;
         if (r.code == homotopy::PathCode::success) return accept(r, near_path[e.path]);
         const Stopped how = classify_stopped(r);
@@ -282,12 +304,12 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
         again.push_back(e.path);
       });
   solve.start_time = nullptr;
-  std::vector<std::size_t> again_near(again.size());
-  for (std::size_t k = 0; k < again.size(); ++k) again_near[k] = retry[again[k]];
+  std::vector<std::size_t> again_paths(again.size());
+  for (std::size_t k = 0; k < again.size(); ++k) again_paths[k] = near_path[retry[again[k]]];
   homotopy::SolveSummary s4 = homotopy::track_paths(
-      final_stretch, again.size(), start_near(again_near), solve, [&](const homotopy::Endpoint& e) {
+      final_stretch, again.size(), start_at(again_paths), solve, [&](const homotopy::Endpoint& e) {
         const auto& whole = e.result;
-        if (whole.code == homotopy::PathCode::success) return accept(whole, near_path[again_near[e.path]]);
+        if (whole.code == homotopy::PathCode::success) return accept(whole, again_paths[e.path]);
         const auto& r = resumed[again[e.path]];  // the resumed attempt got further
         count_stopped(r, classify_stopped(r));
       });
@@ -303,12 +325,8 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   std::vector<homotopy::PathResult> retracked(jumped.size());
   solve.tracker = options.jump_tracker;
   homotopy::SolveSummary s5 = homotopy::track_paths(
-      final_stretch, jumped.size(),
-      [&](std::size_t i, Complex* x) {
-        const auto from = near.begin() + static_cast<std::ptrdiff_t>(10 * jumped[i]);
-        std::copy(from, from + 10, x);
-      },
-      solve, [&](const homotopy::Endpoint& e) { retracked[e.path] = e.result; });
+      final_stretch, jumped.size(), start_at(jumped), solve,
+      [&](const homotopy::Endpoint& e) { retracked[e.path] = e.result; });
   summary.duplicate_paths = 0;
   std::vector<std::size_t> arrivals;  // retracked paths per orbit number
   for (std::size_t i = 0; i < jumped.size(); ++i) {

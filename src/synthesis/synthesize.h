@@ -44,6 +44,10 @@ struct SynthesisOptions {
   static homotopy::TrackerOptions first_tracker_options();
   static homotopy::TrackerOptions careful_tracker_options();
   static homotopy::TrackerOptions jump_tracker_options();
+  // From a task back to the generic parameters (synthesis::planted_preimage): the careful tracker with its
+  // double-double pass and 20,000 steps, and without the tests for paths to infinity (a generic target
+  // has no endpoint there).
+  static homotopy::TrackerOptions preimage_tracker_options();
 };
 
 struct SynthesisSummary {

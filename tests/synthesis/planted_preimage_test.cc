@@ -72,6 +72,10 @@ TEST(PlantedPreimage, SynthesisFromThePreimageReturnsThePlantedLinkage) {
   twice.representatives.insert(twice.representatives.end(), members.begin() + 30, members.begin() + 40);
   const SynthesisResult doubled = synthesize(task, twice, options);
   EXPECT_EQ(doubled.summary.paths, 2u);
+  // The second path reaches a group image of the first one's point already in the first stretch, where
+  // every member of an orbit is looked up: both are retracked there.
+  EXPECT_EQ(doubled.summary.first_retracked, 2u);
+  EXPECT_EQ(result.summary.first_retracked, 0u);
   EXPECT_EQ(doubled.summary.duplicate_paths, 1u);
   EXPECT_EQ(doubled.summary.jump_retracked, 2u);
   // The arrival is recorded: the second path, at the first one's point (one orbit: the same point up to
@@ -80,7 +84,8 @@ TEST(PlantedPreimage, SynthesisFromThePreimageReturnsThePlantedLinkage) {
   EXPECT_EQ(doubled.duplicates[0].path, 1u);
   EXPECT_EQ(doubled.duplicates[0].other_path, 0u);
   EXPECT_LT(doubled.duplicates[0].distance, 1e-9);
-  EXPECT_GT(doubled.duplicates[0].condition, 1.0);
+  EXPECT_GT(doubled.duplicates[0].condition, 1.0);  // a nonsingular endpoint's condition
+  EXPECT_LT(doubled.duplicates[0].condition, options.final_tracker.max_condition);
   EXPECT_TRUE(result.duplicates.empty());
   EXPECT_EQ(result.summary.jump_retracked, 0u);
   EXPECT_EQ(doubled.summary.finite_nonsingular, result.summary.finite_nonsingular);
