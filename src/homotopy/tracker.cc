@@ -41,9 +41,11 @@ struct Tracker::Core {
   bool noisy = false;  // this path's corrector has met round-off: residuals in double-double from now on
   int steps = 0, rejected = 0;
   int large_since = -1;    // steps + rejected when |x| first passed large_norm (-1: not yet)
-  // The stall test's last sample (|t - t_end|, |x|_inf; distance 0: none yet) and when the next is due.
-  double stall_distance = 0, stall_norm = 0;
-  int stall_next = 0;
+  // The stall test's samples, one every stall_window / 4 steps: the last four (|t - t_end|, |x|_inf), the
+  // oldest at stall_count % 4, how many were taken, and when the next is due.
+  static constexpr int kStallSamples = 4;
+  double stall_distance[kStallSamples] = {}, stall_norm[kStallSamples] = {}, stall_val[kStallSamples] = {};
+  int stall_count = 0, stall_next = 0;
   double step = 0;         // current step length in |t|
   double path_length = 1;  // |t_start - t_end|
   S t_reached;             // where the last segment stopped
@@ -203,7 +205,7 @@ struct Tracker::Core {
         if (norm > o.stop_norm) return PathCode::at_infinity;
         if (large_since < 0 && norm > o.large_norm) large_since = steps + rejected;
         if (before_endgame && o.stall_ratio > 0 && large_since >= 0 && steps + rejected - large_since >= stall_next) {
-          stall_next = steps + rejected - large_since + o.stall_window;
+          stall_next = steps + rejected - large_since + std::max(1, o.stall_window / kStallSamples);
           if (stall_test(v, t_new, norm)) return PathCode::at_infinity;
         }
         if (before_endgame && norm > o.divergence_test_norm && divergence_test(v, t_new))
@@ -253,7 +255,8 @@ struct Tracker::Core {
   }
 
   // The stall test (TrackerOptions::stall_ratio) at an accepted point v at t with |x|_inf = norm, whose
-  // velocity is in k1. True when the path is at infinity.
+  // velocity is in k1, against the sample taken stall_window steps before (a sliding window, sampled every
+  // quarter of it). True when the path is at infinity.
   bool stall_test(const S* v, S t, double norm) {
     const double d = std::sqrt(abs2(t - t_target));
     int largest = 0;
@@ -261,14 +264,18 @@ struct Tracker::Core {
       if (abs2(v[i]) > abs2(v[largest])) largest = i;
     const double a2 = abs2(v[largest]);
     const double val = real_part((t - t_target) * k1[largest] * conj_of(v[largest])) / a2;
+    const int oldest = stall_count % kStallSamples;
+    const double d0 = stall_distance[oldest], n0 = stall_norm[oldest];
     bool stalled = false;
-    if (stall_distance > 0 && d < stall_distance && norm > stall_norm && norm > o.large_norm &&
-        d > o.stall_ratio * stall_distance) {
-      const double growth = std::log(norm / stall_norm) / std::log(d / stall_distance);
-      stalled = val < o.stall_valuation && std::abs(growth - val) < o.stall_tolerance;
+    if (stall_count >= kStallSamples && d < d0 && norm > n0 && norm > o.large_norm && d > o.stall_ratio * d0) {
+      const double growth = std::log(norm / n0) / std::log(d / d0);
+      stalled = val < o.stall_valuation && std::abs(growth - val) < o.stall_tolerance &&
+                std::abs(stall_val[oldest] - val) < o.stall_tolerance;
     }
-    stall_distance = d;
-    stall_norm = norm;
+    stall_distance[oldest] = d;
+    stall_norm[oldest] = norm;
+    stall_val[oldest] = val;
+    ++stall_count;
     return stalled;
   }
 
@@ -370,8 +377,7 @@ struct Tracker::Core {
   Outcome run(S t_start, S t_end, PathCode& code) {
     steps = rejected = 0;
     large_since = -1;
-    stall_distance = stall_norm = 0;
-    stall_next = 0;
+    stall_count = stall_next = 0;
     cycle = 1;
     noisy = false;
     t_target = t_end;
