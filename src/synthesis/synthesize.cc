@@ -56,9 +56,9 @@ homotopy::TrackerOptions SynthesisOptions::careful_tracker_options() {
   o.large_norm = 100;
   o.large_norm_steps = 3000;
   // Most paths that spent those 3000 steps stall on a power law: |x| ~ |t|^-1 with steps of 1e-4 |t|. On
-  // 40,000 paths of 20 planted tasks the stall test ended all 1312 of them, after a median of ~300 steps
-  // past large_norm, and no path with a finite endpoint (1110 passed large_norm): the finite paths closest
-  // to it shrank |t| 4 times over a window, or their valuation did not match their growth (docs/benchmarks.md).
+  // step traces of 40,000 paths of 20 planted tasks the stall test ends all 1312 of them, a median of 250
+  // steps past large_norm, and no path with a finite endpoint (1110 passed large_norm); on 40,000 other
+  // paths it lost no finite endpoint against the tracker without it (docs/benchmarks.md).
   o.stall_ratio = 0.5;
   o.stall_window = 200;
   o.stop_norm = 1e4;  // at infinity at once
