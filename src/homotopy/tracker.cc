@@ -41,8 +41,9 @@ struct Tracker::Core {
   bool noisy = false;  // this path's corrector has met round-off: residuals in double-double from now on
   int steps = 0, rejected = 0;
   int large_since = -1;    // steps + rejected when |x| first passed large_norm (-1: not yet)
-  // The stall test's samples, one every stall_window / 4 steps: the last four (|t - t_end|, |x|_inf), the
-  // oldest at stall_count % 4, how many were taken, and when the next is due.
+  // The stall test's samples, one every stall_window / 4 steps: the last four (|t - t_end|, |x|_inf, the
+  // largest coordinate's valuation), the oldest at stall_count % 4; how many were taken, and when (in
+  // steps past large_norm) the next is due.
   static constexpr int kStallSamples = 4;
   double stall_distance[kStallSamples] = {}, stall_norm[kStallSamples] = {}, stall_val[kStallSamples] = {};
   int stall_count = 0, stall_next = 0;

@@ -49,14 +49,14 @@ struct TrackerOptions {
   double large_norm = std::numeric_limits<double>::infinity();
   int large_norm_steps = 1000;
   // The stall test, beyond large_norm and before the endgame: every quarter of stall_window steps (accepted
-  // and rejected) the path is compared with its sample of stall_window steps before. It is at infinity
-  // when |x|_inf grew while |t - t_end| shrank by less than the factor stall_ratio, and the largest
-  // coordinate's valuation is below stall_valuation and agrees within stall_tolerance with its growth
-  // between the two samples (log |x| / log |t - t_end|) and with the largest coordinate's valuation at the
-  // older sample: a stable negative power of |t - t_end| that the
-  // path approaches too slowly for the valuation test's samples. Near a real synthesis task such paths
-  // take steps of 1e-4 |t - t_end| for thousands of steps; paths to finite endpoints that pass
-  // |x| = large_norm do not stall so on a power law (docs/benchmarks.md). 0: off.
+  // and rejected; at least every step) the path is compared with its sample four quarters before. It is at
+  // infinity when |x|_inf grew while |t - t_end| shrank by less than the factor stall_ratio, and the
+  // largest coordinate's valuation is below stall_valuation and agrees within stall_tolerance both with
+  // its growth between the two samples (log |x| / log |t - t_end|) and with the largest coordinate's
+  // valuation at the older sample: a stable negative power of |t - t_end| that the path approaches too
+  // slowly for the valuation test's samples. Near a real synthesis task such paths take steps of
+  // 1e-4 |t - t_end| for thousands of steps; paths to finite endpoints that pass |x| = large_norm do not
+  // stall so on a power law (docs/benchmarks.md). 0: off.
   double stall_ratio = 0;
   int stall_window = 300;
   double stall_valuation = -0.5;

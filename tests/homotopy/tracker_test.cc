@@ -45,6 +45,12 @@ double distance(const std::vector<Complex>& a, const std::vector<Complex>& b) {
   return m;
 }
 
+double max_abs(const std::vector<Complex>& x) {
+  double m = 0;
+  for (const Complex& v : x) m = std::max(m, std::abs(v));
+  return m;
+}
+
 // The finite nonsingular endpoints of a total-degree solve, each checked by its residual in F.
 struct Collected {
   SolveSummary summary;
@@ -62,6 +68,25 @@ Collected solve_all(const System& f, const std::vector<Complex>& p, SolveOptions
     if (!seen) c.distinct.push_back(e.result.x);
   }
   return c;
+}
+
+// Steps (accepted and rejected) of the paths that ended at infinity.
+int infinite_steps(const Collected& c) {
+  int steps = 0;
+  for (const Endpoint& e : c.endpoints)
+    if (e.result.code == PathCode::at_infinity) steps += e.result.steps + e.result.rejected_steps;
+  return steps;
+}
+
+// Options for OneFiniteThreeAtInfinity with a late endgame, no double-double pass, and a step budget of
+// `budget` beyond |x| = 10 (large_norm).
+SolveOptions late_with_large_norm(int budget) {
+  SolveOptions o;
+  o.tracker.endgame_start = 1e-8;
+  o.tracker.double_double_pass = false;
+  o.tracker.large_norm = 10;
+  o.tracker.large_norm_steps = budget;
+  return o;
 }
 
 // The distinct nonsingular solutions of f at p, from the total-degree start system.
@@ -432,12 +457,6 @@ TEST(Tracker, DivergenceTestWhileTrackingStopsDivergingPathsAndKeepsTheFiniteOne
     ASSERT_EQ(c->distinct.size(), 1u);
     EXPECT_LT(distance(c->distinct[0], {1.0, 1.0}), 1e-12);
   }
-  auto infinite_steps = [](const Collected& c) {
-    int steps = 0;
-    for (const Endpoint& e : c.endpoints)
-      if (e.result.code == PathCode::at_infinity) steps += e.result.steps + e.result.rejected_steps;
-    return steps;
-  };
   EXPECT_LT(infinite_steps(tested), infinite_steps(reference));
   EXPECT_LT(infinite_steps(stopped), infinite_steps(reference));
   for (const Endpoint& e : stopped.endpoints) {
@@ -450,11 +469,7 @@ TEST(Tracker, DivergenceTestWhileTrackingStopsDivergingPathsAndKeepsTheFiniteOne
 // steps of passing it, above it, short of t = 0; the finite solution (|x| = 1.4 < large_norm) is kept.
 TEST(Tracker, LargeNormBudgetStopsDivergingPathsAndKeepsTheFiniteOne) {
   const OneFiniteThreeAtInfinity f;
-  SolveOptions late;
-  late.tracker.endgame_start = 1e-8;
-  late.tracker.double_double_pass = false;
-  late.tracker.large_norm = 10;
-  late.tracker.large_norm_steps = 3;
+  const SolveOptions late = late_with_large_norm(3);
   const Collected c = solve_all(f, {}, late);
   ASSERT_EQ(c.distinct.size(), 1u);
   EXPECT_LT(distance(c.distinct[0], {1.0, 1.0}), 1e-12);
@@ -462,9 +477,7 @@ TEST(Tracker, LargeNormBudgetStopsDivergingPathsAndKeepsTheFiniteOne) {
   for (const Endpoint& e : c.endpoints) {
     if (is_success(e.result.code)) continue;
     EXPECT_EQ(e.result.code, PathCode::too_many_steps);
-    double norm = 0;
-    for (const Complex& v : e.result.x) norm = std::max(norm, std::abs(v));
-    EXPECT_GT(norm, 10.0);
+    EXPECT_GT(max_abs(e.result.x), 10.0);
     EXPECT_GT(std::abs(e.result.t), 1e-8);
     ++budgeted;
   }
@@ -476,37 +489,22 @@ TEST(Tracker, LargeNormBudgetStopsDivergingPathsAndKeepsTheFiniteOne) {
   EXPECT_EQ(u.summary.at_infinity, 3u);
 }
 
-}  // namespace
-}  // namespace sixbar::homotopy
-
-namespace sixbar::homotopy {
-namespace {
-
-// The stall test: the three diverging paths grow like a negative power of t (the valuation agrees with
-// the growth between samples), so with every step a sample and a ratio no step reaches, each is at
-// infinity soon after passing large_norm, before the endgame, in fewer steps; the finite solution is
-// kept. Asking for a steeper power than the paths have turns the test off for them.
+// The stall test: the three diverging paths grow like a stable negative power of t (the valuation agrees
+// with the growth between samples and with itself), so with a sample every step, a window of 4 and a
+// ratio that no 4 steps reach, each is at infinity soon after passing large_norm, before the endgame, in
+// fewer steps; the finite solution is kept. Asking for a steeper power than the paths have turns the
+// test off for them.
 TEST(Tracker, StallTestStopsPathsGrowingLikeAPowerAndKeepsTheFiniteOne) {
   const OneFiniteThreeAtInfinity f;
-  SolveOptions late;
-  late.tracker.endgame_start = 1e-8;
-  late.tracker.double_double_pass = false;
-  late.tracker.large_norm = 10;
-  late.tracker.large_norm_steps = 100000;
+  const SolveOptions late = late_with_large_norm(100000);
   const Collected reference = solve_all(f, {}, late);
   SolveOptions stall = late;
   stall.tracker.stall_ratio = 0.01;
-  stall.tracker.stall_window = 1;
+  stall.tracker.stall_window = 4;
   const Collected stalled = solve_all(f, {}, stall);
   SolveOptions steep = stall;
   steep.tracker.stall_valuation = -5;
   const Collected not_stalled = solve_all(f, {}, steep);
-  auto infinite_steps = [](const Collected& c) {
-    int steps = 0;
-    for (const Endpoint& e : c.endpoints)
-      if (e.result.code == PathCode::at_infinity) steps += e.result.steps + e.result.rejected_steps;
-    return steps;
-  };
   for (const Collected* c : {&reference, &stalled, &not_stalled}) {
     EXPECT_EQ(c->summary.at_infinity, 3u);
     ASSERT_EQ(c->distinct.size(), 1u);
@@ -516,10 +514,8 @@ TEST(Tracker, StallTestStopsPathsGrowingLikeAPowerAndKeepsTheFiniteOne) {
   EXPECT_EQ(infinite_steps(not_stalled), infinite_steps(reference));
   for (const Endpoint& e : stalled.endpoints) {
     if (e.result.code != PathCode::at_infinity) continue;
-    double norm = 0;
-    for (const Complex& v : e.result.x) norm = std::max(norm, std::abs(v));
-    EXPECT_GT(norm, 10.0);
-    EXPECT_LT(norm, 1e3);
+    EXPECT_GT(max_abs(e.result.x), 10.0);
+    EXPECT_LT(max_abs(e.result.x), 1e3);
     EXPECT_GT(std::abs(e.result.t), 1e-8);  // before the endgame
   }
 }
