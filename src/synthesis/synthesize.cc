@@ -56,7 +56,7 @@ homotopy::TrackerOptions SynthesisOptions::careful_tracker_options() {
   o.large_norm = 100;
   o.large_norm_steps = 3000;
   // Most paths that spent those 3000 steps stall on a power law: |x| ~ |t|^-1 with steps of 1e-4 |t|. On
-  // step traces of 40,000 paths of 20 planted tasks the stall test ends all 1312 of them, a median of 250
+  // step traces of 40,000 paths of 20 planted tasks the stall test ends 1312 of the 1313, a median of 250
   // steps past large_norm, and no path with a finite endpoint (1110 passed large_norm); on 40,000 other
   // paths it lost no finite endpoint against the tracker without it (docs/benchmarks.md).
   o.stall_ratio = 0.5;
