@@ -4,7 +4,7 @@
 //
 // Usage: planted_synthesis_bench SET [--cases N] [--seed S] [--threads T] [--orbits K] [--node K]
 //                                [--only C] [--max-condition X] [--with-preimage] [--keep-singular]
-//                                [--progress]
+//                                [--check-stall] [--progress]
 // SET is a generic set (`sixbar generic`) or a monodromy checkpoint (its largest node, or --node K).
 // --orbits K uses the set's first K orbits only. --with-preimage adds the planted linkage's own preimage
 // at the generic parameters to the set (as tests/synthesis does), so that a miss means a lost path, not
@@ -15,7 +15,9 @@
 // A planted linkage that is not a nonsingular solution of its own task in double precision (its refinement
 // there fails, or its condition number exceeds the final tracker's max_condition, 1e14: synthesis
 // classifies such an endpoint as singular) is redrawn, and the redraw listed under its case;
-// --keep-singular keeps it instead.
+// --keep-singular keeps it instead. --check-stall synthesizes each case once more without the final
+// trackers' stall test (TrackerOptions::stall_ratio) and prints the finite and physical solutions it
+// then finds: more of them would be endpoints the stall test took for paths to infinity.
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -66,7 +68,8 @@ double max_distance(const mechanism::Linkage& a, const mechanism::Linkage& b) {
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr, "usage: %s SET [--cases N] [--seed S] [--threads T] [--orbits K] [--node K] "
-                         "[--only C] [--max-condition X] [--with-preimage] [--keep-singular] [--progress]\n",
+                         "[--only C] [--max-condition X] [--with-preimage] [--keep-singular] [--check-stall] "
+                         "[--progress]\n",
                  argv[0]);
     return 2;
   }
@@ -75,7 +78,7 @@ int main(int argc, char** argv) {
   double max_condition = 0;
   std::uint64_t seed = 2024;
   std::size_t orbits = 0;
-  bool with_preimage = false, progress = false, keep_singular = false;
+  bool with_preimage = false, progress = false, keep_singular = false, check_stall = false;
   for (int i = 2; i < argc; ++i) {
     auto next = [&] {
       if (i + 1 >= argc) throw std::runtime_error(std::string("missing value after ") + argv[i]);
@@ -90,6 +93,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--max-condition")) max_condition = std::stod(next());
     else if (!std::strcmp(argv[i], "--with-preimage")) with_preimage = true;
     else if (!std::strcmp(argv[i], "--keep-singular")) keep_singular = true;
+    else if (!std::strcmp(argv[i], "--check-stall")) check_stall = true;
     else if (!std::strcmp(argv[i], "--progress")) progress = true;
     else {
       std::fprintf(stderr, "unknown argument %s\n", argv[i]);
@@ -107,6 +111,7 @@ int main(int argc, char** argv) {
   std::mt19937_64 rng(seed);
   synthesis::SynthesisSummary total;
   int found = 0, preimage_failed = 0, synthesized = 0;
+  long stall_lost = 0;  // finite solutions found only without the stall test (--check-stall)
   int redrawn = 0;
   for (int c = 0; c < cases; ++c) {
     auto planted = mechanism::plant_task(rng);
@@ -170,6 +175,15 @@ int main(int argc, char** argv) {
     for (const auto& d : result.duplicates)
       std::printf("     duplicate: path %zu on the point of path %zu, distance %.1e, condition %.1e\n", d.path,
                   d.other_path, d.distance, d.condition);
+    if (check_stall) {
+      synthesis::SynthesisOptions unstalled = options;
+      unstalled.final_tracker.stall_ratio = unstalled.jump_tracker.stall_ratio = 0;
+      const synthesis::SynthesisSummary u = synthesis::synthesize(task, set, unstalled).summary;
+      const long more = static_cast<long>(u.finite_nonsingular) - static_cast<long>(s.finite_nonsingular);
+      std::printf("     without the stall test: finite %zu (%+ld), physical %zu (%+ld), %.2f s\n", u.finite_nonsingular,
+                  more, u.physical, static_cast<long>(u.physical) - static_cast<long>(s.physical), u.seconds);
+      stall_lost += std::max(0L, more);
+    }
     std::fflush(stdout);
     total.paths += s.paths;
     total.finite_nonsingular += s.finite_nonsingular;
@@ -188,6 +202,7 @@ int main(int argc, char** argv) {
               static_cast<double>(total.paths) / total.seconds, found, synthesized);
   if (with_preimage) std::printf(" (preimage not tracked in %d)", preimage_failed);
   if (redrawn > 0) std::printf(", %d singular planted linkages redrawn", redrawn);
+  if (check_stall) std::printf(", %ld finite solutions found only without the stall test", stall_lost);
   std::printf("\nmean %.2f s per case\n", total.seconds / std::max(1, synthesized));
   return 0;
 }
