@@ -29,11 +29,13 @@ PlantedPreimage planted_preimage(const mechanism::Parameters& task, const mechan
   if (!track_preimage) return out;
   out.preimage = tracker.track(out.at_task.x.data());
   if (!homotopy::is_success(out.preimage.code)) {
-    // Once more with steps aimed 100 times tighter and no step budget beyond |x| = 100: a planted path
-    // (condition 4e11 at its task) that stopped at the start took 115,000 such steps (about 3 s).
-    homotopy::TrackerOptions tight = SynthesisOptions::preimage_tracker_options();
-    tight.predictor_target = 1e-7;
-    tight.max_first_correction = 1e-4;
+    // Once more with the jump tracker's step control (steps aimed 100 times tighter), the preimage
+    // tracker's lack of tests for infinity, and no step budget beyond |x| = 100: a planted path (condition
+    // 4e11 at its task) that stopped at the start took 115,000 such steps (about 3 s).
+    const homotopy::TrackerOptions preimage = SynthesisOptions::preimage_tracker_options();
+    homotopy::TrackerOptions tight = SynthesisOptions::jump_tracker_options();
+    tight.stop_norm = preimage.stop_norm;
+    tight.stall_ratio = preimage.stall_ratio;
     tight.large_norm = std::numeric_limits<double>::infinity();
     tight.max_steps = 200000;
     homotopy::Tracker retry(to_generic, tight);

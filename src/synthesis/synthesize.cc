@@ -190,24 +190,24 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   std::vector<std::size_t> orbit_of;
   std::vector<std::size_t> orbit_path;
   std::vector<std::size_t> linkage_orbit;  // per linkage
-  std::vector<std::size_t> jumped;  // both paths of every duplicate (a path that ended in a known orbit)
-  std::vector<std::size_t> arrived_twice;  // the second path of each
   std::vector<Complex> orbit(60);
   const homotopy::ParameterHomotopy final_stretch(system, middle, target, gamma_of_final_stretch(gamma, c));
-  // Stores the orbit of a finite nonsingular endpoint of `path`; returns the orbit's number, and whether
-  // the endpoint was new (false: the orbit of another path, whose number is returned).
-  std::size_t matched = 0;  // the stored point a duplicate endpoint matched
-  auto store = [&](const homotopy::PathResult& r, std::size_t path) -> std::pair<std::size_t, bool> {
+  // Stores the orbit of a finite nonsingular endpoint of `path`: the orbit's number, and whether the
+  // endpoint was new (false: the orbit of another path, whose number is returned, and the stored point the
+  // endpoint matched).
+  struct Stored {
+    std::size_t orbit;
+    bool inserted;
+    std::size_t point;
+  };
+  auto store = [&](const homotopy::PathResult& r, std::size_t path) -> Stored {
     const int members = group.orbit(r.x.data(), orbit.data()) ? 6 : 1;
     const std::size_t id = orbit_path.size();
     for (int k = 0; k < members; ++k) {
       const Complex* x = orbit.data() + 10 * k;
       auto [index, inserted] = finite.insert(x);
       if (!inserted) {
-        if (k == 0) {
-          matched = index;
-          return {orbit_of[index], false};
-        }
+        if (k == 0) return {orbit_of[index], false, index};
         continue;
       }
       if (k == 0) orbit_path.push_back(path);
@@ -220,23 +220,19 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
                                  r.condition});
       linkage_orbit.push_back(id);
     }
-    return {id, true};
+    return {id, true, 0};
   };
   // Two paths cannot end at one nonsingular point: one of them jumped, and a solution was missed. Both
   // are retracked below with tighter step control.
   auto accept = [&](const homotopy::PathResult& r, std::size_t path) {
-    auto [id, inserted] = store(r, path);
-    if (inserted) return;
-    ++summary.duplicate_paths;
+    const Stored stored = store(r, path);
+    if (stored.inserted) return;
     double distance = 0, scale = 1;
     for (int k = 0; k < 10; ++k) {
-      distance = std::max(distance, std::abs(r.x[k] - finite[matched][k]));
+      distance = std::max(distance, std::abs(r.x[k] - finite[stored.point][k]));
       scale = std::max(scale, std::abs(r.x[k]));
     }
-    result.duplicates.push_back({path, orbit_path[id], distance / scale, r.condition});
-    arrived_twice.push_back(path);
-    jumped.push_back(path);
-    jumped.push_back(orbit_path[id]);
+    result.duplicates.push_back({path, orbit_path[stored.orbit], distance / scale, r.condition});
   };
   auto norm_of = [](const std::vector<Complex>& x) {
     double n = 0;
@@ -319,6 +315,12 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   // stored yet is a solution the jump had hidden. Paths that still share an orbit (or meet another
   // path's) stay duplicates; one that does not end finite this time keeps its first result (its orbit
   // stays stored; a second arrival stays a duplicate).
+  std::vector<std::size_t> jumped, arrived_twice;  // both paths of every duplicate; the second of each
+  for (const DuplicateArrival& d : result.duplicates) {
+    jumped.push_back(d.path);
+    jumped.push_back(d.other_path);
+    arrived_twice.push_back(d.path);
+  }
   std::sort(arrived_twice.begin(), arrived_twice.end());
   std::sort(jumped.begin(), jumped.end());
   jumped.erase(std::unique(jumped.begin(), jumped.end()), jumped.end());
@@ -327,7 +329,6 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   homotopy::SolveSummary s5 = homotopy::track_paths(
       final_stretch, jumped.size(), start_at(jumped), solve,
       [&](const homotopy::Endpoint& e) { retracked[e.path] = e.result; });
-  summary.duplicate_paths = 0;
   std::vector<std::size_t> arrivals;  // retracked paths per orbit number
   for (std::size_t i = 0; i < jumped.size(); ++i) {
     const auto& r = retracked[i];
@@ -335,7 +336,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
       if (std::binary_search(arrived_twice.begin(), arrived_twice.end(), jumped[i])) ++summary.duplicate_paths;
       continue;
     }
-    const std::size_t id = store(r, jumped[i]).first;
+    const std::size_t id = store(r, jumped[i]).orbit;
     if (arrivals.size() <= id) arrivals.resize(id + 1, 0);
     const bool retracked_owner = std::binary_search(jumped.begin(), jumped.end(), orbit_path[id]);
     if (arrivals[id]++ > 0 || !retracked_owner) {
