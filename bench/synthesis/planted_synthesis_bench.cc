@@ -135,7 +135,9 @@ int main(int argc, char** argv) {
     redrawn += static_cast<int>(singular_conditions.size());
     mechanism::Parameters task = mechanism::task_parameters(planted->tasks);
     synthesis::SynthesisOptions options;
-    if (max_condition > 0) options.final_tracker.max_condition = options.jump_tracker.max_condition = max_condition;
+    if (max_condition > 0)
+      options.final_tracker.max_condition = options.task_space_final_tracker.max_condition =
+          options.jump_tracker.max_condition = max_condition;
     options.threads = threads;
     options.seed = static_cast<std::uint64_t>(c + 1);
     options.progress = progress;
@@ -172,12 +174,15 @@ int main(int argc, char** argv) {
                 s.duplicate_paths,
                 s.double_double, s.seconds,
                 static_cast<double>(s.paths) / s.seconds, hit ? "found" : "MISSED", hit ? condition : exact.condition);
+    std::printf("     stretches: first %.1f s (%zu retracked), final %.1f s (%zu retried)\n", s.seconds_first,
+                s.first_retracked, s.seconds_final, s.final_retried);
     for (const auto& d : result.duplicates)
       std::printf("     duplicate: path %zu on the point of path %zu, distance %.1e, condition %.1e\n", d.path,
                   d.other_path, d.distance, d.condition);
     if (check_stall) {
       synthesis::SynthesisOptions unstalled = options;
-      unstalled.final_tracker.stall_ratio = unstalled.jump_tracker.stall_ratio = 0;
+      unstalled.final_tracker.stall_ratio = unstalled.task_space_final_tracker.stall_ratio =
+          unstalled.jump_tracker.stall_ratio = 0;
       const synthesis::SynthesisSummary u = synthesis::synthesize(task, set, unstalled).summary;
       const long more = static_cast<long>(u.finite_nonsingular) - static_cast<long>(s.finite_nonsingular);
       std::printf("     without the stall test: finite %zu (%+ld), physical %zu (%+ld), %.2f s\n", u.finite_nonsingular,

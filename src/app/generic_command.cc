@@ -1,4 +1,5 @@
-// `sixbar generic` computes the generic solution set of the Stephenson II system by monodromy, and
+// `sixbar generic` computes the generic solution set of the Stephenson II system by monodromy (with
+// --task-space, derives the task-space set from it), and
 // `sixbar export` writes a stored set as CSV and Bertini-style text (issue 5, DESIGN.md §3).
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include "homotopy/solve.h"
 #include "io/input_error.h"
 #include "synthesis/generic_set.h"
+#include "synthesis/task_space_set.h"
 
 namespace sixbar::app {
 namespace {
@@ -17,7 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct GenericFlags {
-  std::string out, checkpoint, budget;
+  std::string out, checkpoint, budget, from;
+  bool task_space = false;
   int threads = 0, nodes = 2, edges_per_pair = 3;
   std::uint64_t seed = 1;
   std::size_t target_orbits = 0;
@@ -44,7 +47,39 @@ void print_progress(const homotopy::MonodromyProgress& p) {
   std::fflush(stderr);
 }
 
+// `sixbar generic --task-space [--from FILE] [--out FILE]`: the task-space set, derived from the complete set.
+void run_task_space(const GenericFlags& flags) {
+  const fs::path from = flags.from.empty() ? synthesis::default_generic_set_path() : fs::path(flags.from);
+  const fs::path out = flags.out.empty() ? synthesis::default_task_space_set_path() : fs::path(flags.out);
+  if (!fs::exists(from))
+    throw io::InputError("--task-space: no complete generic set at " + from.string() +
+                         ": compute it first with `sixbar generic` (or pass --from FILE)");
+  const synthesis::GenericSet full = synthesis::load_generic_set(from);
+  if (full.task_space) throw io::InputError("--task-space: " + from.string() + " is a task-space set already");
+  if (full.status != "saturated")
+    std::fprintf(stderr, "sixbar generic: warning: %s is %s (%zu orbits): the task-space set will miss what it misses\n",
+                 from.c_str(), full.status.c_str(), full.orbits());
+  synthesis::TaskSpaceSetOptions options;
+  options.threads = local_threads(flags.threads);
+  options.seed = flags.seed;
+  options.progress = !flags.quiet;
+  const auto remote = stephenson_remote_tracking(flags.threads);  // the complete set's paths: the full system
+  options.remote = remote.get();
+  std::fprintf(stderr, "sixbar generic: tracking the %zu orbits of %s to a random point of the task space\n",
+               full.orbits(), from.c_str());
+  const synthesis::GenericSet set = synthesis::derive_task_space_set(full, options);
+  if (!flags.quiet) std::fputc('\n', stderr);
+  synthesis::save_generic_set(out, set);
+  const auto& st = set.statistics;
+  std::printf("status: %s\norbits: %zu\nsolutions: %zu\npaths: %s (at infinity %s, singular %s, failed %s, "
+              "duplicate %s)\nseconds: %.1f\nwritten: %s\n",
+              set.status.c_str(), set.orbits(), set.solutions(), st["paths"].dump().c_str(),
+              st["at_infinity"].dump().c_str(), st["singular"].dump().c_str(), st["failed"].dump().c_str(),
+              st["duplicate_paths"].dump().c_str(), st["seconds"].get<double>(), out.c_str());
+}
+
 void run_generic(const GenericFlags& flags) {
+  if (flags.task_space) return run_task_space(flags);
   synthesis::GenericSetOptions options;
   fs::path out = flags.out.empty() ? synthesis::default_generic_set_path() : fs::path(flags.out);
   options.threads = local_threads(flags.threads);
@@ -105,6 +140,9 @@ const CommandRegistration generic_registration({"generic", 40, [](CLI::App& app)
       ->check(CLI::Range(1, 8));
   command->add_option("--target-orbits", flags->target_orbits, "Stop once this many orbits are known");
   command->add_flag("--quiet", flags->quiet, "No progress line on stderr");
+  command->add_flag("--task-space", flags->task_space,
+                    "Derive the task-space set from the complete set (default --out: the cache, see docs/generic-set.md)");
+  command->add_option("--from", flags->from, "With --task-space: the complete set (default: the cache)");
   command->callback([flags] { run_generic(*flags); });
 }});
 

@@ -14,9 +14,10 @@ namespace sixbar::app {
 parallel::MpiSession& mpi_session();
 void set_mpi_session(parallel::MpiSession* session);
 
-// Rank 0 with other ranks: the other ranks' workers, serving mechanism::SynthesisSystem with `threads`
-// each (0: each rank's share of its machine's cores). Null without other ranks.
-std::unique_ptr<parallel::MpiRemoteTracking> stephenson_remote_tracking(int threads);
+// Rank 0 with other ranks: the other ranks' workers, serving mechanism::SynthesisSystem (or, with
+// task_space, mechanism::TaskSpaceSystem) with `threads` each (0: each rank's share of its machine's
+// cores). Null without other ranks. The serving ranks serve both systems.
+std::unique_ptr<parallel::MpiRemoteTracking> stephenson_remote_tracking(int threads, bool task_space = false);
 
 // Local worker threads of this rank: `threads`, or with 0, all cores in a plain run and the rank's share
 // of its machine under mpirun.

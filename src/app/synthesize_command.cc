@@ -44,20 +44,30 @@ void run_synthesize(const SynthesizeFlags& flags) {
     tasks.phi[static_cast<std::size_t>(j)] = list.phi[static_cast<std::size_t>(j)];
     tasks.psi[static_cast<std::size_t>(j)] = list.psi[static_cast<std::size_t>(j)];
   }
-  fs::path generic_path = flags.generic.empty() ? synthesis::default_generic_set_path() : fs::path(flags.generic);
+  // Without --generic: the task-space set where it is cached (one path per finite solution a real task
+  // can have), else the complete generic set.
+  fs::path generic_path = flags.generic;
+  if (generic_path.empty())
+    generic_path = fs::exists(synthesis::default_task_space_set_path()) ? synthesis::default_task_space_set_path()
+                                                                       : synthesis::default_generic_set_path();
   if (!fs::exists(generic_path))
     throw io::InputError("no generic solution set at " + generic_path.string() +
-                         ": compute it once with `sixbar generic` (see docs/generic-set.md), or pass --generic FILE");
+                         ": compute it once with `sixbar generic`, then `sixbar generic --task-space` (see "
+                         "docs/generic-set.md), or pass --generic FILE");
   synthesis::GenericSet generic = synthesis::load_generic_set(generic_path);
   if (generic.status != "saturated")
     std::fprintf(stderr, "sixbar synthesize: warning: the generic set is %s (%zu orbits, estimated %.0f): "
                  "solutions outside it will be missed\n", generic.status.c_str(), generic.orbits(), generic.estimated_orbits);
+  if (!generic.task_space && flags.generic.empty())
+    std::fprintf(stderr, "sixbar synthesize: tracking the complete generic set; `sixbar generic --task-space` "
+                 "derives the task-space set once, which makes synthesis about twice as fast\n");
 
   synthesis::SynthesisOptions options;
   options.threads = local_threads(flags.threads);
   options.seed = flags.seed;
   options.progress = flags.progress;
-  const auto remote = stephenson_remote_tracking(flags.threads);  // under mpirun: the other ranks' workers
+  // under mpirun: the other ranks' workers
+  const auto remote = stephenson_remote_tracking(flags.threads, generic.task_space);
   options.remote = remote.get();
   synthesis::SynthesisResult result = synthesis::synthesize(mechanism::task_parameters(tasks), generic, options);
 
@@ -76,7 +86,10 @@ void run_synthesize(const SynthesizeFlags& flags) {
                       {"seconds", s.seconds},
                       {"mpi_ranks", mpi_session().size()},
                       {"tracked_on_other_ranks", remote ? remote->paths_tracked() : 0},
-                      {"generic_set", {{"file", generic_path.string()}, {"orbits", generic.orbits()}, {"status", generic.status}}}};
+                      {"generic_set", {{"file", generic_path.string()},
+                                       {"orbits", generic.orbits()},
+                                       {"status", generic.status},
+                                       {"parameter_space", generic.task_space ? "task_space" : "full"}}}};
   io::save_json_file(fs::path(flags.out) / "summary.json", summary);
   std::printf("paths %zu (one per orbit): %zu finite nonsingular solutions, %zu physical, %zu at infinity, "
               "%zu singular, %zu failed, %.1f s\nwritten: %s/linkages.csv, %s/summary.json\n",
@@ -88,7 +101,7 @@ const CommandRegistration registration({"synthesize", 50, [](CLI::App& app) {
   auto flags = std::make_shared<SynthesizeFlags>();
   auto* command = app.add_subcommand("synthesize", "Every Stephenson II linkage through 11 task positions (parameter homotopy)");
   command->add_option("TASKS", flags->tasks, "TASKS.json: {\"phi\": [...], \"psi\": [...]}, 11 entries from (0, 0)")->required();
-  command->add_option("--generic", flags->generic, "Generic solution set (default: the cache, see docs/generic-set.md)");
+  command->add_option("--generic", flags->generic, "Generic solution set, complete or task-space (default: the cached task-space set, else the cached complete set; docs/generic-set.md)");
   command->add_option("--out", flags->out, "Output folder")->capture_default_str();
   command->add_option("--threads", flags->threads, "Worker threads per rank (0: all cores, under mpirun the rank's share)")
       ->check(CLI::NonNegativeNumber);

@@ -536,11 +536,14 @@ PathResult Tracker::track(const Complex* x_start, Complex t_start, Complex t_end
   bool used_dd = false;
   if (out == Outcome::failed && options_.double_double_pass) {
     Core<ComplexDD>& d = *core_dd_;
-    for (int i = 0; i < n; ++i) d.x[i] = ComplexDD(x_start[i]);
+    const bool resume = options_.double_double_resume && t_reached != t_start;
+    const Complex* from = resume ? xe.data() : x_start;
+    const Complex t_from = resume ? t_reached : t_start;
+    for (int i = 0; i < n; ++i) d.x[i] = ComplexDD(from[i]);
     // Polish the start point in double-double, which x^d = 1 roots of unity in double are not.
-    d.newton_refine(d.x.data(), ComplexDD(t_start), 1e-24, 3);
+    d.newton_refine(d.x.data(), ComplexDD(t_from), 1e-24, 3);
     PathCode code_dd = PathCode::success;
-    const Outcome out_dd = d.run(ComplexDD(t_start), ComplexDD(t_end), code_dd);
+    const Outcome out_dd = d.run(ComplexDD(t_from), ComplexDD(t_end), code_dd);
     used_dd = true;
     steps += d.steps;
     rejected += d.rejected;

@@ -87,6 +87,10 @@ struct TrackerOptions {
   double finish_condition = 1e6;
   double refine_tolerance = 1e-13; // weighted Newton update that counts as converged
   bool double_double_pass = true;  // retrack failed paths in double-double
+  // The double-double pass starts where the double pass stopped (its last accepted point), not at t_start:
+  // on the task-space first stretch, whose double failures (2% of paths, step too small) come anywhere
+  // along the arc, that halved the double-double steps (docs/benchmarks.md, "Sixth session").
+  bool double_double_resume = false;
 };
 
 class Tracker {

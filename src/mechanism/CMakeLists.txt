@@ -11,4 +11,5 @@ sixbar_library(mechanism
     newton.cc
     planting.cc
     uneliminated_system.cc
+    task_space_system.cc
   DEPS sixbar_homotopy Eigen3::Eigen)

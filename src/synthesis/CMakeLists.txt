@@ -2,4 +2,6 @@
 # Stephenson II system with its symmetry group, the generic set file, and parameter homotopies to tasks.
 sixbar_library(synthesis
   SOURCES start_pair.cc generic_set.cc synthesize.cc verify_generic_set.cc planted_preimage.cc
+    task_space_set.cc
+    route.cc
   DEPS sixbar_mechanism sixbar_homotopy Eigen3::Eigen)

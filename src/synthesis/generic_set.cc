@@ -9,6 +9,7 @@
 #include "io/input_error.h"
 #include "mechanism/newton.h"
 #include "mechanism/synthesis_system.h"
+#include "mechanism/task_space_system.h"
 #include "synthesis/start_pair.h"
 #include "mechanism/symmetry.h"
 
@@ -93,6 +94,7 @@ void save_generic_set(const std::filesystem::path& path, const GenericSet& set) 
                  {"orbits", set.orbits()},
                  {"solutions", set.solutions()},
                  {"status", set.status},
+                 {"parameter_space", set.task_space ? "task_space" : "full"},
                  {"estimated_orbits", set.estimated_orbits},
                  {"statistics", set.statistics}};
   file.complex_blocks["parameters"] = set.parameters;
@@ -116,6 +118,11 @@ GenericSet load_generic_set(const std::filesystem::path& path) {
     throw io::InputError(where + "inconsistent blocks (expected 40 parameters and orbits x 10 unknowns)");
   set.parameters = p->second;
   set.representatives = r->second;
+  const std::string space = h.value("parameter_space", "full");
+  if (space != "full" && space != "task_space") throw io::InputError(where + "unknown parameter_space '" + space + "'");
+  set.task_space = space == "task_space";
+  if (set.task_space && !mechanism::on_task_space(set.parameters))
+    throw io::InputError(where + "parameter_space is task_space, but Qb_j Q_j = Sb_j S_j = 1 does not hold");
   set.status = h.value("status", "");
   set.estimated_orbits = h.value("estimated_orbits", 0.0);
   set.statistics = h.value("statistics", nlohmann::json::object());
@@ -178,20 +185,17 @@ std::vector<Complex> expand_orbits(const GenericSet& set) {
   return out;
 }
 
-std::filesystem::path default_generic_set_path() {
+std::filesystem::path cache_directory() {
   namespace fs = std::filesystem;
-  fs::path dir;
-  if (const char* v = std::getenv("SIXBAR_CACHE_DIR"); v && *v) {
-    dir = v;
-  } else if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) {
-    dir = fs::path(x) / "sixbar";
-  } else if (const char* home = std::getenv("HOME"); home && *home) {
-    dir = fs::path(home) / ".cache" / "sixbar";
-  } else {
-    dir = ".sixbar-cache";
-  }
-  return dir / "stephenson2-generic.sxs";
+  if (const char* v = std::getenv("SIXBAR_CACHE_DIR"); v && *v) return v;
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return fs::path(x) / "sixbar";
+  if (const char* home = std::getenv("HOME"); home && *home) return fs::path(home) / ".cache" / "sixbar";
+  return ".sixbar-cache";
 }
+
+std::filesystem::path default_generic_set_path() { return cache_directory() / "stephenson2-generic.sxs"; }
+
+std::filesystem::path default_task_space_set_path() { return cache_directory() / "stephenson2-task-space.sxs"; }
 
 void export_generic_set(const GenericSet& set, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);

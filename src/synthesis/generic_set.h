@@ -21,6 +21,9 @@ using homotopy::Complex;
 
 struct GenericSet {
   std::vector<Complex> parameters;       // 40, the order of mechanism::SynthesisSystem
+  // The parameters lie on the task space (mechanism/task_space_system.h): the set holds every isolated
+  // nonsingular solution there, and it is tracked within the task space (derive_task_space_set).
+  bool task_space = false;
   std::vector<Complex> representatives;  // orbit representatives, row-major, orbits() x 10
   std::string status;                    // homotopy::to_string(MonodromyStatus)
   double estimated_orbits = 0;           // capture-recapture estimate when it was computed (0: none)
@@ -91,9 +94,12 @@ class OrbitExpander {
 // Every solution: each representative's orbit of 6 (OrbitExpander), row-major (6 orbits()) x 10.
 std::vector<Complex> expand_orbits(const GenericSet& set);
 
-// Where sixbar keeps the generic set: $SIXBAR_CACHE_DIR, else $XDG_CACHE_HOME/sixbar, else
-// $HOME/.cache/sixbar, then the file stephenson2-generic.sxs.
+// Where sixbar keeps its sets: $SIXBAR_CACHE_DIR, else $XDG_CACHE_HOME/sixbar, else $HOME/.cache/sixbar;
+// the complete generic set is stephenson2-generic.sxs there, the task-space set derived from it
+// (synthesis/task_space_set.h) stephenson2-task-space.sxs.
+std::filesystem::path cache_directory();
 std::filesystem::path default_generic_set_path();
+std::filesystem::path default_task_space_set_path();
 
 // Writes DIR/solutions.csv (every solution, 20 real columns), DIR/parameters.csv (one row, 80 real
 // columns Q_1..Q_10, S_1..S_10, Qb_1..Qb_10, Sb_1..Sb_10) and DIR/finite_solutions in Bertini's text

@@ -7,6 +7,8 @@
 #include "homotopy/solve.h"
 #include "homotopy/tracker.h"
 #include "synthesis/synthesize.h"
+#include "synthesis/route.h"
+#include "synthesis/tracking_space.h"
 
 namespace sixbar::synthesis {
 
@@ -18,28 +20,37 @@ mechanism::Linkage PlantedPreimage::linkage() const {
 
 PlantedPreimage planted_preimage(const mechanism::Parameters& task, const mechanism::Linkage& planted,
                                  const GenericSet& generic, std::uint64_t seed, bool track_preimage) {
-  const mechanism::SynthesisSystem system;
-  // Task (t = 1) to generic parameters (t = 0): the arc of synthesize's gamma, run backwards.
-  const homotopy::ParameterHomotopy to_generic(system, std::vector<Complex>(task.begin(), task.end()),
-                                               generic.parameters, 1.0 / homotopy::gamma_from_seed(seed));
-  homotopy::Tracker tracker(to_generic, SynthesisOptions::preimage_tracker_options());
+  const TrackingSpace space(generic);
+  // From the task (t = 1) to the set's parameters (t = 0): synthesize's route (synthesis/route.h) run
+  // backwards, each leg with the inverse gamma (gamma and 1 / gamma trace one arc).
+  const std::vector<Leg> route =
+      synthesis_route(generic, task, homotopy::gamma_from_seed(seed), SynthesisOptions().final_stretch);
+  std::vector<homotopy::ParameterHomotopy> back;
+  for (auto leg = route.rbegin(); leg != route.rend(); ++leg) back.emplace_back(space.system(), leg->to, leg->from, 1.0 / leg->gamma);
+  homotopy::Tracker refine(back.front(), SynthesisOptions::preimage_tracker_options());
   const mechanism::Unknowns x = planted.unknowns();
   PlantedPreimage out;
-  out.at_task = tracker.refine(x.data(), 1.0);
+  out.at_task = refine.refine(x.data(), 1.0);
   if (!track_preimage) return out;
-  out.preimage = tracker.track(out.at_task.x.data());
-  if (!homotopy::is_success(out.preimage.code)) {
-    // Once more with the jump tracker's step control (steps aimed 100 times tighter), the preimage
-    // tracker's lack of tests for infinity, and no step budget beyond |x| = 100: a planted path (condition
-    // 4e11 at its task) that stopped at the start took 115,000 such steps (about 3 s).
-    const homotopy::TrackerOptions preimage = SynthesisOptions::preimage_tracker_options();
-    homotopy::TrackerOptions tight = SynthesisOptions::jump_tracker_options();
-    tight.stop_norm = preimage.stop_norm;
-    tight.stall_ratio = preimage.stall_ratio;
-    tight.large_norm = std::numeric_limits<double>::infinity();
-    tight.max_steps = 200000;
-    homotopy::Tracker retry(to_generic, tight);
-    out.preimage = retry.track(out.at_task.x.data());
+  std::vector<Complex> at = out.at_task.x;
+  for (const auto& leg : back) {
+    homotopy::Tracker tracker(leg, SynthesisOptions::preimage_tracker_options());
+    out.preimage = tracker.track(at.data());
+    if (!homotopy::is_success(out.preimage.code)) {
+      // Once more with the jump tracker's step control (steps aimed 100 times tighter), the preimage
+      // tracker's lack of tests for infinity, and no step budget beyond |x| = 100: a planted path
+      // (condition 4e11 at its task) that stopped at the start took 115,000 such steps (about 3 s).
+      const homotopy::TrackerOptions preimage = SynthesisOptions::preimage_tracker_options();
+      homotopy::TrackerOptions tight = SynthesisOptions::jump_tracker_options();
+      tight.stop_norm = preimage.stop_norm;
+      tight.stall_ratio = preimage.stall_ratio;
+      tight.large_norm = std::numeric_limits<double>::infinity();
+      tight.max_steps = 200000;
+      homotopy::Tracker retry(leg, tight);
+      out.preimage = retry.track(at.data());
+    }
+    if (!homotopy::is_success(out.preimage.code)) break;
+    at = out.preimage.x;
   }
   return out;
 }

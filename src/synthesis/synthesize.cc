@@ -1,11 +1,15 @@
 #include "synthesis/synthesize.h"
 
 #include <algorithm>
+#include <functional>
+#include <numeric>
 #include <limits>
 
 #include "homotopy/parameter_homotopy.h"
 #include "homotopy/solution_store.h"
 #include "mechanism/symmetry.h"
+#include "synthesis/route.h"
+#include "synthesis/tracking_space.h"
 
 namespace sixbar::synthesis {
 
@@ -19,6 +23,7 @@ homotopy::TrackerOptions SynthesisOptions::first_tracker_options() {
   // Every endpoint there is nonsingular: kept straight, whatever its condition (refinement checks it), not
   // circled (7% of the first stretch's time on 24,000 paths, the same endpoints).
   o.finish_condition = std::numeric_limits<double>::infinity();
+  o.double_double_resume = true;
   return o;
 }
 
@@ -65,6 +70,23 @@ homotopy::TrackerOptions SynthesisOptions::careful_tracker_options() {
   return o;
 }
 
+homotopy::TrackerOptions SynthesisOptions::task_space_tracker_options() {
+  // From a task-space set nearly every path ends finite: 19,962 of the first 20,000 orbits at planted
+  // case 0, tracked one by one over the whole arc without tests for infinity (stop norm 1e8, 60,000 steps,
+  // double-double pass). 183 of those endpoints lay beyond what the careful tracker's tests let through:
+  // |x| from 1e1 to 1e7 (median 3e3), condition up to 1e13. With the tests beyond |x| = 1e6 and the stop
+  // norm at 1e8, synthesis found all but 6 (which it counted singular) in the same time
+  // (docs/benchmarks.md, "Sixth session").
+  homotopy::TrackerOptions o = careful_tracker_options();
+  o.stop_norm = 1e8;
+  o.divergence_test_norm = 1e6;
+  o.large_norm = 1e6;
+  // The corrector stops at 1e-7 instead of 1e-9: 16% less time on 20 planted tasks (2000-orbit samples),
+  // every planted linkage found, one finite orbit fewer of 33,600; 1e-6 lost three.
+  o.newton_tolerance = 1e-7;
+  return o;
+}
+
 homotopy::TrackerOptions SynthesisOptions::jump_tracker_options() {
   // The careful tracker with steps aimed 100 times tighter (about 2.5 times the steps) and a budget to
   // match, in double-double where double fails: for the few paths that jumped.
@@ -86,34 +108,24 @@ homotopy::TrackerOptions SynthesisOptions::preimage_tracker_options() {
   return o;
 }
 
-namespace {
-
-// The Moebius reparametrizations that split the arc p(t) = p_t + tau(t) (p_g - p_t),
-// tau(t) = gamma t / (1 + (gamma - 1) t), at t = c into two arcs of the same form: every Moebius map with
-// f(0) = 0 and f(1) = 1 is tau for gamma = f'(0).
-Complex tau(Complex gamma, double t) { return gamma * t / (1.0 + (gamma - 1.0) * t); }
-Complex gamma_of_first_stretch(Complex gamma, double c) {
-  Complex d = 1.0 + (gamma - 1.0) * c;
-  return (1.0 - c) * gamma / (d * d) / (1.0 - tau(gamma, c));
-}
-Complex gamma_of_final_stretch(Complex gamma, double c) { return c * gamma / tau(gamma, c); }
-
-}  // namespace
-
 SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& generic, const SynthesisOptions& options) {
-  mechanism::SynthesisSystem system;
+  const TrackingSpace space(generic);
+  const bool task_space = generic.task_space;
+  const homotopy::TrackerOptions& final_tracker = task_space ? options.task_space_final_tracker : options.final_tracker;
+  homotopy::TrackerOptions jump_tracker = options.jump_tracker;
+  if (task_space) {  // the jump pass tells finite from infinite as the final tracker does
+    jump_tracker.stop_norm = final_tracker.stop_norm;
+    jump_tracker.large_norm = final_tracker.large_norm;
+    jump_tracker.divergence_test_norm = final_tracker.divergence_test_norm;
+  }
+  const homotopy::System& system = space.system();
   mechanism::StephensonGroupAction group;
   std::vector<std::vector<Complex>> starts(generic.orbits());
   for (std::size_t i = 0; i < generic.orbits(); ++i)
     starts[i].assign(generic.representatives.begin() + static_cast<std::ptrdiff_t>(10 * i),
                      generic.representatives.begin() + static_cast<std::ptrdiff_t>(10 * i + 10));
-  std::vector<Complex> target(task.begin(), task.end());
-
   const double c = options.final_stretch;
-  const Complex gamma = homotopy::gamma_from_seed(options.seed);
-  std::vector<Complex> middle(target.size());
-  for (std::size_t k = 0; k < target.size(); ++k)
-    middle[k] = target[k] + tau(gamma, c) * (generic.parameters[k] - target[k]);
+  const std::vector<Leg> route = synthesis_route(generic, task, homotopy::gamma_from_seed(options.seed), c);
 
   homotopy::SolveOptions solve;
   solve.threads = options.threads;
@@ -123,7 +135,8 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   SynthesisResult result;
   auto& summary = result.summary;
 
-  // First stretch: generic parameters to the point `middle` of the arc. Every solution there is isolated
+  // First stretch: the set's parameters along the route's legs to its middle point, where the final
+  // stretch starts (synthesis/route.h). Every solution there is isolated
   // and nonsingular, so two paths that arrive in one orbit mean a jump: both are retracked, as are the
   // (rare) failures, with the tracker's defaults.
   const std::size_t num_paths = starts.size();
@@ -131,50 +144,75 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   std::vector<std::uint8_t> arrived(num_paths, 0);
   std::vector<std::size_t> retrack;
   std::size_t failed = 0, at_infinity = 0, singular = 0;
-  const homotopy::ParameterHomotopy first(system, generic.parameters, middle, gamma_of_first_stretch(gamma, c));
+  // Tracks `paths` over the legs of the first stretch in turn; `sink(path, result)` gets each path's end
+  // (at the middle point, or where it failed), in path order.
+  auto track_first = [&](const std::vector<std::size_t>& paths, const homotopy::TrackerOptions& tracker,
+                         const std::function<void(std::size_t, const homotopy::PathResult&)>& sink) {
+    solve.tracker = tracker;
+    std::vector<std::size_t> alive = paths;  // the paths still on their way, in order
+    std::vector<Complex> at(10 * paths.size());
+    for (std::size_t i = 0; i < paths.size(); ++i)
+      std::copy(starts[paths[i]].begin(), starts[paths[i]].end(), at.begin() + static_cast<std::ptrdiff_t>(10 * i));
+    homotopy::SolveSummary total;
+    for (std::size_t l = 0; l + 1 < route.size(); ++l) {
+      const bool last = l + 2 == route.size();
+      const homotopy::ParameterHomotopy leg(system, route[l].from, route[l].to, route[l].gamma);
+      std::vector<std::size_t> next;
+      std::vector<Complex> next_at;
+      const homotopy::SolveSummary s = homotopy::track_paths(
+          leg, alive.size(),
+          [&](std::size_t i, Complex* x) {
+            const auto from = at.begin() + static_cast<std::ptrdiff_t>(10 * i);
+            std::copy(from, from + 10, x);
+          },
+          solve, [&](const homotopy::Endpoint& e) {
+            if (last || !homotopy::is_success(e.result.code)) return sink(alive[e.path], e.result);
+            next.push_back(alive[e.path]);
+            next_at.insert(next_at.end(), e.result.x.begin(), e.result.x.end());
+          });
+      total.seconds += s.seconds;
+      total.double_double += s.double_double;
+      alive = std::move(next);
+      at = std::move(next_at);
+    }
+    return total;
+  };
   homotopy::SolutionStore near_store(10, options.duplicate_tolerance);
   std::vector<std::size_t> near_owner;  // path of each stored point
   std::vector<Complex> near_orbit(60);
-  homotopy::SolveSummary s1 = homotopy::track_paths(
-      first, num_paths,
-      [&](std::size_t path, Complex* x) { std::copy(starts[path].begin(), starts[path].end(), x); }, solve,
-      [&](const homotopy::Endpoint& e) {
-        if (!homotopy::is_success(e.result.code)) return retrack.push_back(e.path);
-        std::copy(e.result.x.begin(), e.result.x.end(), near.begin() + static_cast<std::ptrdiff_t>(10 * e.path));
-        arrived[e.path] = 1;
-        // A path that jumped onto a group image of another path's track lands on no stored point but on
-        // a member of its orbit: every member is looked up (the store holds the paths' own points).
-        const int members = group.orbit(e.result.x.data(), near_orbit.data()) ? 6 : 1;
-        std::size_t index = homotopy::SolutionStore::npos;
-        for (int k = 0; k < members && index == homotopy::SolutionStore::npos; ++k)
-          index = near_store.find(near_orbit.data() + 10 * k);
-        if (index == homotopy::SolutionStore::npos) {
-          near_store.insert(e.result.x.data());
-          return near_owner.push_back(e.path);
-        }
-        retrack.push_back(e.path);
-        if (arrived[near_owner[index]] == 1) retrack.push_back(near_owner[index]), arrived[near_owner[index]] = 2;
-      });
+  std::vector<std::size_t> every_path(num_paths);
+  std::iota(every_path.begin(), every_path.end(), std::size_t{0});
+  homotopy::SolveSummary s1 = track_first(every_path, options.tracker, [&](std::size_t path, const homotopy::PathResult& r) {
+    if (!homotopy::is_success(r.code)) return retrack.push_back(path);
+    std::copy(r.x.begin(), r.x.end(), near.begin() + static_cast<std::ptrdiff_t>(10 * path));
+    arrived[path] = 1;
+    // A path that jumped onto a group image of another path's track lands on no stored point but on a
+    // member of its orbit: every member is looked up (the store holds the paths' own points).
+    const int members = group.orbit(r.x.data(), near_orbit.data()) ? 6 : 1;
+    std::size_t index = homotopy::SolutionStore::npos;
+    for (int k = 0; k < members && index == homotopy::SolutionStore::npos; ++k)
+      index = near_store.find(near_orbit.data() + 10 * k);
+    if (index == homotopy::SolutionStore::npos) {
+      near_store.insert(r.x.data());
+      return near_owner.push_back(path);
+    }
+    retrack.push_back(path);
+    if (arrived[near_owner[index]] == 1) retrack.push_back(near_owner[index]), arrived[near_owner[index]] = 2;
+  });
   std::sort(retrack.begin(), retrack.end());
-  solve.tracker = options.first_retry_tracker;
-  homotopy::SolveSummary s1b = homotopy::track_paths(
-      first, retrack.size(),
-      [&](std::size_t i, Complex* x) { std::copy(starts[retrack[i]].begin(), starts[retrack[i]].end(), x); }, solve,
-      [&](const homotopy::Endpoint& e) {
-        const std::size_t path = retrack[e.path];
-        const auto& r = e.result;
-        arrived[path] = 0;
-        if (homotopy::is_success(r.code)) {
-          std::copy(r.x.begin(), r.x.end(), near.begin() + static_cast<std::ptrdiff_t>(10 * path));
-          arrived[path] = 1;
-        } else if (r.code == homotopy::PathCode::at_infinity) {
-          ++at_infinity;
-        } else if (r.code == homotopy::PathCode::singular) {
-          ++singular;
-        } else {
-          ++failed;
-        }
-      });
+  homotopy::SolveSummary s1b = track_first(retrack, options.first_retry_tracker, [&](std::size_t path, const homotopy::PathResult& r) {
+    arrived[path] = 0;
+    if (homotopy::is_success(r.code)) {
+      std::copy(r.x.begin(), r.x.end(), near.begin() + static_cast<std::ptrdiff_t>(10 * path));
+      arrived[path] = 1;
+    } else if (r.code == homotopy::PathCode::at_infinity) {
+      ++at_infinity;
+    } else if (r.code == homotopy::PathCode::singular) {
+      ++singular;
+    } else {
+      ++failed;
+    }
+  });
   std::vector<std::size_t> near_path;
   for (std::size_t path = 0; path < num_paths; ++path)
     if (arrived[path]) near_path.push_back(path);
@@ -191,7 +229,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   std::vector<std::size_t> orbit_path;
   std::vector<std::size_t> linkage_orbit;  // per linkage
   std::vector<Complex> orbit(60);
-  const homotopy::ParameterHomotopy final_stretch(system, middle, target, gamma_of_final_stretch(gamma, c));
+  const homotopy::ParameterHomotopy final_stretch(system, route.back().from, route.back().to, route.back().gamma);
   // Stores the orbit of a finite nonsingular endpoint of `path`: the orbit's number, and whether the
   // endpoint was new (false: the orbit of another path, whose number is returned, and the stored point the
   // endpoint matched).
@@ -210,7 +248,10 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
         if (k == 0) return {orbit_of[index], false, index};
         continue;
       }
-      if (k == 0) orbit_path.push_back(path);
+      if (k == 0) {
+        orbit_path.push_back(path);
+        if (options.keep_finite) result.finite.insert(result.finite.end(), x, x + 10);
+      }
       orbit_of.push_back(id);
       mechanism::Unknowns u;
       std::copy(x, x + 10, u.begin());
@@ -243,10 +284,10 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   // below large_norm (retried; if the retries too stop short, failed, or singular close to the task).
   enum class Stopped { diverged, singular_point, short_of_task };
   auto classify_stopped = [&](const homotopy::PathResult& r) {
-    if (r.code == homotopy::PathCode::at_infinity || norm_of(r.x) > options.final_tracker.stop_norm)
+    if (r.code == homotopy::PathCode::at_infinity || norm_of(r.x) > final_tracker.stop_norm)
       return Stopped::diverged;
     if (r.code == homotopy::PathCode::singular) return Stopped::singular_point;
-    if (norm_of(r.x) > options.final_tracker.large_norm) return Stopped::diverged;  // out of steps, growing
+    if (norm_of(r.x) > final_tracker.large_norm) return Stopped::diverged;  // out of steps, growing
     return Stopped::short_of_task;
   };
   // Counts a path that stopped short of the task for good: without an endgame, one that stops close to
@@ -261,7 +302,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   std::vector<std::size_t> retry;  // indices into near_path
   std::vector<Complex> retry_x;    // where each stopped, 10 values a path
   std::vector<Complex> retry_t;
-  solve.tracker = options.final_tracker;
+  solve.tracker = final_tracker;
   // The start of the i-th path of a pass over the final stretch: the middle point of path paths[i].
   auto start_at = [&](const std::vector<std::size_t>& paths) {
     return [&, paths_ptr = &paths](std::size_t i, Complex* x) {
@@ -284,7 +325,8 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   // double-double pass reaches it in 100 steps); a path that does not end finite so is retracked once
   // more over the whole stretch (that found a finite endpoint the resumed path missed, of 40,000 paths).
   solve.tracker.double_double_pass = true;
-  solve.tracker.max_steps = options.retry_max_steps;
+  solve.tracker.double_double_resume = true;
+  solve.tracker.max_steps = task_space ? options.task_space_retry_max_steps : options.retry_max_steps;
   solve.start_time = [&](std::size_t i) { return retry_t[i]; };
   std::vector<std::size_t> again;  // indices into retry
   std::vector<homotopy::PathResult> resumed(retry.size());
@@ -325,7 +367,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   std::sort(jumped.begin(), jumped.end());
   jumped.erase(std::unique(jumped.begin(), jumped.end()), jumped.end());
   std::vector<homotopy::PathResult> retracked(jumped.size());
-  solve.tracker = options.jump_tracker;
+  solve.tracker = jump_tracker;
   homotopy::SolveSummary s5 = homotopy::track_paths(
       final_stretch, jumped.size(), start_at(jumped), solve,
       [&](const homotopy::Endpoint& e) { retracked[e.path] = e.result; });

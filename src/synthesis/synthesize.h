@@ -34,9 +34,18 @@ struct SynthesisOptions {
   // The final stretch. A path that ends beyond its stop_norm (|x|_inf, |AB| = 1), or runs out of steps
   // beyond its large_norm, is counted at infinity, not retried (careful_tracker_options).
   homotopy::TrackerOptions final_tracker = careful_tracker_options();
+  // The final stretch from a task-space set (GenericSet::task_space), whose paths nearly all end finite:
+  // the tests for infinity only beyond |x| = 1e6. Its retries of paths that stopped short get
+  // task_space_retry_max_steps steps per pass (its double-double pass resumes where double stopped):
+  // planted linkages at condition 4e11 and 8e12 needed more than 3000 (bench/synthesis/
+  // planted_synthesis_bench, docs/benchmarks.md).
+  homotopy::TrackerOptions task_space_final_tracker = task_space_tracker_options();
+  int task_space_retry_max_steps = 10000;
   // Both paths of every duplicate (two paths that ended in one orbit) are tracked over the final stretch
   // once more with this.
   homotopy::TrackerOptions jump_tracker = jump_tracker_options();
+  // Keep every finite nonsingular orbit's first endpoint (SynthesisResult::finite).
+  bool keep_finite = false;
   // Paths tracked in other processes too (MPI ranks serving mechanism::SynthesisSystem, docs/mpi.md);
   // not owned. The result is the same with or without it.
   homotopy::RemoteTracking* remote = nullptr;
@@ -44,6 +53,7 @@ struct SynthesisOptions {
   static homotopy::TrackerOptions first_tracker_options();
   static homotopy::TrackerOptions careful_tracker_options();
   static homotopy::TrackerOptions jump_tracker_options();
+  static homotopy::TrackerOptions task_space_tracker_options();
   // From a task back to the generic parameters (synthesis::planted_preimage): the careful tracker with its
   // double-double pass and 20,000 steps, and without the tests for paths to infinity (a generic target
   // has no endpoint there).
@@ -88,6 +98,9 @@ struct SynthesisResult {
   SynthesisSummary summary;
   std::vector<PhysicalSolution> linkages;
   std::vector<DuplicateArrival> duplicates;  // every duplicate arrival of the passes before the jump pass
+  // With SynthesisOptions::keep_finite: one endpoint per finite nonsingular orbit, row-major, orbits x 10
+  // (finite_nonsingular / 6 orbits where every orbit has 6 members).
+  std::vector<Complex> finite;
 };
 
 SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& generic, const SynthesisOptions& options);

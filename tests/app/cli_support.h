@@ -20,8 +20,10 @@ struct CommandRun {
 
 inline std::string sixbar_binary() { return std::string(SIXBAR_BINARY_DIR) + "/sixbar"; }
 
-inline CommandRun run_sixbar(const std::string& arguments) {
-  std::string command = "'";  // built by appends: GCC 12 warns falsely (-Wrestrict) on "literal" + temporary
+// `environment`: assignments for the command's shell line, such as "SIXBAR_CACHE_DIR='/tmp/x' ".
+inline CommandRun run_sixbar(const std::string& arguments, const std::string& environment = "") {
+  std::string command = environment;  // built by appends: GCC 12 warns falsely (-Wrestrict) on "literal" + temporary
+  command += "'";
   command += sixbar_binary();
   command += "' ";
   command += arguments;

@@ -82,6 +82,37 @@ TEST(GenericCli, KilledRunResumesWithoutLosingOrbits) {
   EXPECT_EQ(rows, 1 + 6 * set.orbits());
 }
 
+// `generic --task-space` derives the task-space set from a (small) complete set, and `synthesize` finds it
+// in the cache before the complete set and says which it used.
+TEST(GenericCli, TaskSpaceSetIsDerivedCachedAndUsed) {
+  fs::path dir = test::scratch_dir("generic_cli_test", "task_space");
+  const std::string cache = "SIXBAR_CACHE_DIR='" + dir.string() + "' ";
+  auto r = run_sixbar("generic --task-space --quiet", cache);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no complete generic set"), std::string::npos) << r.output;
+  r = run_sixbar("generic --threads 2 --seed 3 --quiet --target-orbits 12", cache);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_sixbar("generic --task-space --threads 2 --quiet", cache);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const fs::path derived = dir / "stephenson2-task-space.sxs";
+  ASSERT_TRUE(fs::exists(derived)) << r.output;
+  const synthesis::GenericSet set = synthesis::load_generic_set(derived);
+  EXPECT_TRUE(set.task_space);
+  EXPECT_NE(r.output.find("orbits: " + std::to_string(set.orbits())), std::string::npos) << r.output;
+  r = run_sixbar("generic --task-space --quiet --from '" + derived.string() + "' --out '" + (dir / "again.sxs").string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("task-space set already"), std::string::npos) << r.output;
+
+  r = run_sixbar("synthesize '" + std::string(SIXBAR_SOURCE_DIR) + "/examples/tasks.json' --threads 2 --no-progress --out '" +
+                     (dir / "out").string() + "'",
+                 cache);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream summary(dir / "out" / "summary.json");
+  const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("task_space"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"paths\": " + std::to_string(set.orbits())), std::string::npos) << text;
+}
+
 TEST(GenericCli, BadInputIsRefusedClearly) {
   fs::path dir = test::scratch_dir("generic_cli_test", "bad");
   auto r = run_sixbar("generic --out '" + (dir / "x.sxs").string() + "' --budget soon");

@@ -8,4 +8,5 @@ sixbar_test(mechanism_test
     crank_turn_test.cc
     function_analysis_test.cc
     uneliminated_system_test.cc
+    task_space_system_test.cc
   DEPS sixbar_mechanism)

@@ -5,3 +5,6 @@ sixbar_test(synthesis_test
 sixbar_test(planted_preimage_test
   SOURCES planted_preimage_test.cc
   DEPS sixbar_synthesis)
+sixbar_test(task_space_set_test
+  SOURCES task_space_set_test.cc
+  DEPS sixbar_synthesis)

@@ -1,0 +1,120 @@
+#include "mechanism/task_space_system.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace sixbar::mechanism {
+namespace {
+
+using homotopy::ComplexDD;
+constexpr int kU = kTaskSpaceDimension;
+
+// Per-thread scratch: evaluate must not allocate, and one system serves every tracker thread.
+template <class S>
+S* scratch(std::size_t size) {
+  thread_local std::vector<S> buffer;
+  if (buffer.size() < size) buffer.resize(size);
+  return buffer.data();
+}
+
+void check_size(const std::vector<Complex>& v, const char* what) {
+  if (v.size() != static_cast<std::size_t>(kNumParameters))
+    throw std::invalid_argument(std::string(what) + ": expected 40 parameters, got " + std::to_string(v.size()));
+}
+
+// p = [u, (1 + e) / u] and, per k, inv_k = 1 / u_k.
+template <class S>
+void to_parameters(const S* w, S* p, S* inv) {
+  const S one(1.0);
+  for (int k = 0; k < kU; ++k) {
+    inv[k] = one / w[k];
+    p[k] = w[k];
+    p[kU + k] = (one + w[kU + k]) * inv[k];
+  }
+}
+
+}  // namespace
+
+std::vector<Complex> task_space_coordinates(const std::vector<Complex>& p) {
+  check_size(p, "task_space_coordinates");
+  std::vector<Complex> w(kNumParameters);
+  for (int k = 0; k < kU; ++k) {
+    if (p[k] == Complex(0.0)) throw std::invalid_argument("task_space_coordinates: a zero rotation parameter");
+    w[k] = p[k];
+    w[kU + k] = static_cast<Complex>(ComplexDD(p[kU + k]) * ComplexDD(p[k]) - ComplexDD(1.0));
+  }
+  return w;
+}
+
+std::vector<Complex> from_task_space_coordinates(const std::vector<Complex>& w) {
+  check_size(w, "from_task_space_coordinates");
+  std::vector<Complex> p(kNumParameters), inv(kU);
+  to_parameters(w.data(), p.data(), inv.data());
+  return p;
+}
+
+std::vector<Complex> embed_task_space(const Complex* u) {
+  std::vector<Complex> p(kNumParameters);
+  for (int k = 0; k < kU; ++k) {
+    p[k] = u[k];
+    p[kU + k] = 1.0 / u[k];
+  }
+  return p;
+}
+
+bool on_task_space(const std::vector<Complex>& p, double tolerance) {
+  if (p.size() != static_cast<std::size_t>(kNumParameters)) return false;
+  for (int k = 0; k < kU; ++k)
+    if (!(std::abs(p[kU + k] * p[k] - 1.0) <= tolerance)) return false;
+  return true;
+}
+
+template <class S>
+void TaskSpaceSystem::evaluate_impl(const S* x, const S* w, S* f, S* jx, S* jp) const {
+  S* p = scratch<S>(kNumParameters + kU + (jp ? 10 * kNumParameters : 0));
+  S* inv = p + kNumParameters;
+  to_parameters(w, p, inv);
+  S* jfull = jp ? inv + kU : nullptr;
+  full_.evaluate(x, p, f, jx, jfull);
+  if (!jp) return;
+  for (int k = 0; k < kU; ++k) {
+    const S du = -(p[kU + k] * inv[k]);  // d pb / du
+    for (int i = 0; i < 10; ++i) {
+      const S dpb = jfull[i + 10 * (kU + k)];
+      jp[i + 10 * k] = jfull[i + 10 * k] + dpb * du;
+      jp[i + 10 * (kU + k)] = dpb * inv[k];
+    }
+  }
+}
+
+template <class S>
+void TaskSpaceSystem::evaluate_directional_impl(const S* x, const S* w, const S* dw, S* f, S* jx, S* fdp) const {
+  S* p = scratch<S>(2 * kNumParameters + kU);
+  S* inv = p + kNumParameters;
+  S* dp = inv + kU;
+  to_parameters(w, p, inv);
+  if (dw)
+    for (int k = 0; k < kU; ++k) {
+      dp[k] = dw[k];
+      dp[kU + k] = (dw[kU + k] - p[kU + k] * dw[k]) * inv[k];
+    }
+  full_.evaluate_directional(x, p, dw ? dp : nullptr, f, jx, fdp);
+}
+
+void TaskSpaceSystem::evaluate(const Complex* x, const Complex* w, Complex* f, Complex* jx, Complex* jp) const {
+  evaluate_impl(x, w, f, jx, jp);
+}
+void TaskSpaceSystem::evaluate(const ComplexDD* x, const ComplexDD* w, ComplexDD* f, ComplexDD* jx,
+                               ComplexDD* jp) const {
+  evaluate_impl(x, w, f, jx, jp);
+}
+void TaskSpaceSystem::evaluate_directional(const Complex* x, const Complex* w, const Complex* dw, Complex* f,
+                                           Complex* jx, Complex* fdp) const {
+  evaluate_directional_impl(x, w, dw, f, jx, fdp);
+}
+void TaskSpaceSystem::evaluate_directional(const ComplexDD* x, const ComplexDD* w, const ComplexDD* dw,
+                                           ComplexDD* f, ComplexDD* jx, ComplexDD* fdp) const {
+  evaluate_directional_impl(x, w, dw, f, jx, fdp);
+}
+
+}  // namespace sixbar::mechanism

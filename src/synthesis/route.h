@@ -1,0 +1,29 @@
+#pragma once
+// The way synthesis goes from a set's parameters to a task, as legs of gamma-trick parameter homotopies
+// (homotopy::ParameterHomotopy), in the coordinates of the set's TrackingSpace. The last leg ends at the
+// task and is the final stretch; the legs before it are the first stretch. synthesize tracks forwards
+// along the route, planted_preimage backwards (each leg with 1/gamma traces the same arc).
+//
+// The route is one arc p_task + tau(t) (p_set - p_task), tau the gamma trick of the seed's gamma, in the
+// tracking space's coordinates, split at t = final_stretch into two legs (the split keeps the arc): the
+// first stretch and the final stretch. Measured and not kept, for task-space sets: legs along the
+// geodesic of each u_k in C* (the straight arc passes u_k = 0 as close as |u_k| = 0.02 on planted tasks,
+// where the barred parameters blow up). Its first stretch took 130 steps a path instead of 100, as its
+// last leg approaches the real task along nearly real directions (docs/benchmarks.md, "Sixth session").
+#include <vector>
+
+#include "homotopy/system.h"
+#include "synthesis/tracking_space.h"
+
+namespace sixbar::synthesis {
+
+struct Leg {
+  std::vector<Complex> from, to;  // coordinates in the tracking space
+  Complex gamma;
+};
+
+// `set` and `task` in 40 parameters; the legs in order from the set's point to the task.
+std::vector<Leg> synthesis_route(const GenericSet& set, const mechanism::Parameters& task, Complex gamma,
+                                 double final_stretch);
+
+}  // namespace sixbar::synthesis

@@ -1,0 +1,55 @@
+#include "synthesis/task_space_set.h"
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include "mechanism/task_space_system.h"
+
+namespace sixbar::synthesis {
+
+std::vector<Complex> random_task_space_point(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::vector<Complex> u(mechanism::kTaskSpaceDimension);
+  for (auto& v : u) v = std::polar(std::exp(0.2 * g(rng)), angle(rng));
+  return u;
+}
+
+GenericSet derive_task_space_set(const GenericSet& full, const TaskSpaceSetOptions& options) {
+  if (full.task_space) throw std::invalid_argument("derive_task_space_set: the set is a task-space set already");
+  const std::vector<Complex> u = random_task_space_point(options.seed);
+  const std::vector<Complex> p = mechanism::embed_task_space(u.data());
+  mechanism::Parameters point{};
+  std::copy(p.begin(), p.end(), point.begin());
+
+  SynthesisOptions synthesis;
+  synthesis.threads = options.threads;
+  synthesis.seed = options.seed;
+  synthesis.progress = options.progress;
+  synthesis.remote = options.remote;
+  synthesis.keep_finite = true;
+  SynthesisResult result = synthesize(point, full, synthesis);
+  const SynthesisSummary& s = result.summary;
+
+  GenericSet set;
+  set.parameters = p;
+  set.task_space = true;
+  set.representatives = std::move(result.finite);
+  const bool clean = s.failed == 0 && s.singular == 0 && s.duplicate_paths == 0;
+  set.status = clean ? full.status : "incomplete";
+  set.statistics = {{"derived_from", {{"orbits", full.orbits()}, {"status", full.status}}},
+                    {"paths", s.paths},
+                    {"finite_nonsingular", s.finite_nonsingular},
+                    {"at_infinity", s.at_infinity},
+                    {"singular", s.singular},
+                    {"failed", s.failed},
+                    {"duplicate_paths", s.duplicate_paths},
+                    {"double_double", s.double_double},
+                    {"seconds", s.seconds},
+                    {"seed", options.seed}};
+  return set;
+}
+
+}  // namespace sixbar::synthesis

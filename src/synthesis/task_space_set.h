@@ -1,0 +1,35 @@
+#pragma once
+// The task-space set (docs/generic-set.md): every isolated nonsingular solution at one random complex point
+// of the task space Qb_j Q_j = Sb_j S_j = 1 (mechanism/task_space_system.h), derived once from the complete
+// generic set by a parameter homotopy to that point. Real tasks lie on the task space, so synthesis from
+// this set tracks within it and only as many paths as a real task can have finite solutions: at a generic
+// point the complete set's orbits split into those that stay finite on the task space (about 42%) and
+// those whose paths go to infinity there, which synthesis from the complete set tracks and discards at
+// every task.
+#include <cstdint>
+
+#include "homotopy/remote_tracking.h"
+#include "synthesis/generic_set.h"
+#include "synthesis/synthesize.h"
+
+namespace sixbar::synthesis {
+
+struct TaskSpaceSetOptions {
+  int threads = 0;
+  std::uint64_t seed = 1;  // the point of the task space and the homotopy's gamma
+  bool progress = false;
+  homotopy::RemoteTracking* remote = nullptr;  // not owned
+};
+
+// A random point of the task space: u_k = r e^{i theta}, log r ~ N(0, 0.2^2), theta uniform (as the
+// complete set's parameters, random_stephenson_parameters).
+std::vector<Complex> random_task_space_point(std::uint64_t seed);
+
+// Tracks every orbit of `full` (a set at a generic point, not a task-space set) to a random point of the
+// task space and keeps the finite nonsingular endpoints, one per orbit. The result's statistics hold the
+// homotopy's summary; its status is the full set's when no path failed, ended singular or arrived twice
+// (none should at a generic point of the task space), else "incomplete". Throws std::invalid_argument
+// when `full` is a task-space set.
+GenericSet derive_task_space_set(const GenericSet& full, const TaskSpaceSetOptions& options);
+
+}  // namespace sixbar::synthesis

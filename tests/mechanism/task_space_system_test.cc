@@ -1,0 +1,110 @@
+#include "mechanism/task_space_system.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "mechanism/planting.h"
+#include "mechanism/task_positions.h"
+#include "test_support.h"
+
+namespace sixbar::mechanism {
+namespace {
+
+using homotopy::ComplexDD;
+
+std::vector<Complex> random_coordinates(std::mt19937_64& rng, double e_scale) {
+  std::vector<Complex> w(kNumParameters);
+  for (int k = 0; k < kTaskSpaceDimension; ++k) {
+    w[k] = std::polar(1.0 + 0.3 * std::abs(testing::random_complex(rng)), 6.0 * std::abs(testing::random_complex(rng)));
+    w[kTaskSpaceDimension + k] = testing::random_complex(rng, e_scale);
+  }
+  return w;
+}
+
+TEST(TaskSpaceSystem, EvaluatesTheSynthesisSystemAtTheMappedParameters) {
+  std::mt19937_64 rng(41);
+  const TaskSpaceSystem system;
+  const SynthesisSystem full;
+  EXPECT_EQ(system.num_parameters(), 40);
+  EXPECT_NE(system.name(), full.name());  // MPI ranks tell the two apart by name
+  const std::vector<Complex> w = random_coordinates(rng, 0.1);
+  const std::vector<Complex> p = from_task_space_coordinates(w);
+  for (int k = 0; k < kTaskSpaceDimension; ++k) {
+    EXPECT_EQ(p[k], w[k]);
+    EXPECT_NEAR(std::abs(p[kTaskSpaceDimension + k] * w[k] - (1.0 + w[kTaskSpaceDimension + k])), 0, 1e-14);
+  }
+  Unknowns x;
+  for (auto& v : x) v = testing::random_complex(rng);
+  std::array<Complex, 10> f, g;
+  system.evaluate(x.data(), w.data(), f.data(), nullptr, nullptr);
+  full.evaluate(x.data(), p.data(), g.data(), nullptr, nullptr);
+  for (int i = 0; i < 10; ++i) EXPECT_NEAR(std::abs(f[i] - g[i]), 0, 1e-12 * (1 + std::abs(g[i])));
+}
+
+TEST(TaskSpaceSystem, ParameterDerivativesMatchCentralDifferences) {
+  std::mt19937_64 rng(42);
+  const TaskSpaceSystem system;
+  for (int trial = 0; trial < 3; ++trial) {
+    const std::vector<Complex> w = random_coordinates(rng, 0.1);
+    Unknowns x;
+    for (auto& v : x) v = testing::random_complex(rng);
+    std::vector<Complex> dw(kNumParameters);
+    for (auto& v : dw) v = testing::random_complex(rng);
+    std::array<Complex, 10> f, f2, fdp, fp, fm;
+    std::vector<Complex> jp(10 * kNumParameters);
+    system.evaluate(x.data(), w.data(), f.data(), nullptr, jp.data());
+    system.evaluate_directional(x.data(), w.data(), dw.data(), f2.data(), nullptr, fdp.data());
+    const double h = 1e-6;
+    std::vector<Complex> wp = w, wm = w;
+    for (int k = 0; k < kNumParameters; ++k) wp[k] += h * dw[k], wm[k] -= h * dw[k];
+    system.evaluate(x.data(), wp.data(), fp.data(), nullptr, nullptr);
+    system.evaluate(x.data(), wm.data(), fm.data(), nullptr, nullptr);
+    for (int i = 0; i < 10; ++i) {
+      const Complex fd = (fp[i] - fm[i]) / (2 * h);
+      Complex contracted = 0;
+      for (int k = 0; k < kNumParameters; ++k) contracted += jp[i + 10 * k] * dw[k];
+      EXPECT_NEAR(std::abs(fd - fdp[i]), 0, 1e-7 * (1 + std::abs(fd))) << i;
+      EXPECT_NEAR(std::abs(fd - contracted), 0, 1e-7 * (1 + std::abs(fd))) << i;
+      EXPECT_NEAR(std::abs(f[i] - f2[i]), 0, 1e-12 * (1 + std::abs(f[i])));
+    }
+    // Double-double agrees with double.
+    std::vector<ComplexDD> xd(x.begin(), x.end()), wd(w.begin(), w.end()), dwd(dw.begin(), dw.end()), fd(10), fdpd(10);
+    system.evaluate_directional(xd.data(), wd.data(), dwd.data(), fd.data(), nullptr, fdpd.data());
+    for (int i = 0; i < 10; ++i)
+      EXPECT_NEAR(std::abs(static_cast<Complex>(fdpd[i]) - fdp[i]), 0, 1e-12 * (1 + std::abs(fdp[i])));
+  }
+}
+
+// The reason for the e coordinates: a real task as rounded to double is reproduced exactly in
+// double-double, although conj(Q) != 1/Q in double.
+TEST(TaskSpaceSystem, RealTaskIsExactInDoubleDouble) {
+  std::mt19937_64 rng(43);
+  const auto planted = plant_task(rng);
+  ASSERT_TRUE(planted.has_value());
+  const Parameters task = task_parameters(planted->tasks);
+  const std::vector<Complex> p(task.begin(), task.end());
+  EXPECT_TRUE(on_task_space(p));
+  const std::vector<Complex> w = task_space_coordinates(p);
+  int inexact_inverse = 0;
+  for (int k = 0; k < kTaskSpaceDimension; ++k) {
+    const int b = kTaskSpaceDimension + k;
+    EXPECT_LT(std::abs(w[b]), 1e-15);  // on the task space up to rounding
+    inexact_inverse += 1.0 / p[k] != p[b];
+    const ComplexDD pb = (ComplexDD(1.0) + ComplexDD(w[b])) / ComplexDD(w[k]);
+    EXPECT_LT(std::abs(static_cast<Complex>(pb - ComplexDD(p[b]))), 1e-30) << k;
+  }
+  EXPECT_GT(inexact_inverse, 0);  // else the test shows nothing
+  // A complex task is off the task space.
+  std::vector<Complex> off = p;
+  off[25] *= Complex(1.0, 1e-3);
+  EXPECT_FALSE(on_task_space(off));
+  // embed_task_space lies on it; the coordinates invert.
+  const std::vector<Complex> e = embed_task_space(w.data());
+  EXPECT_TRUE(on_task_space(e));
+  const std::vector<Complex> back = from_task_space_coordinates(task_space_coordinates(e));
+  for (int k = 0; k < kNumParameters; ++k) EXPECT_NEAR(std::abs(back[k] - e[k]), 0, 1e-15);
+}
+
+}  // namespace
+}  // namespace sixbar::mechanism

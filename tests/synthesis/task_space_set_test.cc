@@ -1,0 +1,105 @@
+// The task-space set: derived from a (small) generic set, on the task space, solving the system there,
+// reaching planted linkages, and refusing what it cannot reach.
+#include "synthesis/task_space_set.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <random>
+#include <stdexcept>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "mechanism/planting.h"
+#include "mechanism/task_positions.h"
+#include "mechanism/task_space_system.h"
+#include "synthesis/planted_preimage.h"
+
+namespace sixbar::synthesis {
+namespace {
+
+GenericSet small_generic_set(std::size_t orbits) {
+  GenericSetOptions options;
+  options.threads = 2;
+  options.seed = 7;
+  options.target_orbits = orbits;
+  return compute_generic_set(options);
+}
+
+mechanism::Parameters as_parameters(const std::vector<Complex>& p) {
+  mechanism::Parameters out;
+  std::copy(p.begin(), p.end(), out.begin());
+  return out;
+}
+
+TEST(TaskSpaceSet, DerivedSetSolvesTheSystemOnTheTaskSpace) {
+  const GenericSet full = small_generic_set(24);
+  TaskSpaceSetOptions options;
+  options.threads = 2;
+  const GenericSet set = derive_task_space_set(full, options);
+  EXPECT_TRUE(set.task_space);
+  EXPECT_TRUE(mechanism::on_task_space(set.parameters, 1e-15));
+  // About 42% of the complete set's orbits stay finite on the task space; a sample of 24 keeps some and
+  // loses some.
+  EXPECT_GT(set.orbits(), 0u);
+  EXPECT_LT(set.orbits(), full.orbits());
+  EXPECT_EQ(set.statistics["paths"].get<std::size_t>(), full.orbits());
+  EXPECT_EQ(set.statistics["finite_nonsingular"].get<std::size_t>(), set.solutions());
+  const mechanism::Parameters p = as_parameters(set.parameters);
+  for (std::size_t i = 0; i < set.orbits(); ++i) {
+    mechanism::Unknowns x;
+    std::copy_n(&set.representatives[10 * i], 10, x.begin());
+    EXPECT_LT(mechanism::relative_residual(x, p), 1e-10) << "orbit " << i;
+  }
+  // The file keeps the kind; a set of the other kind cannot be derived again.
+  const auto path = std::filesystem::temp_directory_path() / ("sixbar-task-space-" + std::to_string(::getpid()) + ".sxs");
+  save_generic_set(path, set);
+  const GenericSet back = load_generic_set(path);
+  std::filesystem::remove(path);
+  EXPECT_TRUE(back.task_space);
+  EXPECT_EQ(back.representatives, set.representatives);
+  EXPECT_THROW(derive_task_space_set(back, options), std::invalid_argument);
+  EXPECT_FALSE(full.task_space);
+}
+
+// Synthesis from a task-space set tracks within the task space and ends at the task itself: the planted
+// linkage (its preimage added, as the set is small) is among the physical solutions, exactly as refined at
+// the task (conj(Q) in double differs from 1/Q in the last bit, which at condition 1e12 would move the
+// endpoint by 1e-5 and make it non-physical: mechanism/task_space_system.h).
+TEST(TaskSpaceSet, SynthesisFindsPlantedLinkagesAndRefusesComplexTasks) {
+  TaskSpaceSetOptions derive;
+  derive.threads = 2;
+  const GenericSet set = derive_task_space_set(small_generic_set(10), derive);
+  std::mt19937_64 rng(2024);
+  for (int c = 0; c < 2; ++c) {
+    auto planted = mechanism::plant_task(rng);
+    ASSERT_TRUE(planted.has_value());
+    const mechanism::Parameters task = mechanism::task_parameters(planted->tasks);
+    SynthesisOptions options;
+    options.threads = 2;
+    options.seed = static_cast<std::uint64_t>(c + 1);
+    const PlantedPreimage path = planted_preimage(task, planted->linkage, set, options.seed);
+    ASSERT_TRUE(path.ok()) << "case " << c;
+    GenericSet with_planted = set;
+    with_planted.representatives.insert(with_planted.representatives.end(), path.preimage.x.begin(),
+                                        path.preimage.x.end());
+    const SynthesisResult result = synthesize(task, with_planted, options);
+    EXPECT_EQ(result.summary.paths, with_planted.orbits());
+    const mechanism::Linkage p = path.linkage();
+    double best = 1e300;
+    for (const auto& s : result.linkages) {
+      const auto& l = s.linkage;
+      best = std::min(best, std::max({std::abs(l.C - p.C), std::abs(l.D - p.D), std::abs(l.F - p.F),
+                                      std::abs(l.G - p.G), std::abs(l.H - p.H)}));
+    }
+    EXPECT_LT(best, 1e-8) << "case " << c << " (condition " << path.at_task.condition << ")";
+    EXPECT_EQ(result.summary.physical % 2, 0u);
+    // A complex task, off the task space, is refused rather than tracked to a subset of its solutions.
+    mechanism::Parameters complex_task = task;
+    complex_task[mechanism::index_Qb(3)] *= Complex(1.0, 0.01);
+    EXPECT_THROW(synthesize(complex_task, set, options), std::invalid_argument);
+  }
+}
+
+}  // namespace
+}  // namespace sixbar::synthesis
