@@ -76,7 +76,8 @@ void run_verify(const VerifyFlags& flags) {
         {"residual", {{"max", number(v.max_residual)},
                       {"worst_solution", v.worst_residual_solution},
                       {"tolerance", options.residual_tolerance},
-                      {"above_tolerance", v.residuals_above_tolerance}}},
+                      {"above_tolerance", v.residuals_above_tolerance},
+                      {"rounding_limited", v.residuals_rounding_limited}}},
         {"condition", {{"max", number(v.max_condition)}, {"worst_solution", v.worst_condition_solution}}},
         {"orbits_check",
          {{"degenerate", v.degenerate_orbits}, {"with_repeated_members", v.orbits_with_repeated_members}}},
@@ -96,9 +97,13 @@ void run_verify(const VerifyFlags& flags) {
   } else {
     auto mark = [](bool ok) { return ok ? "ok" : "FAILED"; };
     std::printf("set: %s: %zu orbits (%zu solutions), %s\n", path.c_str(), v.orbits, v.solutions, set.status.c_str());
-    std::printf("residual: max %.2e (solution %zu, orbit %zu), %zu above %.1e: %s\n", v.max_residual,
+    std::printf("residual: max %.2e (solution %zu, orbit %zu), %zu above %.1e", v.max_residual,
                 v.worst_residual_solution, v.worst_residual_solution / 6, v.residuals_above_tolerance,
-                options.residual_tolerance, mark(v.residuals_above_tolerance == 0));
+                options.residual_tolerance);
+    if (v.residuals_rounding_limited > 0)
+      std::printf(" (%zu more only through rounding: double-double Newton returns them unchanged)",
+                  v.residuals_rounding_limited);
+    std::printf(": %s\n", mark(v.residuals_above_tolerance == 0));
     std::printf("condition: max %.2e (solution %zu, orbit %zu)\n", v.max_condition, v.worst_condition_solution,
                 v.worst_condition_solution / 6);
     std::printf("orbits: %zu degenerate (a group map undefined), %zu with repeated members: %s\n",

@@ -28,6 +28,9 @@ struct GenericSetVerification {
   double max_residual = 0;
   std::size_t worst_residual_solution = 0;  // index in expand_orbits order (orbit = index / 6)
   std::size_t residuals_above_tolerance = 0;
+  // Above the tolerance through the rounding to double alone (not counted above): Newton in double-double
+  // from the point converges and returns it unchanged, up to 4 ulp.
+  std::size_t residuals_rounding_limited = 0;
   // Condition numbers ||J^-1||_1 max(1, ||J||_1) of J = dE/dx (homotopy::PathResult::condition); infinite
   // where J is numerically singular. 0 when not computed.
   double max_condition = 0;

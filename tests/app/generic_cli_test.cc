@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -108,7 +109,9 @@ TEST(GenericCli, TaskSpaceSetIsDerivedCachedAndUsed) {
                  cache);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream summary(dir / "out" / "summary.json");
-  const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+  std::stringstream buffer;
+  buffer << summary.rdbuf();
+  const std::string text = buffer.str();
   EXPECT_NE(text.find("task_space"), std::string::npos) << text;
   EXPECT_NE(text.find("\"paths\": " + std::to_string(set.orbits())), std::string::npos) << text;
 }

@@ -14,15 +14,14 @@
 #include "synthesis/planted_preimage.h"
 #include "synthesis/start_pair.h"
 #include "synthesis/synthesize.h"
+#include "test_support.h"
 
 namespace sixbar::synthesis {
 namespace {
 
-mechanism::Parameters as_parameters(const std::vector<Complex>& p) {
-  mechanism::Parameters out;
-  std::copy(p.begin(), p.end(), out.begin());
-  return out;
-}
+using testing::as_parameters;
+using testing::small_generic_set;
+
 
 mechanism::Unknowns as_unknowns(const Complex* x) {
   mechanism::Unknowns u;
@@ -44,14 +43,6 @@ TEST(StartPair, SolvesTheSystemAtItsParameters) {
   }
 }
 
-// A small generic set: monodromy stopped after a few orbits (tests never run the full set).
-GenericSet small_generic_set(std::size_t orbits) {
-  GenericSetOptions options;
-  options.threads = 2;
-  options.seed = 7;
-  options.target_orbits = orbits;
-  return compute_generic_set(options);
-}
 
 TEST(GenericSet, MonodromyOrbitsSolveTheSystemAndAreDistinct) {
   GenericSet set = small_generic_set(12);

@@ -14,23 +14,15 @@
 #include "mechanism/task_positions.h"
 #include "mechanism/task_space_system.h"
 #include "synthesis/planted_preimage.h"
+#include "test_support.h"
 
 namespace sixbar::synthesis {
 namespace {
 
-GenericSet small_generic_set(std::size_t orbits) {
-  GenericSetOptions options;
-  options.threads = 2;
-  options.seed = 7;
-  options.target_orbits = orbits;
-  return compute_generic_set(options);
-}
+using testing::as_parameters;
+using testing::small_generic_set;
 
-mechanism::Parameters as_parameters(const std::vector<Complex>& p) {
-  mechanism::Parameters out;
-  std::copy(p.begin(), p.end(), out.begin());
-  return out;
-}
+
 
 TEST(TaskSpaceSet, DerivedSetSolvesTheSystemOnTheTaskSpace) {
   const GenericSet full = small_generic_set(24);
