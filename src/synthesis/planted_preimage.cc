@@ -23,10 +23,10 @@ PlantedPreimage planted_preimage(const mechanism::Parameters& task, const mechan
   const TrackingSpace space(generic);
   // From the task (t = 1) to the set's parameters (t = 0): synthesize's route (synthesis/route.h) run
   // backwards, each leg with the inverse gamma (gamma and 1 / gamma trace one arc).
-  const std::vector<Leg> route =
-      synthesis_route(generic, task, homotopy::gamma_from_seed(seed), SynthesisOptions().final_stretch);
+  const Route route = synthesis_route(generic, task, homotopy::gamma_from_seed(seed), SynthesisOptions().final_stretch);
   std::vector<homotopy::ParameterHomotopy> back;
-  for (auto leg = route.rbegin(); leg != route.rend(); ++leg) back.emplace_back(space.system(), leg->to, leg->from, 1.0 / leg->gamma);
+  for (const Leg* leg : {&route.final_stretch, &route.first_stretch})
+    back.emplace_back(space.system(), leg->to, leg->from, 1.0 / leg->gamma);
   homotopy::Tracker refine(back.front(), SynthesisOptions::preimage_tracker_options());
   const mechanism::Unknowns x = planted.unknowns();
   PlantedPreimage out;

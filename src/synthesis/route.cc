@@ -15,8 +15,7 @@ Complex gamma_of_final_stretch(Complex gamma, double c) { return c * gamma / tau
 
 }  // namespace
 
-std::vector<Leg> synthesis_route(const GenericSet& set, const mechanism::Parameters& task, Complex gamma,
-                                 double final_stretch) {
+Route synthesis_route(const GenericSet& set, const mechanism::Parameters& task, Complex gamma, double final_stretch) {
   const TrackingSpace space(set);
   const std::vector<Complex> start = space.coordinates(set.parameters);
   const std::vector<Complex> target = space.coordinates(task);

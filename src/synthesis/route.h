@@ -1,8 +1,8 @@
 #pragma once
-// The way synthesis goes from a set's parameters to a task, as legs of gamma-trick parameter homotopies
-// (homotopy::ParameterHomotopy), in the coordinates of the set's TrackingSpace. The last leg ends at the
-// task and is the final stretch; the legs before it are the first stretch. synthesize tracks forwards
-// along the route, planted_preimage backwards (each leg with 1/gamma traces the same arc).
+// The way synthesis goes from a set's parameters to a task, as two legs of gamma-trick parameter
+// homotopies (homotopy::ParameterHomotopy) in the coordinates of the set's TrackingSpace: the first
+// stretch and the final stretch, which ends at the task. synthesize tracks forwards along the route,
+// planted_preimage backwards (each leg with 1/gamma traces the same arc).
 //
 // The route is one arc p_task + tau(t) (p_set - p_task), tau the gamma trick of the seed's gamma, in the
 // tracking space's coordinates, split at t = final_stretch into two legs (the split keeps the arc): the
@@ -22,8 +22,11 @@ struct Leg {
   Complex gamma;
 };
 
-// `set` and `task` in 40 parameters; the legs in order from the set's point to the task.
-std::vector<Leg> synthesis_route(const GenericSet& set, const mechanism::Parameters& task, Complex gamma,
-                                 double final_stretch);
+struct Route {
+  Leg first_stretch, final_stretch;  // the first ends where the final starts
+};
+
+// `set` and `task` in 40 parameters.
+Route synthesis_route(const GenericSet& set, const mechanism::Parameters& task, Complex gamma, double final_stretch);
 
 }  // namespace sixbar::synthesis

@@ -125,7 +125,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
     starts[i].assign(generic.representatives.begin() + static_cast<std::ptrdiff_t>(10 * i),
                      generic.representatives.begin() + static_cast<std::ptrdiff_t>(10 * i + 10));
   const double c = options.final_stretch;
-  const std::vector<Leg> route = synthesis_route(generic, task, homotopy::gamma_from_seed(options.seed), c);
+  const Route route = synthesis_route(generic, task, homotopy::gamma_from_seed(options.seed), c);
 
   homotopy::SolveOptions solve;
   solve.threads = options.threads;
@@ -135,8 +135,8 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   SynthesisResult result;
   auto& summary = result.summary;
 
-  // First stretch: the set's parameters along the route's legs to its middle point, where the final
-  // stretch starts (synthesis/route.h). Every solution there is isolated
+  // First stretch: the set's parameters to the route's middle point, where the final stretch starts
+  // (synthesis/route.h). Every solution there is isolated
   // and nonsingular, so two paths that arrive in one orbit mean a jump: both are retracked, as are the
   // (rare) failures, with the tracker's defaults.
   const std::size_t num_paths = starts.size();
@@ -144,38 +144,16 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   std::vector<std::uint8_t> arrived(num_paths, 0);
   std::vector<std::size_t> retrack;
   std::size_t failed = 0, at_infinity = 0, singular = 0;
-  // Tracks `paths` over the legs of the first stretch in turn; `sink(path, result)` gets each path's end
-  // (at the middle point, or where it failed), in path order.
+  // Tracks `paths` over the first stretch; `sink(path, result)` gets each path's end, in path order.
+  const homotopy::ParameterHomotopy first(system, route.first_stretch.from, route.first_stretch.to,
+                                          route.first_stretch.gamma);
   auto track_first = [&](const std::vector<std::size_t>& paths, const homotopy::TrackerOptions& tracker,
                          const std::function<void(std::size_t, const homotopy::PathResult&)>& sink) {
     solve.tracker = tracker;
-    std::vector<std::size_t> alive = paths;  // the paths still on their way, in order
-    std::vector<Complex> at(10 * paths.size());
-    for (std::size_t i = 0; i < paths.size(); ++i)
-      std::copy(starts[paths[i]].begin(), starts[paths[i]].end(), at.begin() + static_cast<std::ptrdiff_t>(10 * i));
-    homotopy::SolveSummary total;
-    for (std::size_t l = 0; l + 1 < route.size(); ++l) {
-      const bool last = l + 2 == route.size();
-      const homotopy::ParameterHomotopy leg(system, route[l].from, route[l].to, route[l].gamma);
-      std::vector<std::size_t> next;
-      std::vector<Complex> next_at;
-      const homotopy::SolveSummary s = homotopy::track_paths(
-          leg, alive.size(),
-          [&](std::size_t i, Complex* x) {
-            const auto from = at.begin() + static_cast<std::ptrdiff_t>(10 * i);
-            std::copy(from, from + 10, x);
-          },
-          solve, [&](const homotopy::Endpoint& e) {
-            if (last || !homotopy::is_success(e.result.code)) return sink(alive[e.path], e.result);
-            next.push_back(alive[e.path]);
-            next_at.insert(next_at.end(), e.result.x.begin(), e.result.x.end());
-          });
-      total.seconds += s.seconds;
-      total.double_double += s.double_double;
-      alive = std::move(next);
-      at = std::move(next_at);
-    }
-    return total;
+    return homotopy::track_paths(
+        first, paths.size(),
+        [&](std::size_t i, Complex* x) { std::copy(starts[paths[i]].begin(), starts[paths[i]].end(), x); }, solve,
+        [&](const homotopy::Endpoint& e) { sink(paths[e.path], e.result); });
   };
   homotopy::SolutionStore near_store(10, options.duplicate_tolerance);
   std::vector<std::size_t> near_owner;  // path of each stored point
@@ -229,7 +207,8 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   std::vector<std::size_t> orbit_path;
   std::vector<std::size_t> linkage_orbit;  // per linkage
   std::vector<Complex> orbit(60);
-  const homotopy::ParameterHomotopy final_stretch(system, route.back().from, route.back().to, route.back().gamma);
+  const homotopy::ParameterHomotopy final_stretch(system, route.final_stretch.from, route.final_stretch.to,
+                                                  route.final_stretch.gamma);
   // Stores the orbit of a finite nonsingular endpoint of `path`: the orbit's number, and whether the
   // endpoint was new (false: the orbit of another path, whose number is returned, and the stored point the
   // endpoint matched).
