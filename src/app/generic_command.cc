@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 
 struct GenericFlags {
   std::string out, checkpoint, budget, from;
-  bool task_space = false;
+  bool task_space = false, close = false;
   int threads = 0, nodes = 2, edges_per_pair = 3;
   std::uint64_t seed = 1;
   std::size_t target_orbits = 0;
@@ -55,7 +55,8 @@ void run_task_space(const GenericFlags& flags) {
     throw io::InputError("--task-space: no complete generic set at " + from.string() +
                          ": compute it first with `sixbar generic` (or pass --from FILE)");
   const synthesis::GenericSet full = synthesis::load_generic_set(from);
-  if (full.task_space) throw io::InputError("--task-space: " + from.string() + " is a task-space set already");
+  if (full.task_space && !flags.close)
+    throw io::InputError("--task-space: " + from.string() + " is a task-space set already (--close closes it under monodromy)");
   if (full.status != "saturated")
     std::fprintf(stderr, "sixbar generic: warning: %s is %s (%zu orbits): the task-space set will miss what it misses\n",
                  from.c_str(), full.status.c_str(), full.orbits());
@@ -65,10 +66,29 @@ void run_task_space(const GenericFlags& flags) {
   options.progress = !flags.quiet;
   const auto remote = stephenson_remote_tracking(flags.threads);  // the complete set's paths: the full system
   options.remote = remote.get();
-  std::fprintf(stderr, "sixbar generic: tracking the %zu orbits of %s to a random point of the task space\n",
-               full.orbits(), from.c_str());
-  const synthesis::GenericSet set = synthesis::derive_task_space_set(full, options);
-  if (!flags.quiet) std::fputc('\n', stderr);
+  synthesis::GenericSet set = full;
+  if (!full.task_space) {
+    std::fprintf(stderr, "sixbar generic: tracking the %zu orbits of %s to a random point of the task space\n",
+                 full.orbits(), from.c_str());
+    set = synthesis::derive_task_space_set(full, options);
+    if (!flags.quiet) std::fputc('\n', stderr);
+  }
+  if (flags.close) {
+    std::fprintf(stderr, "sixbar generic: closing the %zu orbits under monodromy within the task space\n", set.orbits());
+    synthesis::CloseOptions close;
+    close.threads = options.threads;
+    close.seed = flags.seed;
+    if (!flags.budget.empty()) close.budget_seconds = parse_duration_seconds(flags.budget, "--budget");
+    if (!flags.quiet) close.progress = print_progress;
+    const auto task_space_remote = stephenson_remote_tracking(flags.threads, /*task_space=*/true);
+    close.remote = task_space_remote.get();
+    set = synthesis::close_task_space_set(set, close);
+    if (!flags.quiet) std::fputc('\n', stderr);
+    const auto& c = set.statistics["closed"];
+    std::printf("closed: %s orbits before, %s after, %s paths, %s failed, %.1f s\n", c["orbits_before"].dump().c_str(),
+                c["orbits_after"].dump().c_str(), c["paths_tracked"].dump().c_str(), c["paths_failed"].dump().c_str(),
+                c["seconds"].get<double>());
+  }
   synthesis::save_generic_set(out, set);
   const auto& st = set.statistics;
   std::printf("status: %s\norbits: %zu\nsolutions: %zu\npaths: %s (at infinity %s, singular %s, failed %s, "
@@ -143,6 +163,8 @@ const CommandRegistration generic_registration({"generic", 40, [](CLI::App& app)
   command->add_flag("--task-space", flags->task_space,
                     "Derive the task-space set from the complete set (default --out: the cache, see docs/generic-set.md)");
   command->add_option("--from", flags->from, "With --task-space: the complete set (default: the cache)");
+  command->add_flag("--close", flags->close,
+                    "With --task-space: then close the set under monodromy within the task space (--from may be a task-space set)");
   command->callback([flags] { run_generic(*flags); });
 }});
 

@@ -4,6 +4,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "homotopy/monodromy.h"
+#include "mechanism/symmetry.h"
 #include "mechanism/task_space_system.h"
 
 namespace sixbar::synthesis {
@@ -50,6 +52,43 @@ GenericSet derive_task_space_set(const GenericSet& full, const TaskSpaceSetOptio
                     {"seconds", s.seconds},
                     {"seed", options.seed}};
   return set;
+}
+
+GenericSet close_task_space_set(const GenericSet& set, const CloseOptions& options) {
+  if (!set.task_space) throw std::invalid_argument("close_task_space_set: not a task-space set");
+  const mechanism::TaskSpaceSystem system;
+  const mechanism::StephensonGroupAction group;
+  homotopy::MonodromyOptions mono;
+  mono.threads = options.threads;
+  mono.seed = options.seed;
+  mono.time_budget_seconds = options.budget_seconds;
+  mono.progress = options.progress;
+  mono.remote = options.remote;
+  mono.tracker = GenericSetOptions::monodromy_tracker_options();
+  mono.retry_tracker.finish_condition = mono.tracker.finish_condition;
+  // The graph's other nodes: random points of the task space (e = 0), as the set's own point was drawn.
+  mono.random_parameters = [](std::mt19937_64& rng) {
+    std::vector<Complex> w = random_task_space_point(rng());
+    w.resize(mechanism::kNumParameters, Complex(0.0));
+    return w;
+  };
+  std::vector<std::vector<Complex>> starts(set.orbits());
+  for (std::size_t i = 0; i < set.orbits(); ++i)
+    starts[i].assign(set.representatives.begin() + static_cast<std::ptrdiff_t>(10 * i),
+                     set.representatives.begin() + static_cast<std::ptrdiff_t>(10 * i + 10));
+  const homotopy::MonodromyResult result =
+      homotopy::solve_monodromy(system, mechanism::task_space_coordinates(set.parameters), starts, &group, mono);
+  GenericSet closed = set;
+  closed.representatives = result.representatives;
+  closed.status = homotopy::to_string(result.status);
+  closed.estimated_orbits = result.statistics.estimated_orbits;
+  closed.statistics["closed"] = {{"orbits_before", set.orbits()},
+                                 {"orbits_after", closed.orbits()},
+                                 {"paths_tracked", result.statistics.paths_tracked},
+                                 {"paths_failed", result.statistics.paths_failed},
+                                 {"verification_loops", result.statistics.verification_loops_done},
+                                 {"seconds", result.statistics.seconds}};
+  return closed;
 }
 
 }  // namespace sixbar::synthesis

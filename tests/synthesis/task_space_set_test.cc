@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "homotopy/solution_store.h"
 #include "mechanism/planting.h"
 #include "mechanism/task_positions.h"
 #include "mechanism/task_space_system.h"
@@ -52,6 +53,35 @@ TEST(TaskSpaceSet, DerivedSetSolvesTheSystemOnTheTaskSpace) {
   EXPECT_EQ(back.representatives, set.representatives);
   EXPECT_THROW(derive_task_space_set(back, options), std::invalid_argument);
   EXPECT_FALSE(full.task_space);
+}
+
+// Closing under monodromy keeps every orbit and adds only solutions at the set's point. A set derived
+// from 10 orbits is a small part of the 253,637, so loops within the task space find new ones at once;
+// the budget stops the run.
+TEST(TaskSpaceSet, ClosingKeepsEveryOrbitAndAddsSolutions) {
+  TaskSpaceSetOptions derive;
+  derive.threads = 2;
+  const GenericSet set = derive_task_space_set(small_generic_set(10), derive);
+  CloseOptions close;
+  close.threads = 2;
+  close.budget_seconds = 1.0;
+  const GenericSet closed = close_task_space_set(set, close);
+  EXPECT_TRUE(closed.task_space);
+  EXPECT_EQ(closed.parameters, set.parameters);
+  ASSERT_GE(closed.orbits(), set.orbits());
+  EXPECT_GT(closed.orbits(), set.orbits()) << "no loop found a new orbit in the budget";
+  const mechanism::Parameters p = as_parameters(closed.parameters);
+  for (std::size_t i = 0; i < closed.orbits(); ++i) {
+    mechanism::Unknowns x;
+    std::copy_n(&closed.representatives[10 * i], 10, x.begin());
+    EXPECT_LT(mechanism::relative_residual(x, p), 1e-8) << "orbit " << i;
+  }
+  homotopy::SolutionStore kept(10, 1e-9);  // the set's own orbits are kept (refined at the base point)
+  for (std::size_t i = 0; i < closed.orbits(); ++i) kept.insert(&closed.representatives[10 * i]);
+  for (std::size_t i = 0; i < set.orbits(); ++i)
+    EXPECT_NE(kept.find(&set.representatives[10 * i]), homotopy::SolutionStore::npos) << "orbit " << i << " lost";
+  EXPECT_EQ(closed.statistics["closed"]["orbits_before"].get<std::size_t>(), set.orbits());
+  EXPECT_THROW(close_task_space_set(small_generic_set(2), close), std::invalid_argument);
 }
 
 // Synthesis from a task-space set tracks within the task space and ends at the task itself: the planted
