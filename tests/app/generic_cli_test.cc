@@ -103,6 +103,13 @@ TEST(GenericCli, TaskSpaceSetIsDerivedCachedAndUsed) {
   r = run_sixbar("generic --task-space --quiet --from '" + derived.string() + "' --out '" + (dir / "again.sxs").string() + "'");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("task-space set already"), std::string::npos) << r.output;
+  // --close on the task-space set: monodromy within the task space, here stopped by its budget.
+  const fs::path closed = dir / "closed.sxs";
+  r = run_sixbar("generic --task-space --close --budget 1s --threads 2 --quiet --from '" + derived.string() +
+                 "' --out '" + closed.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("closed: " + std::to_string(set.orbits()) + " orbits before"), std::string::npos) << r.output;
+  EXPECT_GE(synthesis::load_generic_set(closed).orbits(), set.orbits());
 
   r = run_sixbar("synthesize '" + std::string(SIXBAR_SOURCE_DIR) + "/examples/tasks.json' --threads 2 --no-progress --out '" +
                      (dir / "out").string() + "'",
