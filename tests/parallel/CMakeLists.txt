@@ -38,6 +38,8 @@ sixbar_configure_target(parallel_cli_test)
 target_compile_definitions(parallel_cli_test PRIVATE SIXBAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SIXBAR_BINARY_DIR="${PROJECT_BINARY_DIR}" SIXBAR_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 add_dependencies(parallel_cli_test sixbar)
-add_test(NAME MpiCli.SynthesizeUnderMpirunWritesTheThreadedResults COMMAND parallel_cli_test)
-set_tests_properties(MpiCli.SynthesizeUnderMpirunWritesTheThreadedResults PROPERTIES
-  ENVIRONMENT "${SIXBAR_MPI_TEST_ENVIRONMENT}" PROCESSORS 2 TIMEOUT 120)
+foreach(name SynthesizeUnderMpirunWritesTheThreadedResults SynthesizeFromATaskSpaceSetUnderMpirunWritesTheThreadedResults)
+  add_test(NAME MpiCli.${name} COMMAND parallel_cli_test --gtest_filter=MpiCli.${name})
+  set_tests_properties(MpiCli.${name} PROPERTIES
+    ENVIRONMENT "${SIXBAR_MPI_TEST_ENVIRONMENT}" PROCESSORS 2 TIMEOUT 120)
+endforeach()

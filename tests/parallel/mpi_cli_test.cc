@@ -8,6 +8,7 @@
 
 #include "../app/cli_support.h"
 #include "synthesis/generic_set.h"
+#include "synthesis/task_space_set.h"
 
 namespace sixbar {
 namespace {
@@ -21,15 +22,18 @@ std::string read_file(const fs::path& path) {
   return s.str();
 }
 
-TEST(MpiCli, SynthesizeUnderMpirunWritesTheThreadedResults) {
-  const fs::path dir = test::scratch_dir("parallel_cli_test", "synthesize");
+synthesis::GenericSet small_set() {
   synthesis::GenericSetOptions options;
   options.threads = 2;
   options.seed = 7;
   options.target_orbits = 12;
-  synthesis::save_generic_set(dir / "set.sxs", synthesis::compute_generic_set(options));
+  return synthesis::compute_generic_set(options);
+}
+
+// Synthesis from the set at `set_path` under `mpirun -np 2` and threaded: the same counts and linkages.
+void expect_mpi_matches_threaded(const fs::path& dir, const fs::path& set_path) {
   const std::string common = std::string(SIXBAR_SOURCE_DIR) + "/examples/tasks.json --generic " +
-                             (dir / "set.sxs").string() + " --no-progress --out ";
+                             set_path.string() + " --no-progress --out ";
 
   const test::CommandRun threaded = test::run_sixbar("synthesize " + common + (dir / "threaded").string() + " --threads 2");
   ASSERT_EQ(threaded.exit_code, 0) << threaded.output;
@@ -57,6 +61,24 @@ TEST(MpiCli, SynthesizeUnderMpirunWritesTheThreadedResults) {
   for (const char* key : {"paths", "finite_nonsingular", "physical", "at_infinity", "singular", "failed", "double_double"})
     EXPECT_EQ(b[key], a[key]) << key;
   EXPECT_EQ(read_file(dir / "mpi" / "linkages.csv"), read_file(dir / "threaded" / "linkages.csv"));
+}
+
+TEST(MpiCli, SynthesizeUnderMpirunWritesTheThreadedResults) {
+  const fs::path dir = test::scratch_dir("parallel_cli_test", "synthesize");
+  synthesis::save_generic_set(dir / "set.sxs", small_set());
+  expect_mpi_matches_threaded(dir, dir / "set.sxs");
+  fs::remove_all(dir.parent_path());
+}
+
+// From a task-space set the ranks serve mechanism::TaskSpaceSystem, and the results are the same.
+TEST(MpiCli, SynthesizeFromATaskSpaceSetUnderMpirunWritesTheThreadedResults) {
+  const fs::path dir = test::scratch_dir("parallel_cli_test", "task_space");
+  synthesis::TaskSpaceSetOptions derive;
+  derive.threads = 2;
+  synthesis::save_generic_set(dir / "set.sxs", synthesis::derive_task_space_set(small_set(), derive));
+  expect_mpi_matches_threaded(dir, dir / "set.sxs");
+  const auto summary = nlohmann::json::parse(read_file(dir / "mpi" / "summary.json"));
+  EXPECT_EQ(summary["generic_set"]["parameter_space"], "task_space");
   fs::remove_all(dir.parent_path());
 }
 
