@@ -75,7 +75,7 @@ void run_task_space(const GenericFlags& flags) {
   }
   if (flags.close) {
     std::fprintf(stderr, "sixbar generic: closing the %zu orbits under monodromy within the task space\n", set.orbits());
-    synthesis::CloseOptions close;
+    synthesis::GenericSetOptions close;
     close.threads = options.threads;
     close.seed = flags.seed;
     if (!flags.budget.empty()) close.budget_seconds = parse_duration_seconds(flags.budget, "--budget");

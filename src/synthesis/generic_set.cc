@@ -35,9 +35,7 @@ void write_row(std::FILE* f, const Complex* x, int count) {
 
 }  // namespace
 
-GenericSet compute_generic_set(const GenericSetOptions& options) {
-  mechanism::SynthesisSystem system;
-  mechanism::StephensonGroupAction group;
+homotopy::MonodromyOptions monodromy_options(const GenericSetOptions& options) {
   homotopy::MonodromyOptions mono;
   mono.threads = options.threads;
   mono.seed = options.seed;
@@ -52,6 +50,13 @@ GenericSet compute_generic_set(const GenericSetOptions& options) {
   mono.nodes = options.nodes;
   mono.edges_per_pair = options.edges_per_pair;
   mono.remote = options.remote;
+  return mono;
+}
+
+GenericSet compute_generic_set(const GenericSetOptions& options) {
+  mechanism::SynthesisSystem system;
+  mechanism::StephensonGroupAction group;
+  homotopy::MonodromyOptions mono = monodromy_options(options);
   mono.random_parameters = [](std::mt19937_64& rng) { return random_stephenson_parameters(rng); };
   mono.random_start_pair = [](std::mt19937_64& rng, std::vector<Complex>& x, std::vector<Complex>& p) {
     StartPair pair = random_start_pair(rng());

@@ -66,6 +66,9 @@ struct GenericSetOptions {
 
 // Runs monodromy from a random start pair (or resumes). Throws io::InputError for a bad checkpoint.
 GenericSet compute_generic_set(const GenericSetOptions& options);
+// The monodromy's options for these (graph, tracker, budget, checkpoints, progress, remote), without the
+// random parameter points and start pairs, which depend on the parameter space.
+homotopy::MonodromyOptions monodromy_options(const GenericSetOptions& options);
 
 // Atomic write / verified read; read throws io::InputError naming the file and what is wrong with it.
 void save_generic_set(const std::filesystem::path& path, const GenericSet& set);

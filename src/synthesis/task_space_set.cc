@@ -54,18 +54,13 @@ GenericSet derive_task_space_set(const GenericSet& full, const TaskSpaceSetOptio
   return set;
 }
 
-GenericSet close_task_space_set(const GenericSet& set, const CloseOptions& options) {
+GenericSet close_task_space_set(const GenericSet& set, const GenericSetOptions& options) {
   if (!set.task_space) throw std::invalid_argument("close_task_space_set: not a task-space set");
   const mechanism::TaskSpaceSystem system;
   const mechanism::StephensonGroupAction group;
-  homotopy::MonodromyOptions mono;
-  mono.threads = options.threads;
-  mono.seed = options.seed;
-  mono.time_budget_seconds = options.budget_seconds;
-  mono.progress = options.progress;
-  mono.remote = options.remote;
-  mono.tracker = GenericSetOptions::monodromy_tracker_options();
-  mono.retry_tracker.finish_condition = mono.tracker.finish_condition;
+  GenericSetOptions used = options;
+  used.target_orbits = 0;
+  homotopy::MonodromyOptions mono = monodromy_options(used);
   // The graph's other nodes: random points of the task space (e = 0), as the set's own point was drawn.
   mono.random_parameters = [](std::mt19937_64& rng) {
     std::vector<Complex> w = random_task_space_point(rng());

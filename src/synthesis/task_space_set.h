@@ -7,7 +7,6 @@
 // those whose paths go to infinity there, which synthesis from the complete set tracks and discards at
 // every task.
 #include <cstdint>
-#include <functional>
 
 #include "homotopy/remote_tracking.h"
 #include "synthesis/generic_set.h"
@@ -35,16 +34,10 @@ GenericSet derive_task_space_set(const GenericSet& full, const TaskSpaceSetOptio
 
 // Closes a task-space set under monodromy within the task space: its orbits are carried around the loops
 // of a graph of random task-space points (homotopy::solve_monodromy with mechanism::TaskSpaceSystem, the
-// complete set's graph and tracker) until no loop finds a new orbit. New orbits are solutions the
-// derivation missed; the result's status is the monodromy's (`saturated` when closed), its statistics
-// count what was added. Throws std::invalid_argument for a set that is not a task-space set.
-struct CloseOptions {
-  int threads = 0;
-  std::uint64_t seed = 1;
-  double budget_seconds = 1e300;
-  std::function<void(const homotopy::MonodromyProgress&)> progress;
-  homotopy::RemoteTracking* remote = nullptr;  // serving mechanism::TaskSpaceSystem; not owned
-};
-GenericSet close_task_space_set(const GenericSet& set, const CloseOptions& options);
+// options' graph and tracker, GenericSetOptions::remote serving TaskSpaceSystem) until no loop finds a new
+// orbit. New orbits are solutions the derivation missed; the result's status is the monodromy's
+// (`saturated` when closed), its statistics count what was added. The options' resume, target_orbits and
+// start-pair fields are not used. Throws std::invalid_argument for a set that is not a task-space set.
+GenericSet close_task_space_set(const GenericSet& set, const GenericSetOptions& options);
 
 }  // namespace sixbar::synthesis

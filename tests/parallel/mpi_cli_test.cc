@@ -22,11 +22,11 @@ std::string read_file(const fs::path& path) {
   return s.str();
 }
 
-synthesis::GenericSet small_set() {
+synthesis::GenericSet small_set(std::size_t orbits) {
   synthesis::GenericSetOptions options;
   options.threads = 2;
   options.seed = 7;
-  options.target_orbits = 12;
+  options.target_orbits = orbits;
   return synthesis::compute_generic_set(options);
 }
 
@@ -65,17 +65,19 @@ void expect_mpi_matches_threaded(const fs::path& dir, const fs::path& set_path) 
 
 TEST(MpiCli, SynthesizeUnderMpirunWritesTheThreadedResults) {
   const fs::path dir = test::scratch_dir("parallel_cli_test", "synthesize");
-  synthesis::save_generic_set(dir / "set.sxs", small_set());
+  synthesis::save_generic_set(dir / "set.sxs", small_set(12));
   expect_mpi_matches_threaded(dir, dir / "set.sxs");
   fs::remove_all(dir.parent_path());
 }
 
-// From a task-space set the ranks serve mechanism::TaskSpaceSystem, and the results are the same.
+// From a task-space set the ranks serve mechanism::TaskSpaceSystem, and the results are the same. 60
+// orbits derive to about 25: with the 5 that 12 give, rank 0 sometimes tracked every path itself before
+// rank 1 was asked for any.
 TEST(MpiCli, SynthesizeFromATaskSpaceSetUnderMpirunWritesTheThreadedResults) {
   const fs::path dir = test::scratch_dir("parallel_cli_test", "task_space");
   synthesis::TaskSpaceSetOptions derive;
   derive.threads = 2;
-  synthesis::save_generic_set(dir / "set.sxs", synthesis::derive_task_space_set(small_set(), derive));
+  synthesis::save_generic_set(dir / "set.sxs", synthesis::derive_task_space_set(small_set(60), derive));
   expect_mpi_matches_threaded(dir, dir / "set.sxs");
   const auto summary = nlohmann::json::parse(read_file(dir / "mpi" / "summary.json"));
   EXPECT_EQ(summary["generic_set"]["parameter_space"], "task_space");

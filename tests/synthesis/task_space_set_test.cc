@@ -62,7 +62,7 @@ TEST(TaskSpaceSet, ClosingKeepsEveryOrbitAndAddsSolutions) {
   TaskSpaceSetOptions derive;
   derive.threads = 2;
   const GenericSet set = derive_task_space_set(small_generic_set(10), derive);
-  CloseOptions close;
+  GenericSetOptions close;
   close.threads = 2;
   close.budget_seconds = 1.0;
   const GenericSet closed = close_task_space_set(set, close);
