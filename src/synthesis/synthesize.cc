@@ -1,8 +1,6 @@
 #include "synthesis/synthesize.h"
 
 #include <algorithm>
-#include <functional>
-#include <numeric>
 #include <limits>
 
 #include "homotopy/parameter_homotopy.h"
@@ -144,53 +142,52 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   std::vector<std::uint8_t> arrived(num_paths, 0);
   std::vector<std::size_t> retrack;
   std::size_t failed = 0, at_infinity = 0, singular = 0;
-  // Tracks `paths` over the first stretch; `sink(path, result)` gets each path's end, in path order.
   const homotopy::ParameterHomotopy first(system, route.first_stretch.from, route.first_stretch.to,
                                           route.first_stretch.gamma);
-  auto track_first = [&](const std::vector<std::size_t>& paths, const homotopy::TrackerOptions& tracker,
-                         const std::function<void(std::size_t, const homotopy::PathResult&)>& sink) {
-    solve.tracker = tracker;
-    return homotopy::track_paths(
-        first, paths.size(),
-        [&](std::size_t i, Complex* x) { std::copy(starts[paths[i]].begin(), starts[paths[i]].end(), x); }, solve,
-        [&](const homotopy::Endpoint& e) { sink(paths[e.path], e.result); });
-  };
   homotopy::SolutionStore near_store(10, options.duplicate_tolerance);
   std::vector<std::size_t> near_owner;  // path of each stored point
   std::vector<Complex> near_orbit(60);
-  std::vector<std::size_t> every_path(num_paths);
-  std::iota(every_path.begin(), every_path.end(), std::size_t{0});
-  homotopy::SolveSummary s1 = track_first(every_path, options.tracker, [&](std::size_t path, const homotopy::PathResult& r) {
-    if (!homotopy::is_success(r.code)) return retrack.push_back(path);
-    std::copy(r.x.begin(), r.x.end(), near.begin() + static_cast<std::ptrdiff_t>(10 * path));
-    arrived[path] = 1;
-    // A path that jumped onto a group image of another path's track lands on no stored point but on a
-    // member of its orbit: every member is looked up (the store holds the paths' own points).
-    const int members = group.orbit(r.x.data(), near_orbit.data()) ? 6 : 1;
-    std::size_t index = homotopy::SolutionStore::npos;
-    for (int k = 0; k < members && index == homotopy::SolutionStore::npos; ++k)
-      index = near_store.find(near_orbit.data() + 10 * k);
-    if (index == homotopy::SolutionStore::npos) {
-      near_store.insert(r.x.data());
-      return near_owner.push_back(path);
-    }
-    retrack.push_back(path);
-    if (arrived[near_owner[index]] == 1) retrack.push_back(near_owner[index]), arrived[near_owner[index]] = 2;
-  });
+  homotopy::SolveSummary s1 = homotopy::track_paths(
+      first, num_paths,
+      [&](std::size_t path, Complex* x) { std::copy(starts[path].begin(), starts[path].end(), x); }, solve,
+      [&](const homotopy::Endpoint& e) {
+        const auto& r = e.result;
+        if (!homotopy::is_success(r.code)) return retrack.push_back(e.path);
+        std::copy(r.x.begin(), r.x.end(), near.begin() + static_cast<std::ptrdiff_t>(10 * e.path));
+        arrived[e.path] = 1;
+        // A path that jumped onto a group image of another path's track lands on no stored point but on
+        // a member of its orbit: every member is looked up (the store holds the paths' own points).
+        const int members = group.orbit(r.x.data(), near_orbit.data()) ? 6 : 1;
+        std::size_t index = homotopy::SolutionStore::npos;
+        for (int k = 0; k < members && index == homotopy::SolutionStore::npos; ++k)
+          index = near_store.find(near_orbit.data() + 10 * k);
+        if (index == homotopy::SolutionStore::npos) {
+          near_store.insert(r.x.data());
+          return near_owner.push_back(e.path);
+        }
+        retrack.push_back(e.path);
+        if (arrived[near_owner[index]] == 1) retrack.push_back(near_owner[index]), arrived[near_owner[index]] = 2;
+      });
   std::sort(retrack.begin(), retrack.end());
-  homotopy::SolveSummary s1b = track_first(retrack, options.first_retry_tracker, [&](std::size_t path, const homotopy::PathResult& r) {
-    arrived[path] = 0;
-    if (homotopy::is_success(r.code)) {
-      std::copy(r.x.begin(), r.x.end(), near.begin() + static_cast<std::ptrdiff_t>(10 * path));
-      arrived[path] = 1;
-    } else if (r.code == homotopy::PathCode::at_infinity) {
-      ++at_infinity;
-    } else if (r.code == homotopy::PathCode::singular) {
-      ++singular;
-    } else {
-      ++failed;
-    }
-  });
+  solve.tracker = options.first_retry_tracker;
+  homotopy::SolveSummary s1b = homotopy::track_paths(
+      first, retrack.size(),
+      [&](std::size_t i, Complex* x) { std::copy(starts[retrack[i]].begin(), starts[retrack[i]].end(), x); }, solve,
+      [&](const homotopy::Endpoint& e) {
+        const std::size_t path = retrack[e.path];
+        const auto& r = e.result;
+        arrived[path] = 0;
+        if (homotopy::is_success(r.code)) {
+          std::copy(r.x.begin(), r.x.end(), near.begin() + static_cast<std::ptrdiff_t>(10 * path));
+          arrived[path] = 1;
+        } else if (r.code == homotopy::PathCode::at_infinity) {
+          ++at_infinity;
+        } else if (r.code == homotopy::PathCode::singular) {
+          ++singular;
+        } else {
+          ++failed;
+        }
+      });
   std::vector<std::size_t> near_path;
   for (std::size_t path = 0; path < num_paths; ++path)
     if (arrived[path]) near_path.push_back(path);

@@ -7,15 +7,14 @@
 #include "homotopy/monodromy.h"
 #include "mechanism/symmetry.h"
 #include "mechanism/task_space_system.h"
+#include "synthesis/start_pair.h"
 
 namespace sixbar::synthesis {
 
 std::vector<Complex> random_task_space_point(std::uint64_t seed) {
   std::mt19937_64 rng(seed);
-  std::normal_distribution<double> g;
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
-  std::vector<Complex> u(mechanism::kTaskSpaceDimension);
-  for (auto& v : u) v = std::polar(std::exp(0.2 * g(rng)), angle(rng));
+  std::vector<Complex> u = random_stephenson_parameters(rng);  // its first 20 draws: Q_1..Q_10, S_1..S_10
+  u.resize(mechanism::kTaskSpaceDimension);
   return u;
 }
 
