@@ -128,6 +128,7 @@ struct Tracker::Core {
         first = e;
         if (e > o.max_first_correction) return false;  // too far from the path: a jump is likely
       } else if (e > 0.25 * previous) {
+        if (std::max(e, previous) < o.accept_noise_below) return true;  // at the noise floor
         // Not contracting like Newton near a regular point: round-off in the residual, when the updates
         // are already tiny (then one more try with an exact residual), else a real failure.
         if (!can_refine_residual() || refined || noisy || e >= o.residual_refinement_below) return false;

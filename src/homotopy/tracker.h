@@ -29,6 +29,11 @@ struct TrackerOptions {
   // (iterative refinement), where tracking in double alone would shrink the step to nothing. Degree-8
   // terms of size |x|^8 make this the common failure of the Stephenson II paths near a real task. 0: off.
   double residual_refinement_below = 0;
+  // Updates that stop contracting while both they and the one before are below this are round-off, and
+  // the point is accepted: the corrector has reached the accuracy the double residual allows, which near
+  // a real task (degree-8 terms, condition 1e5..1e7) lies above newton_tolerance, where the step would
+  // otherwise shrink to nothing. 0: off.
+  double accept_noise_below = 0;
   // A path whose |x|_inf exceeds this after any accepted step is at infinity at once (the endgame's
   // valuation test is not waited for). Infinite: off.
   double stop_norm = std::numeric_limits<double>::infinity();

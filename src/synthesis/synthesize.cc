@@ -22,6 +22,14 @@ homotopy::TrackerOptions SynthesisOptions::first_tracker_options() {
   // circled (7% of the first stretch's time on 24,000 paths, the same endpoints).
   o.finish_condition = std::numeric_limits<double>::infinity();
   o.double_double_resume = true;
+  // Near a real task, Newton updates in double stall at 1e-9..4e-9 (round-off of the degree-8 terms,
+  // condition 1e5..1e6), above newton_tolerance: 2% of the task-space paths then shrank their step to
+  // nothing and went to double-double, a third of the first stretch's time. Accepting such points below
+  // 1e-7 left 0.5% in double-double. Planted case 0 from the task-space set: first stretch 166.4 s ->
+  // 99.8 s, the same physical solutions; on 4000 paths every endpoint matched a tracking at a 1000 times
+  // tighter predictor target. Loosening newton_tolerance itself to 1e-7 instead made 7 of 3000 paths jump
+  // (docs/benchmarks.md, "Seventh session").
+  o.accept_noise_below = 1e-7;
   return o;
 }
 

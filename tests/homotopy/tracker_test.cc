@@ -438,6 +438,26 @@ TEST(Tracker, ResidualRefinementTracksThroughRoundOffInDouble) {
   }
 }
 
+// The same round-off with the corrector accepting updates that stop contracting below 1e-5: both roots
+// are found by tracking in double alone, and the final refinement (double-double where Newton in double
+// stalls) puts them within 1e-12. A floor below the round-off accepts nothing and both paths fail again.
+TEST(Tracker, CorrectorAcceptsPointsAtTheNoiseFloor) {
+  const NoisyQuadratic f(1e9);
+  SolveOptions accepting;
+  accepting.tracker.double_double_pass = false;
+  accepting.tracker.accept_noise_below = 1e-5;
+  const Collected with = solve_all(f, {}, accepting);
+  EXPECT_EQ(with.summary.nonsingular_finite, 2u);
+  EXPECT_EQ(with.summary.double_double, 0u);
+  for (const Endpoint& e : with.endpoints) {
+    const double root = std::abs(e.result.x[0] - 1.1) < 0.5 ? 1.1 : 2.3;
+    EXPECT_LT(std::abs(e.result.x[0] - root), 1e-12);
+  }
+  SolveOptions too_low = accepting;
+  too_low.tracker.accept_noise_below = 1e-12;
+  EXPECT_EQ(solve_all(f, {}, too_low).summary.nonsingular_finite, 0u);
+}
+
 // The valuation test while tracking and the stop norm classify the three diverging paths before the
 // endgame, in fewer steps, and keep the finite solution.
 TEST(Tracker, DivergenceTestWhileTrackingStopsDivergingPathsAndKeepsTheFiniteOne) {
