@@ -40,6 +40,7 @@ struct Tracker::Core {
   std::vector<int> sample_count;
   bool noisy = false;  // this path's corrector has met round-off: residuals in double-double from now on
   int steps = 0, rejected = 0;
+  int noisy_rejected = 0;  // steps rejected while the residuals were in double-double
   int large_since = -1;    // steps + rejected when |x| first passed large_norm (-1: not yet)
   // The stall test's samples, one every stall_window / 4 steps: the last four (|t - t_end|, |x|_inf, the
   // largest coordinate's valuation), the oldest at stall_count % 4; how many were taken, and when (in
@@ -218,6 +219,8 @@ struct Tracker::Core {
         step = hs * L * factor;
       } else {
         ++rejected;
+        if (noisy && o.max_noisy_rejections > 0 && ++noisy_rejected > o.max_noisy_rejections)
+          return PathCode::step_too_small;
         step = hs * L * 0.5;
         if (step < o.min_step * path_length) return PathCode::step_too_small;
       }
@@ -377,7 +380,7 @@ struct Tracker::Core {
   // `finite`, x holds the endpoint at t_end and `cycle` its winding number; otherwise x and t_reached hold
   // the last point reached. `code` is set on `failed`.
   Outcome run(S t_start, S t_end, PathCode& code) {
-    steps = rejected = 0;
+    steps = rejected = noisy_rejected = 0;
     large_since = -1;
     stall_count = stall_next = 0;
     cycle = 1;

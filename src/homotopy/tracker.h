@@ -34,6 +34,11 @@ struct TrackerOptions {
   // a real task (degree-8 terms, condition 1e5..1e7) lies above newton_tolerance, where the step would
   // otherwise shrink to nothing. 0: off.
   double accept_noise_below = 0;
+  // A path whose corrector has been rejected this many times with residuals in double-double stops in
+  // double (step_too_small), for the double-double pass to go on from there: the double Jacobian itself
+  // is then too noisy for the chord iteration to contract (condition 1e7..1e10 near a real task), and in
+  // double the path would crawl on at steps of 1e-9 until its step budget ran out. 0: off.
+  int max_noisy_rejections = 0;
   // A path whose |x|_inf exceeds this after any accepted step is at infinity at once (the endgame's
   // valuation test is not waited for). Infinite: off.
   double stop_norm = std::numeric_limits<double>::infinity();

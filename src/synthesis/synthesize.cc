@@ -90,6 +90,13 @@ homotopy::TrackerOptions SynthesisOptions::task_space_tracker_options() {
   // The corrector stops at 1e-7 instead of 1e-9: 16% less time on 20 planted tasks (2000-orbit samples),
   // every planted linkage found, one finite orbit fewer of 33,600; 1e-6 lost three.
   o.newton_tolerance = 1e-7;
+  // 0.2% of the paths crawl at t ~ 1e-4..1e-2 of the final stretch (condition 1e7..1e10, |x| ~ 20..150):
+  // their chord iteration fails on a noisy double Jacobian every other step, at steps of 1e-9, for the
+  // whole budget, and they end finite only in the double-double retry (which then takes up to ~7000
+  // steps more: task_space_retry_max_steps). After 100 such rejections they go to that retry at once.
+  // Planted case 0 from the task-space set, with accept_noise_below in the first stretch: final stretch
+  // 164.3 s -> 150.7 s, and the 24,828 physical solutions of the earlier runs (24,822 without).
+  o.max_noisy_rejections = 100;
   return o;
 }
 

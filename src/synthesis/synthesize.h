@@ -40,9 +40,10 @@ struct SynthesisOptions {
   // the tests for infinity only beyond |x| = 1e6. Its retries of paths that stopped short get
   // task_space_retry_max_steps steps per pass (its double-double pass resumes where double stopped):
   // planted linkages at condition 4e11 and 8e12 needed more than 3000 (bench/synthesis/
-  // planted_synthesis_bench, docs/benchmarks.md).
+  // planted_synthesis_bench, docs/benchmarks.md), and planted case 16's more than 10,000 once the final
+  // tracker hands crawling paths over early (TrackerOptions::max_noisy_rejections).
   homotopy::TrackerOptions task_space_final_tracker = task_space_tracker_options();
-  int task_space_retry_max_steps = 10000;
+  int task_space_retry_max_steps = 30000;
   // Both paths of every duplicate (two paths that ended in one orbit) are tracked over the final stretch
   // once more with this.
   homotopy::TrackerOptions jump_tracker = jump_tracker_options();

@@ -63,6 +63,27 @@ class NoisyQuadratic : public TestSystem<NoisyQuadratic> {
   double k_;
 };
 
+// NoisyQuadratic's residual, and its derivative with rounding noise of relative size m * K * eps: in
+// double the chord iteration then contracts erratically (noise of 0.3 for K = 1e9, m = 3e5), however
+// exact its residual; in double-double the noise vanishes.
+class NoisyJacobianQuadratic : public TestSystem<NoisyJacobianQuadratic> {
+ public:
+  NoisyJacobianQuadratic(double k, double m) : k_(k), m_(m) {}
+  int num_variables() const override { return 1; }
+  int num_parameters() const override { return 0; }
+  std::vector<int> degrees() const override { return {2}; }
+  template <class S>
+  void eval(const S* x, const S*, S* f, S* jx, S*) const {
+    const S k(k_);
+    const S noise = k * (x[0] * x[0]) - (k * x[0]) * x[0];
+    f[0] = (x[0] - S(1.1)) * (x[0] - S(2.3)) + noise;
+    if (jx) jx[0] = S(2.0) * x[0] - S(3.4) + S(m_) * noise;
+  }
+
+ private:
+  double k_, m_;
+};
+
 // x^2 + y^2 = 5, x y = 2: solutions (1, 2), (2, 1), (-1, -2), (-2, -1), all nonsingular.
 class CircleHyperbola : public TestSystem<CircleHyperbola> {
  public:

@@ -458,6 +458,31 @@ TEST(Tracker, CorrectorAcceptsPointsAtTheNoiseFloor) {
   EXPECT_EQ(solve_all(f, {}, too_low).summary.nonsingular_finite, 0u);
 }
 
+// A Jacobian too noisy for the chord iteration in double, with residuals refined in double-double: the
+// corrector fails again and again at ever smaller steps. Stopped after 5 such rejections, each path goes
+// on in double-double from where it stopped and ends at its root, in fewer steps than without the limit
+// (about 130 against 1700, nearly all rejected).
+TEST(Tracker, NoisyRejectionLimitHandsAPathToDoubleDouble) {
+  using testing::NoisyJacobianQuadratic;
+  const NoisyJacobianQuadratic f(1e9, 3e5);
+  SolveOptions crawl;
+  crawl.tracker.residual_refinement_below = 1e-4;
+  crawl.tracker.double_double_resume = true;
+  SolveOptions limited = crawl;
+  limited.tracker.max_noisy_rejections = 5;
+  const Collected without = solve_all(f, {}, crawl), with = solve_all(f, {}, limited);
+  ASSERT_EQ(with.summary.nonsingular_finite, 2u);
+  int steps_without = 0, steps_with = 0;
+  for (const Endpoint& e : without.endpoints) steps_without += e.result.steps + e.result.rejected_steps;
+  for (const Endpoint& e : with.endpoints) {
+    EXPECT_TRUE(e.result.used_double_double);
+    const double root = std::abs(e.result.x[0] - 1.1) < 0.5 ? 1.1 : 2.3;
+    EXPECT_LT(std::abs(e.result.x[0] - root), 1e-12);
+    steps_with += e.result.steps + e.result.rejected_steps;
+  }
+  EXPECT_LT(steps_with, steps_without);
+}
+
 // The valuation test while tracking and the stop norm classify the three diverging paths before the
 // endgame, in fewer steps, and keep the finite solution.
 TEST(Tracker, DivergenceTestWhileTrackingStopsDivergingPathsAndKeepsTheFiniteOne) {
