@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
     synthesis::SynthesisOptions options;
     if (max_condition > 0)
       options.final_tracker.max_condition = options.task_space_final_tracker.max_condition =
-          options.jump_tracker.max_condition = max_condition;
+          options.jump_tracker.max_condition = options.task_space_jump_tracker.max_condition = max_condition;
     options.threads = threads;
     options.seed = static_cast<std::uint64_t>(c + 1);
     options.progress = progress;
@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
     if (check_stall) {
       synthesis::SynthesisOptions unstalled = options;
       unstalled.final_tracker.stall_ratio = unstalled.task_space_final_tracker.stall_ratio =
-          unstalled.jump_tracker.stall_ratio = 0;
+          unstalled.jump_tracker.stall_ratio = unstalled.task_space_jump_tracker.stall_ratio = 0;
       const synthesis::SynthesisSummary u = synthesis::synthesize(task, set, unstalled).summary;
       const long more = static_cast<long>(u.finite_nonsingular) - static_cast<long>(s.finite_nonsingular);
       std::printf("     without the stall test: finite %zu (%+ld), physical %zu (%+ld), %.2f s\n", u.finite_nonsingular,

@@ -49,15 +49,23 @@ void print_progress(const homotopy::MonodromyProgress& p) {
 
 // `sixbar generic --task-space [--from FILE] [--out FILE]`: the task-space set, derived from the complete set.
 void run_task_space(const GenericFlags& flags) {
-  const fs::path from = flags.from.empty() ? synthesis::default_generic_set_path() : fs::path(flags.from);
   const fs::path out = flags.out.empty() ? synthesis::default_task_space_set_path() : fs::path(flags.out);
+  // A resumed closing starts from the set written before the closing began (or from --from).
+  const fs::path from = !flags.from.empty() ? fs::path(flags.from)
+                        : flags.resume      ? out
+                                            : synthesis::default_generic_set_path();
+  if (flags.resume && !fs::exists(from))
+    throw io::InputError("--task-space --close --resume: no task-space set at " + from.string() +
+                         " (the closing starts from the set it writes there before it begins)");
   if (!fs::exists(from))
     throw io::InputError("--task-space: no complete generic set at " + from.string() +
                          ": compute it first with `sixbar generic` (or pass --from FILE)");
   const synthesis::GenericSet full = synthesis::load_generic_set(from);
+  if (flags.resume && !flags.close)
+    throw io::InputError("--task-space --resume: only closing (--close) keeps checkpoints to resume from");
   if (full.task_space && !flags.close)
     throw io::InputError("--task-space: " + from.string() + " is a task-space set already (--close closes it under monodromy)");
-  if (full.status != "saturated")
+  if (full.status != "saturated" && !flags.resume)
     std::fprintf(stderr, "sixbar generic: warning: %s is %s (%zu orbits): the task-space set will miss what it misses\n",
                  from.c_str(), full.status.c_str(), full.orbits());
   synthesis::TaskSpaceSetOptions options;
@@ -72,12 +80,22 @@ void run_task_space(const GenericFlags& flags) {
                  full.orbits(), from.c_str());
     set = synthesis::derive_task_space_set(full, options);
     if (!flags.quiet) std::fputc('\n', stderr);
+    if (flags.close) {  // kept, should the closing be interrupted: `--close --resume` starts from it
+      synthesis::save_generic_set(out, set);
+      std::fprintf(stderr, "sixbar generic: the derived set (%zu orbits) written to %s\n", set.orbits(), out.c_str());
+    }
   }
   if (flags.close) {
     std::fprintf(stderr, "sixbar generic: closing the %zu orbits under monodromy within the task space\n", set.orbits());
     synthesis::GenericSetOptions close;
     close.threads = options.threads;
     close.seed = flags.seed;
+    close.checkpoint = flags.checkpoint.empty() ? fs::path(out.string() + ".checkpoint") : fs::path(flags.checkpoint);
+    close.checkpoint_seconds = flags.checkpoint_seconds;
+    close.resume = flags.resume;
+    if (flags.resume && !fs::exists(close.checkpoint))
+      throw io::InputError("--resume: no checkpoint at " + close.checkpoint.string());
+    std::fprintf(stderr, "sixbar generic: checkpoints in %s\n", close.checkpoint.c_str());
     if (!flags.budget.empty()) close.budget_seconds = parse_duration_seconds(flags.budget, "--budget");
     if (!flags.quiet) close.progress = print_progress;
     const auto task_space_remote = stephenson_remote_tracking(flags.threads, /*task_space=*/true);
@@ -88,6 +106,10 @@ void run_task_space(const GenericFlags& flags) {
     std::printf("closed: %s orbits before, %s after, %s paths, %s failed, %.1f s\n", c["orbits_before"].dump().c_str(),
                 c["orbits_after"].dump().c_str(), c["paths_tracked"].dump().c_str(), c["paths_failed"].dump().c_str(),
                 c["seconds"].get<double>());
+    if (set.status == "budget_exhausted")
+      std::printf("the budget ran out before the set was closed: continue with `sixbar generic --task-space --close "
+                  "--resume%s%s`\n",
+                  flags.out.empty() ? "" : " --out ", flags.out.c_str());
   }
   synthesis::save_generic_set(out, set);
   const auto& st = set.statistics;
@@ -162,7 +184,7 @@ const CommandRegistration generic_registration({"generic", 40, [](CLI::App& app)
   command->add_flag("--quiet", flags->quiet, "No progress line on stderr");
   command->add_flag("--task-space", flags->task_space,
                     "Derive the task-space set from the complete set (default --out: the cache, see docs/generic-set.md)");
-  command->add_option("--from", flags->from, "With --task-space: the complete set (default: the cache)");
+  command->add_option("--from", flags->from, "With --task-space: the complete set, or a task-space set to close (default: the cache; with --resume, OUT)");
   command->add_flag("--close", flags->close,
                     "With --task-space: then close the set under monodromy within the task space (--from may be a task-space set)");
   command->callback([flags] { run_generic(*flags); });

@@ -94,8 +94,9 @@ homotopy::TrackerOptions SynthesisOptions::task_space_tracker_options() {
   // their chord iteration fails on a noisy double Jacobian every other step, at steps of 1e-9, for the
   // whole budget, and they end finite only in the double-double retry (which then takes up to ~7000
   // steps more: task_space_retry_max_steps). After 100 such rejections they go to that retry at once.
-  // Planted case 0 from the task-space set, with accept_noise_below in the first stretch: final stretch
-  // 164.3 s -> 150.7 s, and the 24,828 physical solutions of the earlier runs (24,822 without).
+  // Planted case 0 from the task-space set, with accept_noise_below in the first stretch: the 24,828
+  // physical solutions of the earlier runs (24,822 without the limit, one orbit lost in the retry), and a
+  // final stretch of 118.2 s against 150.7 s in the sixth session (docs/benchmarks.md).
   o.max_noisy_rejections = 100;
   return o;
 }
@@ -112,6 +113,15 @@ homotopy::TrackerOptions SynthesisOptions::jump_tracker_options() {
   return o;
 }
 
+homotopy::TrackerOptions SynthesisOptions::task_space_jump_tracker_options() {
+  homotopy::TrackerOptions o = jump_tracker_options();
+  const homotopy::TrackerOptions final_tracker = task_space_tracker_options();
+  o.stop_norm = final_tracker.stop_norm;
+  o.large_norm = final_tracker.large_norm;
+  o.divergence_test_norm = final_tracker.divergence_test_norm;
+  return o;
+}
+
 homotopy::TrackerOptions SynthesisOptions::preimage_tracker_options() {
   homotopy::TrackerOptions o = careful_tracker_options();
   o.double_double_pass = true;
@@ -125,12 +135,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   const TrackingSpace space(generic);
   const bool task_space = generic.task_space;
   const homotopy::TrackerOptions& final_tracker = task_space ? options.task_space_final_tracker : options.final_tracker;
-  homotopy::TrackerOptions jump_tracker = options.jump_tracker;
-  if (task_space) {  // the jump pass tells finite from infinite as the final tracker does
-    jump_tracker.stop_norm = final_tracker.stop_norm;
-    jump_tracker.large_norm = final_tracker.large_norm;
-    jump_tracker.divergence_test_norm = final_tracker.divergence_test_norm;
-  }
+  const homotopy::TrackerOptions& jump_tracker = task_space ? options.task_space_jump_tracker : options.jump_tracker;
   const homotopy::System& system = space.system();
   mechanism::StephensonGroupAction group;
   std::vector<std::vector<Complex>> starts(generic.orbits());

@@ -47,6 +47,8 @@ struct SynthesisOptions {
   // Both paths of every duplicate (two paths that ended in one orbit) are tracked over the final stretch
   // once more with this.
   homotopy::TrackerOptions jump_tracker = jump_tracker_options();
+  // The same from a task-space set: it tells finite from infinite as task_space_final_tracker does.
+  homotopy::TrackerOptions task_space_jump_tracker = task_space_jump_tracker_options();
   // Keep every finite nonsingular orbit's first endpoint (SynthesisResult::finite).
   bool keep_finite = false;
   // Paths tracked in other processes too (MPI ranks serving mechanism::SynthesisSystem, docs/mpi.md);
@@ -57,6 +59,7 @@ struct SynthesisOptions {
   static homotopy::TrackerOptions careful_tracker_options();
   static homotopy::TrackerOptions jump_tracker_options();
   static homotopy::TrackerOptions task_space_tracker_options();
+  static homotopy::TrackerOptions task_space_jump_tracker_options();
   // From a task back to the generic parameters (synthesis::planted_preimage): the careful tracker with its
   // double-double pass and 20,000 steps, and without the tests for paths to infinity (a generic target
   // has no endpoint there).

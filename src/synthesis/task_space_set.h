@@ -36,8 +36,10 @@ GenericSet derive_task_space_set(const GenericSet& full, const TaskSpaceSetOptio
 // of a graph of random task-space points (homotopy::solve_monodromy with mechanism::TaskSpaceSystem, the
 // options' graph and tracker, GenericSetOptions::remote serving TaskSpaceSystem) until no loop finds a new
 // orbit. New orbits are solutions the derivation missed; the result's status is the monodromy's
-// (`saturated` when closed), its statistics count what was added. The options' resume, target_orbits and
-// start-pair fields are not used. Throws std::invalid_argument for a set that is not a task-space set.
+// (`saturated` when closed), its statistics count what was added. With options.checkpoint it writes
+// checkpoints as compute_generic_set does, and with options.resume it continues from one written for this
+// set (io::InputError for a checkpoint of another system or base point). target_orbits is not used.
+// Throws std::invalid_argument for a set that is not a task-space set.
 GenericSet close_task_space_set(const GenericSet& set, const GenericSetOptions& options);
 
 }  // namespace sixbar::synthesis

@@ -13,6 +13,11 @@ namespace sixbar::synthesis {
 
 class TrackingSpace {
  public:
+  // How far from the task space (|Qb_j Q_j - 1|, |Sb_j S_j - 1|) a point may lie and still be tracked to
+  // within it: real tasks rounded to double sit at 1e-16, tasks read from text with 10 digits at 1e-10.
+  // The e coordinates carry the difference, so the path still ends at the point itself.
+  static constexpr double kTolerance = 1e-9;
+
   explicit TrackingSpace(const GenericSet& set) : task_space_(set.task_space) {}
 
   const homotopy::System& system() const {
@@ -23,7 +28,7 @@ class TrackingSpace {
   // a complex task with Qb_j != 1/Q_j has solutions no path from the task space reaches.
   std::vector<Complex> coordinates(const std::vector<Complex>& p) const {
     if (!task_space_) return p;
-    if (!mechanism::on_task_space(p, 1e-9))
+    if (!mechanism::on_task_space(p, kTolerance))
       throw std::invalid_argument("a task-space generic set reaches parameters with Qb_j Q_j = Sb_j S_j = 1 only");
     return mechanism::task_space_coordinates(p);
   }

@@ -109,7 +109,37 @@ TEST(GenericCli, TaskSpaceSetIsDerivedCachedAndUsed) {
                  "' --out '" + closed.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("closed: " + std::to_string(set.orbits()) + " orbits before"), std::string::npos) << r.output;
-  EXPECT_GE(synthesis::load_generic_set(closed).orbits(), set.orbits());
+  const synthesis::GenericSet stopped = synthesis::load_generic_set(closed);
+  EXPECT_GE(stopped.orbits(), set.orbits());
+  // The closing keeps checkpoints, and --resume continues from them with the set at --out as its input:
+  // the path count goes on from the interrupted run's. (From 12 orbits of the complete set the closing
+  // grows towards the whole task-space set, so it does not saturate here.)
+  EXPECT_TRUE(fs::exists(closed.string() + ".checkpoint")) << r.output;
+  if (stopped.status == "budget_exhausted") {
+    EXPECT_NE(r.output.find("--task-space --close --resume"), std::string::npos) << r.output;
+  }
+  r = run_sixbar("generic --task-space --resume --quiet --out '" + closed.string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("only closing"), std::string::npos) << r.output;
+  r = run_sixbar("generic --task-space --close --resume --budget 3s --threads 2 --quiet --out '" + closed.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const synthesis::GenericSet resumed = synthesis::load_generic_set(closed);
+  EXPECT_TRUE(resumed.task_space);
+  EXPECT_EQ(resumed.parameters, set.parameters);
+  EXPECT_GE(resumed.orbits(), stopped.orbits());
+  EXPECT_GT(resumed.statistics["closed"]["paths_tracked"].get<std::size_t>(),
+            stopped.statistics["closed"]["paths_tracked"].get<std::size_t>());
+  // A checkpoint is refused for a set at other parameters (another seed's derivation).
+  const fs::path other = dir / "other.sxs";
+  r = run_sixbar("generic --task-space --seed 9 --threads 2 --quiet --out '" + other.string() + "'", cache);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  fs::copy_file(closed.string() + ".checkpoint", other.string() + ".checkpoint");
+  r = run_sixbar("generic --task-space --close --resume --quiet --out '" + other.string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("other base parameters"), std::string::npos) << r.output;
+  r = run_sixbar("generic --task-space --close --resume --quiet --out '" + (dir / "nothing.sxs").string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no task-space set"), std::string::npos) << r.output;
 
   r = run_sixbar("synthesize '" + std::string(SIXBAR_SOURCE_DIR) + "/examples/tasks.json' --threads 2 --no-progress --out '" +
                      (dir / "out").string() + "'",
