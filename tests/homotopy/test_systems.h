@@ -46,29 +46,11 @@ class Univariate : public TestSystem<Univariate> {
 
 // (x - 1.1)(x - 2.3) plus K (x x) - (K x) x, which vanishes exactly but costs K * eps of rounding noise: in
 // double (eps ~ 1e-16) Newton cannot converge for K = 1e13, in double-double (eps ~ 1e-32) it can.
+// With m, the derivative carries m times that noise too (relative noise 0.1 for K = 1e9, m = 3e5): in
+// double the chord iteration then contracts erratically however exact its residual.
 class NoisyQuadratic : public TestSystem<NoisyQuadratic> {
  public:
-  explicit NoisyQuadratic(double k) : k_(k) {}
-  int num_variables() const override { return 1; }
-  int num_parameters() const override { return 0; }
-  std::vector<int> degrees() const override { return {2}; }
-  template <class S>
-  void eval(const S* x, const S*, S* f, S* jx, S*) const {
-    const S k(k_);
-    f[0] = (x[0] - S(1.1)) * (x[0] - S(2.3)) + (k * (x[0] * x[0]) - (k * x[0]) * x[0]);
-    if (jx) jx[0] = S(2.0) * x[0] - S(3.4);
-  }
-
- private:
-  double k_;
-};
-
-// NoisyQuadratic's residual, and its derivative with rounding noise of relative size m * K * eps: in
-// double the chord iteration then contracts erratically (noise of 0.3 for K = 1e9, m = 3e5), however
-// exact its residual; in double-double the noise vanishes.
-class NoisyJacobianQuadratic : public TestSystem<NoisyJacobianQuadratic> {
- public:
-  NoisyJacobianQuadratic(double k, double m) : k_(k), m_(m) {}
+  explicit NoisyQuadratic(double k, double m = 0) : k_(k), m_(m) {}
   int num_variables() const override { return 1; }
   int num_parameters() const override { return 0; }
   std::vector<int> degrees() const override { return {2}; }

@@ -463,8 +463,7 @@ TEST(Tracker, CorrectorAcceptsPointsAtTheNoiseFloor) {
 // on in double-double from where it stopped and ends at its root, in fewer steps than without the limit
 // (about 130 against 1700, nearly all rejected).
 TEST(Tracker, NoisyRejectionLimitHandsAPathToDoubleDouble) {
-  using testing::NoisyJacobianQuadratic;
-  const NoisyJacobianQuadratic f(1e9, 3e5);
+  const NoisyQuadratic f(1e9, 3e5);
   SolveOptions crawl;
   crawl.tracker.residual_refinement_below = 1e-4;
   crawl.tracker.double_double_resume = true;
