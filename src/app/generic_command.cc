@@ -47,7 +47,8 @@ void print_progress(const homotopy::MonodromyProgress& p) {
   std::fflush(stderr);
 }
 
-// `sixbar generic --task-space [--from FILE] [--out FILE]`: the task-space set, derived from the complete set.
+// `sixbar generic --task-space [--from FILE] [--out FILE] [--close [--resume]]`: the task-space set, derived
+// from the complete set, and closed under monodromy.
 void run_task_space(const GenericFlags& flags) {
   const fs::path out = flags.out.empty() ? synthesis::default_task_space_set_path() : fs::path(flags.out);
   // A resumed closing starts from the set written before the closing began (or from --from).
