@@ -31,6 +31,14 @@ struct GenericSet {
 
   std::size_t orbits() const { return representatives.size() / 10; }
   std::size_t solutions() const { return 6 * orbits(); }
+  // The representatives one vector each (start points of paths, as homotopy::solve_monodromy takes them).
+  std::vector<std::vector<Complex>> representative_rows() const {
+    std::vector<std::vector<Complex>> rows(orbits());
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      rows[i].assign(representatives.begin() + static_cast<std::ptrdiff_t>(10 * i),
+                     representatives.begin() + static_cast<std::ptrdiff_t>(10 * i + 10));
+    return rows;
+  }
 };
 
 struct GenericSetOptions {

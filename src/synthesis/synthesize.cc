@@ -138,10 +138,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   const homotopy::TrackerOptions& jump_tracker = task_space ? options.task_space_jump_tracker : options.jump_tracker;
   const homotopy::System& system = space.system();
   mechanism::StephensonGroupAction group;
-  std::vector<std::vector<Complex>> starts(generic.orbits());
-  for (std::size_t i = 0; i < generic.orbits(); ++i)
-    starts[i].assign(generic.representatives.begin() + static_cast<std::ptrdiff_t>(10 * i),
-                     generic.representatives.begin() + static_cast<std::ptrdiff_t>(10 * i + 10));
+  const std::vector<std::vector<Complex>> starts = generic.representative_rows();
   const double c = options.final_stretch;
   const Route route = synthesis_route(generic, task, homotopy::gamma_from_seed(options.seed), c);
 

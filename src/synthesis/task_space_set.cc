@@ -66,13 +66,9 @@ GenericSet close_task_space_set(const GenericSet& set, const GenericSetOptions& 
     w.resize(mechanism::kNumParameters, Complex(0.0));
     return w;
   };
-  std::vector<std::vector<Complex>> starts;
-  if (!options.resume) {  // resumed, the checkpoint holds the orbits, and its base point must be the set's
-    starts.resize(set.orbits());
-    for (std::size_t i = 0; i < set.orbits(); ++i)
-      starts[i].assign(set.representatives.begin() + static_cast<std::ptrdiff_t>(10 * i),
-                       set.representatives.begin() + static_cast<std::ptrdiff_t>(10 * i + 10));
-  }
+  // Resumed, the checkpoint holds the orbits, and its base point must be the set's.
+  const std::vector<std::vector<Complex>> starts =
+      options.resume ? std::vector<std::vector<Complex>>{} : set.representative_rows();
   const homotopy::MonodromyResult result = homotopy::solve_monodromy(
       system, mechanism::task_space_coordinates(set.parameters), starts, &group, mono, options.resume);
   GenericSet closed = set;
