@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "homotopy/complex_lanes.h"
+#include "mechanism/stephenson_lanes.h"
 #include "mechanism/stephenson_equations.h"
 
 namespace sixbar::mechanism {
@@ -45,40 +45,46 @@ void evaluate_directional_system(const T* x, const T* p, const T* v, T* f, T* jx
   }
 }
 
-// The same in double, four positions at a time (positions 9 and 10 share their lanes with two copies of
-// position 10, whose results are dropped): the hot path of every parameter homotopy.
-void evaluate_directional_lanes(const Complex* x, const Complex* p, const Complex* v, Complex* f, Complex* jx,
-                                Complex* fdp) {
-  using L = homotopy::ComplexLanes<4>;
+// Lanes 0..count-1 of v as consecutive complex numbers at out.
+void store_lanes(const Lanes& v, int count, Complex* out) {
+  for (int lane = 0; lane < count; ++lane) out[lane] = v.lane(lane);
+}
+
+}  // namespace
+
+void evaluate_stephenson_lanes(const Complex* x, const PositionLanes* groups, Complex* f, Complex* jx, Complex* fdp) {
   constexpr int n = 10;
-  L xl[n];
-  for (int k = 0; k < n; ++k) xl[k] = L(x[k]);
-  for (int first = 1; first <= kPositions; first += 4) {
-    L Q, S, Qb, Sb, vQ, vS, vQb, vSb;
-    for (int lane = 0; lane < 4; ++lane) {
-      const int j = std::min(first + lane, kPositions);
-      Q.set_lane(lane, p[index_Q(j)]);
-      S.set_lane(lane, p[index_S(j)]);
-      Qb.set_lane(lane, p[index_Qb(j)]);
-      Sb.set_lane(lane, p[index_Sb(j)]);
-      if (fdp) {
-        vQ.set_lane(lane, v[index_Q(j)]);
-        vS.set_lane(lane, v[index_S(j)]);
-        vQb.set_lane(lane, v[index_Qb(j)]);
-        vSb.set_lane(lane, v[index_Sb(j)]);
-      }
-    }
-    L dx[n], dp[4];
-    const L e = stephenson_equation(xl, Q, S, Qb, Sb, jx ? dx : nullptr, fdp ? dp : nullptr);
-    L d;
-    if (fdp) d = dp[0] * vQ + dp[1] * vS + dp[2] * vQb + dp[3] * vSb;
-    const int count = std::min(4, kPositions - first + 1);
-    for (int lane = 0; lane < count; ++lane) {
-      const int i = first - 1 + lane;
-      f[i] = e.lane(lane);
-      if (jx)
-        for (int k = 0; k < n; ++k) jx[i + n * k] = dx[k].lane(lane);
-      if (fdp) fdp[i] = d.lane(lane);
+  Lanes xl[n];
+  for (int k = 0; k < n; ++k) xl[k] = Lanes(x[k]);
+  for (int g = 0; g < kLaneGroups; ++g) {
+    const PositionLanes& P = groups[g];
+    Lanes dx[n], dp[4];
+    const Lanes e = stephenson_equation(xl, P.Q, P.S, P.Qb, P.Sb, jx ? dx : nullptr, fdp ? dp : nullptr);
+    const int first = 4 * g, count = std::min(4, kPositions - first);
+    store_lanes(e, count, f + first);
+    if (jx)
+      for (int k = 0; k < n; ++k) store_lanes(dx[k], count, jx + first + n * k);
+    if (fdp) store_lanes(dp[0] * P.dQ + dp[1] * P.dS + dp[2] * P.dQb + dp[3] * P.dSb, count, fdp + first);
+  }
+}
+
+namespace {
+
+// The 40 parameters (and a direction) into the lanes of the three groups.
+void parameter_lanes(const Complex* p, const Complex* v, PositionLanes* groups) {
+  constexpr int last = kPositions - 1;
+  for (int g = 0; g < kLaneGroups; ++g) {
+    PositionLanes& P = groups[g];
+    const int k = 4 * g;
+    P.Q = load_lanes(p + index_Q(1), k, last);
+    P.S = load_lanes(p + index_S(1), k, last);
+    P.Qb = load_lanes(p + index_Qb(1), k, last);
+    P.Sb = load_lanes(p + index_Sb(1), k, last);
+    if (v) {
+      P.dQ = load_lanes(v + index_Q(1), k, last);
+      P.dS = load_lanes(v + index_S(1), k, last);
+      P.dQb = load_lanes(v + index_Qb(1), k, last);
+      P.dSb = load_lanes(v + index_Sb(1), k, last);
     }
   }
 }
@@ -87,7 +93,9 @@ void evaluate_directional_lanes(const Complex* x, const Complex* p, const Comple
 
 void SynthesisSystem::evaluate_directional(const Complex* x, const Complex* p, const Complex* dp, Complex* f,
                                            Complex* jx, Complex* fdp) const {
-  evaluate_directional_lanes(x, p, dp, f, jx, fdp);
+  PositionLanes groups[kLaneGroups];
+  parameter_lanes(p, fdp ? dp : nullptr, groups);
+  evaluate_stephenson_lanes(x, groups, f, jx, fdp);
 }
 
 void SynthesisSystem::evaluate_directional(const homotopy::ComplexDD* x, const homotopy::ComplexDD* p,

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mechanism/stephenson_lanes.h"
+
 namespace sixbar::mechanism {
 namespace {
 
@@ -31,6 +33,12 @@ void to_parameters(const S* w, S* p, S* inv) {
     p[k] = w[k];
     p[kU + k] = (one + w[kU + k]) * inv[k];
   }
+}
+
+// 1 / z lane by lane, as std::complex division does it here (-fcx-limited-range: conj(z) / |z|^2).
+Lanes reciprocal(const Lanes& z) {
+  const Lanes::Vector d = z.re * z.re + z.im * z.im;
+  return Lanes(z.re / d, -z.im / d);
 }
 
 }  // namespace
@@ -110,7 +118,27 @@ void TaskSpaceSystem::evaluate(const ComplexDD* x, const ComplexDD* w, ComplexDD
 }
 void TaskSpaceSystem::evaluate_directional(const Complex* x, const Complex* w, const Complex* dw, Complex* f,
                                            Complex* jx, Complex* fdp) const {
-  evaluate_directional_impl(x, w, dw, f, jx, fdp);
+  // In double the lanes of SynthesisSystem's evaluation are filled here directly, four u_k at a time:
+  // Qb = (1 + eQ) / Q, and in direction dw, dQb = (deQ - Qb dQ) / Q (the same for S).
+  constexpr int last = kPositions - 1;
+  PositionLanes groups[kLaneGroups];
+  const Lanes one(1.0);
+  for (int g = 0; g < kLaneGroups; ++g) {
+    PositionLanes& P = groups[g];
+    const int k = 4 * g;
+    P.Q = load_lanes(w, k, last);
+    P.S = load_lanes(w + kPositions, k, last);
+    const Lanes invQ = reciprocal(P.Q), invS = reciprocal(P.S);
+    P.Qb = (one + load_lanes(w + kU, k, last)) * invQ;
+    P.Sb = (one + load_lanes(w + kU + kPositions, k, last)) * invS;
+    if (fdp) {
+      P.dQ = load_lanes(dw, k, last);
+      P.dS = load_lanes(dw + kPositions, k, last);
+      P.dQb = (load_lanes(dw + kU, k, last) - P.Qb * P.dQ) * invQ;
+      P.dSb = (load_lanes(dw + kU + kPositions, k, last) - P.Sb * P.dS) * invS;
+    }
+  }
+  evaluate_stephenson_lanes(x, groups, f, jx, fdp);
 }
 void TaskSpaceSystem::evaluate_directional(const ComplexDD* x, const ComplexDD* w, const ComplexDD* dw,
                                            ComplexDD* f, ComplexDD* jx, ComplexDD* fdp) const {

@@ -1,0 +1,33 @@
+#pragma once
+// The Stephenson II system in double, four positions at a time (homotopy::ComplexLanes<4>): positions 1-4,
+// 5-8 and 9-10 (lanes 2 and 3 of the last group repeat position 10, their results dropped). The hot path
+// of every parameter homotopy: SynthesisSystem fills the lanes from its 40 parameters, TaskSpaceSystem
+// from its task-space coordinates directly, without the 40 parameters in between.
+#include <complex>
+
+#include "homotopy/complex_lanes.h"
+
+namespace sixbar::mechanism {
+
+using Lanes = homotopy::ComplexLanes<4>;
+
+inline constexpr int kLaneGroups = 3;
+
+// The parameters of one group of four positions and, for a directional derivative, their direction.
+struct PositionLanes {
+  Lanes Q, S, Qb, Sb;
+  Lanes dQ, dS, dQb, dSb;
+};
+
+// Lanes k..k+3 of v (clamped to v[last]): four consecutive complex numbers, deinterleaved.
+inline Lanes load_lanes(const std::complex<double>* v, int k, int last) {
+  const std::complex<double> a = v[k], b = v[k + 1 <= last ? k + 1 : last], c = v[k + 2 <= last ? k + 2 : last],
+                             d = v[k + 3 <= last ? k + 3 : last];
+  return Lanes(Lanes::Vector{a.real(), b.real(), c.real(), d.real()}, Lanes::Vector{a.imag(), b.imag(), c.imag(), d.imag()});
+}
+
+// f = E_1..E_10 at x; jx (column-major 10 x 10) when non-null; fdp[i] = sum_l dE_i/dp_l dp_l when non-null.
+void evaluate_stephenson_lanes(const std::complex<double>* x, const PositionLanes* groups, std::complex<double>* f,
+                               std::complex<double>* jx, std::complex<double>* fdp);
+
+}  // namespace sixbar::mechanism
