@@ -384,6 +384,8 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   summary.jump_retracked = jumped.size();
   summary.final_retried = retry.size();
   summary.seconds_final = s2.seconds + s3.seconds + s4.seconds + s5.seconds;
+  summary.seconds_final_retries = s3.seconds + s4.seconds;
+  summary.seconds_final_jumps = s5.seconds;
   summary.paths = starts.size();
   summary.finite_nonsingular = finite.size();
   summary.physical = result.linkages.size();

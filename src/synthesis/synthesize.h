@@ -81,6 +81,8 @@ struct SynthesisSummary {
   std::size_t jump_retracked = 0;
   double seconds = 0;
   double seconds_first = 0, seconds_final = 0;  // the two stretches (retries included)
+  // Of seconds_final: the retries of paths that stopped short of the task, and the jump pass.
+  double seconds_final_retries = 0, seconds_final_jumps = 0;
 };
 
 struct PhysicalSolution {
