@@ -76,6 +76,33 @@ TEST(TaskSpaceSystem, ParameterDerivativesMatchCentralDifferences) {
   }
 }
 
+// In double, evaluate_directional fills the lanes of the ten positions from w directly
+// (mechanism/stephenson_lanes.h); evaluate goes through the 40 parameters and the generic template. The
+// two agree in f, dF/dx (every entry: a lane or position mix-up shows here) and the contracted dF/dw.
+TEST(TaskSpaceSystem, LaneEvaluationAgreesWithTheGenericOne) {
+  std::mt19937_64 rng(43);
+  const TaskSpaceSystem system;
+  for (int trial = 0; trial < 3; ++trial) {
+    const std::vector<Complex> w = random_coordinates(rng, trial == 0 ? 0.0 : 0.1);
+    Unknowns x;
+    for (auto& v : x) v = testing::random_complex(rng);
+    std::vector<Complex> dw(kNumParameters);
+    for (auto& v : dw) v = testing::random_complex(rng);
+    std::array<Complex, 10> f, f2, fdp;
+    std::vector<Complex> jx(100), jx2(100), jp(10 * kNumParameters);
+    system.evaluate(x.data(), w.data(), f.data(), jx.data(), jp.data());
+    system.evaluate_directional(x.data(), w.data(), dw.data(), f2.data(), jx2.data(), fdp.data());
+    for (int i = 0; i < 10; ++i) {
+      Complex contracted = 0;
+      for (int k = 0; k < kNumParameters; ++k) contracted += jp[i + 10 * k] * dw[k];
+      EXPECT_NEAR(std::abs(f[i] - f2[i]), 0, 1e-12 * (1 + std::abs(f[i]))) << i;
+      EXPECT_NEAR(std::abs(contracted - fdp[i]), 0, 1e-12 * (1 + std::abs(contracted))) << i;
+      for (int k = 0; k < 10; ++k)
+        EXPECT_NEAR(std::abs(jx[i + 10 * k] - jx2[i + 10 * k]), 0, 1e-12 * (1 + std::abs(jx[i + 10 * k]))) << i << k;
+    }
+  }
+}
+
 // The reason for the e coordinates: a real task as rounded to double is reproduced exactly in
 // double-double, although conj(Q) != 1/Q in double.
 TEST(TaskSpaceSystem, RealTaskIsExactInDoubleDouble) {
