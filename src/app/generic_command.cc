@@ -28,6 +28,14 @@ struct GenericFlags {
   bool resume = false, quiet = false;
 };
 
+// The arguments a resumed run needs beyond `--resume`: the output file and checkpoint, where not the default.
+std::string resume_arguments(const GenericFlags& flags) {
+  std::string args;
+  if (!flags.out.empty()) args += " --out " + flags.out;
+  if (!flags.checkpoint.empty()) args += " --checkpoint " + flags.checkpoint;
+  return args;
+}
+
 void print_progress(const homotopy::MonodromyProgress& p) {
   double eta = 0;
   // Closing the set costs about one path per graph edge per orbit.
@@ -109,8 +117,8 @@ void run_task_space(const GenericFlags& flags) {
                 c["seconds"].get<double>());
     if (set.status == "budget_exhausted")
       std::printf("the budget ran out before the set was closed: continue with `sixbar generic --task-space --close "
-                  "--resume%s%s`\n",
-                  flags.out.empty() ? "" : " --out ", flags.out.c_str());
+                  "--resume%s`\n",
+                  resume_arguments(flags).c_str());
   }
   synthesis::save_generic_set(out, set);
   const auto& st = set.statistics;
@@ -158,8 +166,8 @@ void run_generic(const GenericFlags& flags) {
               set.statistics["seconds"].get<double>(), out.c_str());
   if (remote) std::printf("paths tracked on other ranks: %zu\n", remote->paths_tracked());
   if (set.status == "budget_exhausted")
-    std::printf("the budget ran out before saturation: continue with `sixbar generic --resume%s%s`\n",
-                flags.out.empty() ? "" : " --out ", flags.out.c_str());
+    std::printf("the budget ran out before saturation: continue with `sixbar generic --resume%s`\n",
+                resume_arguments(flags).c_str());
 }
 
 const CommandRegistration generic_registration({"generic", 40, [](CLI::App& app) {

@@ -71,11 +71,17 @@ GenericSet close_task_space_set(const GenericSet& set, const GenericSetOptions& 
       options.resume ? std::vector<std::vector<Complex>>{} : set.representative_rows();
   const homotopy::MonodromyResult result = homotopy::solve_monodromy(
       system, mechanism::task_space_coordinates(set.parameters), starts, &group, mono, options.resume);
+  // A set written by an interrupted closing (the partial set, status budget_exhausted) keeps the count
+  // its closing began with; resumed from it, orbits_before is still that count.
+  const bool partial = options.resume && set.statistics.contains("closed") &&
+                       set.statistics["closed"].contains("orbits_before");
+  const std::size_t orbits_before =
+      partial ? set.statistics["closed"]["orbits_before"].get<std::size_t>() : set.orbits();
   GenericSet closed = set;
   closed.representatives = result.representatives;
   closed.status = homotopy::to_string(result.status);
   closed.estimated_orbits = result.statistics.estimated_orbits;
-  closed.statistics["closed"] = {{"orbits_before", set.orbits()},
+  closed.statistics["closed"] = {{"orbits_before", orbits_before},
                                  {"orbits_after", closed.orbits()},
                                  {"paths_tracked", result.statistics.paths_tracked},
                                  {"paths_failed", result.statistics.paths_failed},

@@ -104,9 +104,9 @@ TEST(GenericCli, TaskSpaceSetIsDerivedCachedAndUsed) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("task-space set already"), std::string::npos) << r.output;
   // --close on the task-space set: monodromy within the task space, here stopped by its budget.
-  const fs::path closed = dir / "closed.sxs";
+  const fs::path closed = dir / "closed.sxs", closing = dir / "closing.checkpoint";
   r = run_sixbar("generic --task-space --close --budget 1s --threads 2 --quiet --from '" + derived.string() +
-                 "' --out '" + closed.string() + "'");
+                 "' --out '" + closed.string() + "' --checkpoint '" + closing.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("closed: " + std::to_string(set.orbits()) + " orbits before"), std::string::npos) << r.output;
   const synthesis::GenericSet stopped = synthesis::load_generic_set(closed);
@@ -114,15 +114,20 @@ TEST(GenericCli, TaskSpaceSetIsDerivedCachedAndUsed) {
   // The closing keeps checkpoints, and --resume continues from them with the set at --out as its input:
   // the path count goes on from the interrupted run's. (From 12 orbits of the complete set the closing
   // grows towards the whole task-space set, so it does not saturate here.)
-  EXPECT_TRUE(fs::exists(closed.string() + ".checkpoint")) << r.output;
-  if (stopped.status == "budget_exhausted") {
-    EXPECT_NE(r.output.find("--task-space --close --resume"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(closing)) << r.output;
+  if (stopped.status == "budget_exhausted") {  // the hint names the custom checkpoint too
+    EXPECT_NE(r.output.find("--task-space --close --resume --out " + closed.string() + " --checkpoint " + closing.string()),
+              std::string::npos)
+        << r.output;
   }
   r = run_sixbar("generic --task-space --resume --quiet --out '" + closed.string() + "'");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("only closing"), std::string::npos) << r.output;
-  r = run_sixbar("generic --task-space --close --resume --budget 3s --threads 2 --quiet --out '" + closed.string() + "'");
+  r = run_sixbar("generic --task-space --close --resume --budget 3s --threads 2 --quiet --out '" + closed.string() +
+                 "' --checkpoint '" + closing.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  // Resumed from the partial set at --out, the closing still reports the count it began with.
+  EXPECT_NE(r.output.find("closed: " + std::to_string(set.orbits()) + " orbits before"), std::string::npos) << r.output;
   const synthesis::GenericSet resumed = synthesis::load_generic_set(closed);
   EXPECT_TRUE(resumed.task_space);
   EXPECT_EQ(resumed.parameters, set.parameters);
@@ -133,7 +138,7 @@ TEST(GenericCli, TaskSpaceSetIsDerivedCachedAndUsed) {
   const fs::path other = dir / "other.sxs";
   r = run_sixbar("generic --task-space --seed 9 --threads 2 --quiet --out '" + other.string() + "'", cache);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  fs::copy_file(closed.string() + ".checkpoint", other.string() + ".checkpoint");
+  fs::copy_file(closing, other.string() + ".checkpoint");
   r = run_sixbar("generic --task-space --close --resume --quiet --out '" + other.string() + "'");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("other base parameters"), std::string::npos) << r.output;
