@@ -101,12 +101,13 @@ void TaskSpaceSystem::evaluate_directional_impl(const S* x, const S* w, const S*
   S* inv = p + kNumParameters;
   S* dp = inv + kU;
   to_parameters(w, p, inv);
-  if (dw)
+  const bool directional = dw && fdp;  // a residual alone (the corrector in double-double) needs no direction
+  if (directional)
     for (int k = 0; k < kU; ++k) {
       dp[k] = dw[k];
       dp[kU + k] = (dw[kU + k] - p[kU + k] * dw[k]) * inv[k];
     }
-  full_.evaluate_directional(x, p, dw ? dp : nullptr, f, jx, fdp);
+  full_.evaluate_directional(x, p, directional ? dp : nullptr, f, jx, fdp);
 }
 
 void TaskSpaceSystem::evaluate(const Complex* x, const Complex* w, Complex* f, Complex* jx, Complex* jp) const {
