@@ -3,6 +3,7 @@ sixbar_library(mechanism
   SOURCES
     linkage.cc
     synthesis_system.cc
+    stephenson_lanes.cc
     symmetry.cc
     task_positions.cc
     position_analysis.cc

@@ -1,0 +1,36 @@
+#include "mechanism/stephenson_lanes.h"
+
+#include <algorithm>
+
+#include "mechanism/stephenson_equations.h"
+#include "mechanism/synthesis_system.h"
+
+namespace sixbar::mechanism {
+namespace {
+
+using Complex = std::complex<double>;
+
+// Lanes 0..count-1 of v as consecutive complex numbers at out.
+void store_lanes(const Lanes& v, int count, Complex* out) {
+  for (int lane = 0; lane < count; ++lane) out[lane] = v.lane(lane);
+}
+
+}  // namespace
+
+void evaluate_stephenson_lanes(const Complex* x, const PositionLanes* groups, Complex* f, Complex* jx, Complex* fdp) {
+  constexpr int n = 10;
+  Lanes xl[n];
+  for (int k = 0; k < n; ++k) xl[k] = Lanes(x[k]);
+  for (int g = 0; g < kLaneGroups; ++g) {
+    const PositionLanes& P = groups[g];
+    Lanes dx[n], dp[4];
+    const Lanes e = stephenson_equation(xl, P.Q, P.S, P.Qb, P.Sb, jx ? dx : nullptr, fdp ? dp : nullptr);
+    const int first = 4 * g, count = std::min(4, kPositions - first);
+    store_lanes(e, count, f + first);
+    if (jx)
+      for (int k = 0; k < n; ++k) store_lanes(dx[k], count, jx + first + n * k);
+    if (fdp) store_lanes(dp[0] * P.dQ + dp[1] * P.dS + dp[2] * P.dQb + dp[3] * P.dSb, count, fdp + first);
+  }
+}
+
+}  // namespace sixbar::mechanism
