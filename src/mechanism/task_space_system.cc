@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "homotopy/dd_lanes.h"
 #include "mechanism/stephenson_lanes.h"
 
 namespace sixbar::mechanism {
@@ -143,7 +144,23 @@ void TaskSpaceSystem::evaluate_directional(const Complex* x, const Complex* w, c
 }
 void TaskSpaceSystem::evaluate_directional(const ComplexDD* x, const ComplexDD* w, const ComplexDD* dw,
                                            ComplexDD* f, ComplexDD* jx, ComplexDD* fdp) const {
-  evaluate_directional_impl(x, w, dw, f, jx, fdp);
+  if (jx || fdp) return evaluate_directional_impl(x, w, dw, f, jx, fdp);
+  // A residual alone (the corrector's in double-double): pb = (1 + e) / u four u_k at a time, then
+  // SynthesisSystem's residual in lanes.
+  using L = homotopy::ComplexDDLanes;
+  ComplexDD* p = scratch<ComplexDD>(kNumParameters);
+  const L one(1.0);
+  static_assert(kU % 4 == 0);
+  for (int k = 0; k < kU; k += 4) {
+    const L u = homotopy::make_lanes(w[k], w[k + 1], w[k + 2], w[k + 3]);
+    const L e = homotopy::make_lanes(w[kU + k], w[kU + k + 1], w[kU + k + 2], w[kU + k + 3]);
+    const L pb = (one + e) * homotopy::reciprocal(u);
+    for (int lane = 0; lane < 4; ++lane) {
+      p[k + lane] = w[k + lane];
+      p[kU + k + lane] = pb.lane(lane);
+    }
+  }
+  full_.evaluate_directional(x, p, nullptr, f, nullptr, nullptr);
 }
 
 }  // namespace sixbar::mechanism

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "homotopy/scalar.h"
 #include "mechanism/planting.h"
 #include "mechanism/task_positions.h"
 #include "test_support.h"
@@ -99,6 +100,31 @@ TEST(TaskSpaceSystem, LaneEvaluationAgreesWithTheGenericOne) {
       EXPECT_NEAR(std::abs(contracted - fdp[i]), 0, 1e-12 * (1 + std::abs(contracted))) << i;
       for (int k = 0; k < 10; ++k)
         EXPECT_NEAR(std::abs(jx[i + 10 * k] - jx2[i + 10 * k]), 0, 1e-12 * (1 + std::abs(jx[i + 10 * k]))) << i << k;
+    }
+  }
+}
+
+// A residual alone in double-double (the noisy corrector's) goes through lanes of four (homotopy/dd_lanes.h)
+// in both systems; the generic template gives the same to double-double accuracy.
+TEST(TaskSpaceSystem, DoubleDoubleResidualInLanesAgreesWithTheGenericOne) {
+  std::mt19937_64 rng(44);
+  const TaskSpaceSystem system;
+  const SynthesisSystem full;
+  for (int trial = 0; trial < 3; ++trial) {
+    const std::vector<Complex> w = random_coordinates(rng, trial == 0 ? 0.0 : 0.1);
+    std::vector<ComplexDD> xd(10), wd(w.begin(), w.end()), f(10), g(10), jx(100), jp(10 * kNumParameters);
+    for (auto& v : xd) v = ComplexDD(testing::random_complex(rng));
+    system.evaluate_directional(xd.data(), wd.data(), nullptr, f.data(), nullptr, nullptr);
+    system.evaluate(xd.data(), wd.data(), g.data(), jx.data(), jp.data());  // the generic template
+    std::vector<ComplexDD> pd(kNumParameters), h(10), hg(10);
+    for (int k = 0; k < kNumParameters; ++k) pd[k] = ComplexDD(testing::random_complex(rng));
+    full.evaluate_directional(xd.data(), pd.data(), nullptr, h.data(), nullptr, nullptr);
+    full.evaluate(xd.data(), pd.data(), hg.data(), jx.data(), nullptr);
+    for (int i = 0; i < 10; ++i) {
+      const double scale = 1 + std::abs(static_cast<Complex>(g[i])), scale_full = 1 + std::abs(static_cast<Complex>(hg[i]));
+      EXPECT_LE(std::sqrt(homotopy::abs2(f[i] - g[i])), 1e-28 * scale) << i;
+      EXPECT_LE(std::sqrt(homotopy::abs2(h[i] - hg[i])), 1e-28 * scale_full) << i;
+      EXPECT_GT(std::abs(static_cast<Complex>(g[i])), 0);
     }
   }
 }
