@@ -45,4 +45,11 @@ struct ComplexLanes {
   ComplexLanes& operator+=(const ComplexLanes& b) { return *this = *this + b; }
 };
 
+// 1 / z lane by lane, as std::complex division computes it with -fcx-limited-range: conj(z) / |z|^2.
+template <int W>
+ComplexLanes<W> reciprocal(const ComplexLanes<W>& z) {
+  const typename ComplexLanes<W>::Vector d = z.re * z.re + z.im * z.im;
+  return ComplexLanes<W>(z.re / d, -z.im / d);
+}
+
 }  // namespace sixbar::homotopy

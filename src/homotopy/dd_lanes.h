@@ -21,10 +21,6 @@ struct DDLanes {
   DDLanes(Vector h, Vector l) : hi(h), lo(l) {}
 
   DD lane(int k) const { return {hi[k], lo[k]}; }
-  void set_lane(int k, DD x) {
-    hi[k] = x.hi;
-    lo[k] = x.lo;
-  }
 };
 
 namespace dd_lanes_detail {
@@ -91,10 +87,6 @@ struct ComplexDDLanes {
   ComplexDDLanes(const DDLanes& r, const DDLanes& i) : re(r), im(i) {}
 
   ComplexDD lane(int k) const { return {re.lane(k), im.lane(k)}; }
-  void set_lane(int k, const ComplexDD& z) {
-    re.set_lane(k, z.re);
-    im.set_lane(k, z.im);
-  }
 
   friend ComplexDDLanes operator+(const ComplexDDLanes& a, const ComplexDDLanes& b) {
     return {a.re + b.re, a.im + b.im};

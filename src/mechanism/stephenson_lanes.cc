@@ -10,8 +10,9 @@ namespace {
 
 using Complex = std::complex<double>;
 
-// Lanes 0..count-1 of v as consecutive complex numbers at out.
-void store_lanes(const Lanes& v, int count, Complex* out) {
+// Lanes 0..count-1 of v as consecutive numbers at out.
+template <class L, class S>
+void store_lanes(const L& v, int count, S* out) {
   for (int lane = 0; lane < count; ++lane) out[lane] = v.lane(lane);
 }
 
@@ -30,6 +31,18 @@ void evaluate_stephenson_lanes(const Complex* x, const PositionLanes* groups, Co
     if (jx)
       for (int k = 0; k < n; ++k) store_lanes(dx[k], count, jx + first + n * k);
     if (fdp) store_lanes(dp[0] * P.dQ + dp[1] * P.dS + dp[2] * P.dQb + dp[3] * P.dSb, count, fdp + first);
+  }
+}
+
+void evaluate_stephenson_residual_lanes(const homotopy::ComplexDD* x, const PositionLanesDD* groups,
+                                        homotopy::ComplexDD* f) {
+  constexpr int n = 10;
+  homotopy::ComplexDDLanes xl[n];
+  for (int k = 0; k < n; ++k) xl[k] = homotopy::make_lanes(x[k], x[k], x[k], x[k]);
+  for (int g = 0; g < kLaneGroups; ++g) {
+    const PositionLanesDD& P = groups[g];
+    const int first = 4 * g, count = std::min(4, kPositions - first);
+    store_lanes(equation_parts(xl, P.Q, P.S, P.Qb, P.Sb).E, count, f + first);
   }
 }
 

@@ -1,11 +1,13 @@
 #pragma once
-// The Stephenson II system in double, four positions at a time (homotopy::ComplexLanes<4>): positions 1-4,
-// 5-8 and 9-10 (lanes 2 and 3 of the last group repeat position 10, their results dropped). The hot path
-// of every parameter homotopy: SynthesisSystem fills the lanes from its 40 parameters, TaskSpaceSystem
-// from its task-space coordinates directly, without the 40 parameters in between.
+// The Stephenson II system four positions at a time: positions 1-4, 5-8 and 9-10 (lanes 2 and 3 of the
+// last group repeat position 10, their results dropped), in double (homotopy::ComplexLanes<4>) and, for a
+// residual alone, in double-double (homotopy::ComplexDDLanes). The hot path of every parameter homotopy:
+// SynthesisSystem fills the lanes from its 40 parameters, TaskSpaceSystem from its task-space coordinates
+// directly, without the 40 parameters in between.
 #include <complex>
 
 #include "homotopy/complex_lanes.h"
+#include "homotopy/dd_lanes.h"
 
 namespace sixbar::mechanism {
 
@@ -14,10 +16,13 @@ using Lanes = homotopy::ComplexLanes<4>;
 inline constexpr int kLaneGroups = 3;
 
 // The parameters of one group of four positions and, for a directional derivative, their direction.
-struct PositionLanes {
-  Lanes Q, S, Qb, Sb;
-  Lanes dQ, dS, dQb, dSb;
+template <class L>
+struct PositionLanesT {
+  L Q, S, Qb, Sb;
+  L dQ, dS, dQb, dSb;
 };
+using PositionLanes = PositionLanesT<Lanes>;
+using PositionLanesDD = PositionLanesT<homotopy::ComplexDDLanes>;
 
 // Lanes k..k+3 of v (clamped to v[last]): four consecutive complex numbers, deinterleaved.
 inline Lanes load_lanes(const std::complex<double>* v, int k, int last) {
@@ -26,8 +31,16 @@ inline Lanes load_lanes(const std::complex<double>* v, int k, int last) {
   return Lanes(Lanes::Vector{a.real(), b.real(), c.real(), d.real()}, Lanes::Vector{a.imag(), b.imag(), c.imag(), d.imag()});
 }
 
+inline homotopy::ComplexDDLanes load_lanes(const homotopy::ComplexDD* v, int k, int last) {
+  return homotopy::make_lanes(v[k], v[k + 1 <= last ? k + 1 : last], v[k + 2 <= last ? k + 2 : last],
+                              v[k + 3 <= last ? k + 3 : last]);
+}
+
 // f = E_1..E_10 at x; jx (column-major 10 x 10) when non-null; fdp[i] = sum_l dE_i/dp_l dp_l when non-null.
 void evaluate_stephenson_lanes(const std::complex<double>* x, const PositionLanes* groups, std::complex<double>* f,
                                std::complex<double>* jx, std::complex<double>* fdp);
+// f = E_1..E_10 at x in double-double (the directions of the groups are not read).
+void evaluate_stephenson_residual_lanes(const homotopy::ComplexDD* x, const PositionLanesDD* groups,
+                                        homotopy::ComplexDD* f);
 
 }  // namespace sixbar::mechanism

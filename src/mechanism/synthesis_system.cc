@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "homotopy/dd_lanes.h"
 #include "mechanism/stephenson_lanes.h"
 #include "mechanism/stephenson_equations.h"
 
@@ -79,19 +78,16 @@ void SynthesisSystem::evaluate_directional(const homotopy::ComplexDD* x, const h
                                            homotopy::ComplexDD* jx, homotopy::ComplexDD* fdp) const {
   if (jx || fdp) return evaluate_directional_system(x, p, dp, f, jx, fdp);
   // A residual alone (the corrector's in double-double): four positions at a time in lanes.
-  using L = homotopy::ComplexDDLanes;
-  constexpr int n = 10;
-  L xl[n];
-  for (int k = 0; k < n; ++k) xl[k] = homotopy::make_lanes(x[k], x[k], x[k], x[k]);
-  for (int first = 1; first <= kPositions; first += 4) {
-    // Positions first..first+3, the last repeated beyond 10 (its results dropped).
-    const int j[4] = {first, std::min(first + 1, kPositions), std::min(first + 2, kPositions),
-                      std::min(first + 3, kPositions)};
-    auto lanes = [&](int (*index)(int)) { return homotopy::make_lanes(p[index(j[0])], p[index(j[1])], p[index(j[2])], p[index(j[3])]); };
-    const L Q = lanes(index_Q), S = lanes(index_S), Qb = lanes(index_Qb), Sb = lanes(index_Sb);
-    const L e = equation_parts(xl, Q, S, Qb, Sb).E;
-    for (int lane = 0; lane < 4 && first + lane <= kPositions; ++lane) f[first - 1 + lane] = e.lane(lane);
+  PositionLanesDD groups[kLaneGroups];
+  constexpr int last = kPositions - 1;
+  for (int g = 0; g < kLaneGroups; ++g) {
+    PositionLanesDD& P = groups[g];
+    P.Q = load_lanes(p + index_Q(1), 4 * g, last);
+    P.S = load_lanes(p + index_S(1), 4 * g, last);
+    P.Qb = load_lanes(p + index_Qb(1), 4 * g, last);
+    P.Sb = load_lanes(p + index_Sb(1), 4 * g, last);
   }
+  evaluate_stephenson_residual_lanes(x, groups, f);
 }
 
 void SynthesisSystem::evaluate(const Complex* x, const Complex* p, Complex* f, Complex* jx, Complex* jp) const {

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "homotopy/dd_lanes.h"
 #include "mechanism/stephenson_lanes.h"
 
 namespace sixbar::mechanism {
@@ -34,12 +33,6 @@ void to_parameters(const S* w, S* p, S* inv) {
     p[k] = w[k];
     p[kU + k] = (one + w[kU + k]) * inv[k];
   }
-}
-
-// 1 / z lane by lane, as std::complex division does it here (-fcx-limited-range: conj(z) / |z|^2).
-Lanes reciprocal(const Lanes& z) {
-  const Lanes::Vector d = z.re * z.re + z.im * z.im;
-  return Lanes(z.re / d, -z.im / d);
 }
 
 }  // namespace
@@ -130,7 +123,7 @@ void TaskSpaceSystem::evaluate_directional(const Complex* x, const Complex* w, c
     const int k = 4 * g;
     P.Q = load_lanes(w, k, last);
     P.S = load_lanes(w + kPositions, k, last);
-    const Lanes invQ = reciprocal(P.Q), invS = reciprocal(P.S);
+    const Lanes invQ = homotopy::reciprocal(P.Q), invS = homotopy::reciprocal(P.S);
     P.Qb = (one + load_lanes(w + kU, k, last)) * invQ;
     P.Sb = (one + load_lanes(w + kU + kPositions, k, last)) * invS;
     if (fdp) {
@@ -145,22 +138,20 @@ void TaskSpaceSystem::evaluate_directional(const Complex* x, const Complex* w, c
 void TaskSpaceSystem::evaluate_directional(const ComplexDD* x, const ComplexDD* w, const ComplexDD* dw,
                                            ComplexDD* f, ComplexDD* jx, ComplexDD* fdp) const {
   if (jx || fdp) return evaluate_directional_impl(x, w, dw, f, jx, fdp);
-  // A residual alone (the corrector's in double-double): pb = (1 + e) / u four u_k at a time, then
-  // SynthesisSystem's residual in lanes.
-  using L = homotopy::ComplexDDLanes;
-  ComplexDD* p = scratch<ComplexDD>(kNumParameters);
-  const L one(1.0);
-  static_assert(kU % 4 == 0);
-  for (int k = 0; k < kU; k += 4) {
-    const L u = homotopy::make_lanes(w[k], w[k + 1], w[k + 2], w[k + 3]);
-    const L e = homotopy::make_lanes(w[kU + k], w[kU + k + 1], w[kU + k + 2], w[kU + k + 3]);
-    const L pb = (one + e) * homotopy::reciprocal(u);
-    for (int lane = 0; lane < 4; ++lane) {
-      p[k + lane] = w[k + lane];
-      p[kU + k + lane] = pb.lane(lane);
-    }
+  // A residual alone (the corrector's in double-double): the lanes of SynthesisSystem's residual filled
+  // here as in double, Qb = (1 + eQ) / Q (the same for S).
+  constexpr int last = kPositions - 1;
+  PositionLanesDD groups[kLaneGroups];
+  const homotopy::ComplexDDLanes one(1.0);
+  for (int g = 0; g < kLaneGroups; ++g) {
+    PositionLanesDD& P = groups[g];
+    const int k = 4 * g;
+    P.Q = load_lanes(w, k, last);
+    P.S = load_lanes(w + kPositions, k, last);
+    P.Qb = (one + load_lanes(w + kU, k, last)) * homotopy::reciprocal(P.Q);
+    P.Sb = (one + load_lanes(w + kU + kPositions, k, last)) * homotopy::reciprocal(P.S);
   }
-  full_.evaluate_directional(x, p, nullptr, f, nullptr, nullptr);
+  evaluate_stephenson_residual_lanes(x, groups, f);
 }
 
 }  // namespace sixbar::mechanism
