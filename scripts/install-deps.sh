@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin
+  libboost-context-dev
   phcpack
 )
 sudo=""

@@ -2,7 +2,7 @@
 // fixed seed, synthesizes each task from the set and reports, per case, the path counts, the time, and
 // whether the planted linkage is among the physical solutions (with its condition number at the task).
 //
-// Usage: planted_synthesis_bench SET [--cases N] [--seed S] [--threads T] [--orbits K] [--node K]
+// Usage: planted_synthesis_bench SET [--cases N] [--seed S] [--threads T] [--lanes L] [--orbits K] [--node K]
 //                                [--only C] [--max-condition X] [--with-preimage] [--keep-singular]
 //                                [--check-stall] [--progress]
 // SET is a generic set (`sixbar generic`) or a monodromy checkpoint (its largest node, or --node K).
@@ -67,14 +67,14 @@ double max_distance(const mechanism::Linkage& a, const mechanism::Linkage& b) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: %s SET [--cases N] [--seed S] [--threads T] [--orbits K] [--node K] "
+    std::fprintf(stderr, "usage: %s SET [--cases N] [--seed S] [--threads T] [--lanes L] [--orbits K] [--node K] "
                          "[--only C] [--max-condition X] [--with-preimage] [--keep-singular] [--check-stall] "
                          "[--progress]\n",
                  argv[0]);
     return 2;
   }
   std::string set_path = argv[1];
-  int cases = 20, threads = 2, node = -1, only = -1;
+  int cases = 20, threads = 2, lanes = 4, node = -1, only = -1;
   double max_condition = 0;
   std::uint64_t seed = 2024;
   std::size_t orbits = 0;
@@ -87,6 +87,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--cases")) cases = std::stoi(next());
     else if (!std::strcmp(argv[i], "--seed")) seed = std::stoull(next());
     else if (!std::strcmp(argv[i], "--threads")) threads = std::stoi(next());
+    else if (!std::strcmp(argv[i], "--lanes")) lanes = std::stoi(next());
     else if (!std::strcmp(argv[i], "--orbits")) orbits = std::stoull(next());
     else if (!std::strcmp(argv[i], "--node")) node = std::stoi(next());
     else if (!std::strcmp(argv[i], "--only")) only = std::stoi(next());
@@ -139,6 +140,7 @@ int main(int argc, char** argv) {
       options.final_tracker.max_condition = options.task_space_final_tracker.max_condition =
           options.jump_tracker.max_condition = options.task_space_jump_tracker.max_condition = max_condition;
     options.threads = threads;
+    options.lanes = lanes;
     options.seed = static_cast<std::uint64_t>(c + 1);
     options.progress = progress;
 

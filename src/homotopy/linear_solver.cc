@@ -5,9 +5,38 @@
 #include <limits>
 #include <utility>
 
+#include "homotopy/fused.h"
 #include "homotopy/scalar.h"
 
 namespace sixbar::homotopy {
+namespace {
+
+// In double, every rounding is fixed (homotopy/fused.h), so that BatchLU's lanes agree with DenseLU bit
+// for bit; double-double keeps its own arithmetic.
+constexpr bool is_double(const std::complex<double>*) { return true; }
+constexpr bool is_double(const ComplexDD*) { return false; }
+template <class S>
+double magnitude2(const S& z) {
+  if constexpr (is_double(static_cast<const S*>(nullptr))) return fused::abs2(z);
+  else return abs2(z);
+}
+template <class S>
+S product(const S& a, const S& b) {
+  if constexpr (is_double(static_cast<const S*>(nullptr))) return fused::mul(a, b);
+  else return a * b;
+}
+template <class S>
+S minus_product(const S& c, const S& a, const S& b) {
+  if constexpr (is_double(static_cast<const S*>(nullptr))) return fused::mul_sub(c, a, b);
+  else return c - a * b;
+}
+template <class S>
+S inverse(const S& z) {
+  if constexpr (is_double(static_cast<const S*>(nullptr))) return fused::reciprocal(z);
+  else return S(1.0) / z;
+}
+
+}  // namespace
 
 template <class Scalar>
 DenseLU<Scalar>::DenseLU(int n) : n_(n), lu_(static_cast<std::size_t>(n) * n), pivot_(n), inv_diag_(n) {}
@@ -21,9 +50,9 @@ bool DenseLU<Scalar>::factor(const Scalar* a) {
   for (int k = 0; k < n; ++k) {
     // Partial pivoting: the largest entry of column k at or below the diagonal.
     int p = k;
-    double best = abs2(m[k + n * k]);
+    double best = magnitude2(m[k + n * k]);
     for (int i = k + 1; i < n; ++i) {
-      double v = abs2(m[i + n * k]);
+      double v = magnitude2(m[i + n * k]);
       if (v > best) best = v, p = i;
     }
     if (!(best > 0) || !std::isfinite(best)) return false;
@@ -32,14 +61,14 @@ bool DenseLU<Scalar>::factor(const Scalar* a) {
       for (int j = 0; j < n; ++j) std::swap(m[k + n * j], m[p + n * j]);
     max_pivot = std::max(max_pivot, best);
     min_pivot = std::min(min_pivot, best);
-    const Scalar inv = Scalar(1.0) / m[k + n * k];
+    const Scalar inv = inverse(m[k + n * k]);
     inv_diag_[k] = inv;
     Scalar* col_k = m + n * k;
-    for (int i = k + 1; i < n; ++i) col_k[i] *= inv;
+    for (int i = k + 1; i < n; ++i) col_k[i] = product(col_k[i], inv);
     for (int j = k + 1; j < n; ++j) {
       Scalar* col_j = m + n * j;
       const Scalar u = col_j[k];
-      for (int i = k + 1; i < n; ++i) col_j[i] -= col_k[i] * u;
+      for (int i = k + 1; i < n; ++i) col_j[i] = minus_product(col_j[i], col_k[i], u);
     }
   }
   pivot_ratio_ = n > 0 ? std::sqrt(max_pivot / min_pivot) : 1.0;
@@ -55,13 +84,13 @@ void DenseLU<Scalar>::solve(Scalar* b) const {
   for (int k = 0; k < n; ++k) {  // L y = P b, unit lower triangle
     const Scalar bk = b[k];
     const Scalar* col = m + n * k;
-    for (int i = k + 1; i < n; ++i) b[i] -= col[i] * bk;
+    for (int i = k + 1; i < n; ++i) b[i] = minus_product(b[i], col[i], bk);
   }
   for (int k = n - 1; k >= 0; --k) {  // U x = y
-    b[k] *= inv_diag_[k];
+    b[k] = product(b[k], inv_diag_[k]);
     const Scalar bk = b[k];
     const Scalar* col = m + n * k;
-    for (int i = 0; i < k; ++i) b[i] -= col[i] * bk;
+    for (int i = 0; i < k; ++i) b[i] = minus_product(b[i], col[i], bk);
   }
 }
 

@@ -15,6 +15,7 @@
 #include <thread>
 #include <unordered_map>
 
+#include "homotopy/lane_group.h"
 #include "homotopy/parameter_homotopy.h"
 #include "homotopy/scalar.h"
 #include "homotopy/total_degree.h"
@@ -131,7 +132,7 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
   const std::size_t max_batch =
       std::clamp<std::size_t>(num_paths / (8 * static_cast<std::size_t>(num_threads + num_slots)), 1, 64);
   // The reorder buffer: a ring of `window` slots; a worker takes path i only once i < next + window.
-  const std::size_t window = 256 * static_cast<std::size_t>(num_threads + num_slots);
+  const std::size_t window = std::max<std::size_t>(options.reorder_window, 1) * static_cast<std::size_t>(num_threads + num_slots);
   std::vector<std::optional<Endpoint>> ring(window);
   std::mutex mutex;
   std::condition_variable slot_free;
@@ -197,13 +198,23 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
     slot_free.notify_all();
   };
   // Claims the next up to `batch` paths (an empty range once all are claimed or on stop).
-  auto claim = [&](std::size_t batch) -> std::pair<std::size_t, std::size_t> {
-    std::unique_lock<std::mutex> lock(mutex);
-    slot_free.wait(lock, [&] { return stop || next_claim >= num_paths || next_claim < next_emit + window; });
+  auto claimable = [&] { return stop || next_claim >= num_paths || next_claim < next_emit + window; };
+  auto claim_locked = [&](std::size_t batch) -> std::pair<std::size_t, std::size_t> {
     if (stop || next_claim >= num_paths) return {0, 0};
     const std::size_t first = next_claim;
     next_claim = std::min({num_paths, first + batch, next_emit + window});
     return {first, next_claim};
+  };
+  auto claim = [&](std::size_t batch) -> std::pair<std::size_t, std::size_t> {
+    std::unique_lock<std::mutex> lock(mutex);
+    slot_free.wait(lock, claimable);
+    return claim_locked(batch);
+  };
+  // As claim, without waiting: nullopt while the reorder window is full.
+  auto try_claim = [&](std::size_t batch) -> std::optional<std::pair<std::size_t, std::size_t>> {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!claimable()) return std::nullopt;
+    return claim_locked(batch);
   };
   // Files the endpoints of paths first.. into the ring and emits what is ready.
   auto deliver = [&](std::size_t first, std::vector<Endpoint>& endpoints) {
@@ -238,6 +249,55 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
       deliver(first, done);
     }
   };
+  // The same with four paths side by side on this thread (SolveOptions::lanes). A lane that finds the
+  // reorder window full goes idle instead of blocking the thread: the path holding the window back may be
+  // in one of this thread's other lanes. The thread blocks only when all its lanes are idle.
+  auto lane_worker = [&]() {
+    LaneGroup group(n);
+    std::vector<std::unique_ptr<Tracker>> trackers;
+    try {
+      for (int lane = 0; lane < LaneGroup::kLanes; ++lane)
+        trackers.push_back(std::make_unique<Tracker>(h, options.tracker, group.solver(lane)));
+    } catch (...) {
+      return fail();
+    }
+    auto body = [&](int lane) {
+      std::vector<Complex> x0(n);
+      std::vector<Endpoint> done(1);
+      for (;;) {
+        const auto claimed = try_claim(1);
+        if (!claimed) {
+          group.idle(lane);
+          continue;
+        }
+        const auto [first, last] = *claimed;
+        if (first == last) return;
+        done[0].path = first;
+        try {
+          start(first, x0.data());
+          done[0].result =
+              trackers[lane]->track(x0.data(), options.start_time ? options.start_time(first) : Complex(1.0), 0.0);
+        } catch (...) {
+          return fail();
+        }
+        deliver(first, done);
+      }
+    };
+    auto wait_for_window = [&] {
+      std::unique_lock<std::mutex> lock(mutex);
+      slot_free.wait(lock, claimable);
+    };
+    try {
+      group.run(body, wait_for_window);
+    } catch (...) {
+      fail();
+    }
+  };
+  const bool use_lanes = options.lanes > 1 && [&] {
+    const auto solver = h.make_linear_solver();
+    return dynamic_cast<const DenseLU<Complex>*>(solver.get()) != nullptr;
+  }();
+  auto local_worker = [&] { use_lanes ? lane_worker() : worker(); };
 
   // One per remote slot: the same paths, tracked there (PathJob of the same homotopy).
   auto proxy = [&](int slot) {
@@ -271,8 +331,8 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
 
   std::vector<std::thread> threads;
   for (int slot = 0; slot < num_slots; ++slot) threads.emplace_back(proxy, slot);
-  for (int i = 1; i < num_threads; ++i) threads.emplace_back(worker);
-  worker();
+  for (int i = 1; i < num_threads; ++i) threads.emplace_back(local_worker);
+  local_worker();
   for (auto& t : threads) t.join();
   if (error) std::rethrow_exception(error);
   {  // a path finished while another thread was emitting may still wait in the ring

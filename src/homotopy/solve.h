@@ -19,6 +19,13 @@ namespace sixbar::homotopy {
 
 struct SolveOptions {
   int threads = 0;  // 0 = all cores
+  // Paths tracked side by side on each thread, their Jacobians factored together (homotopy/lane_group.h):
+  // 4, or 1 for one path at a time. Endpoints are the same either way. Homotopies with their own linear
+  // solver (not dense LU) are tracked one path at a time.
+  int lanes = 4;
+  // Endpoints a thread may run ahead of the oldest unfinished path (they wait in the reorder buffer for
+  // path order); a worker that finds the buffer full waits for that path.
+  std::size_t reorder_window = 256;
   std::uint64_t seed = 1;  // gamma is drawn from it
   TrackerOptions tracker;
   bool progress = false;  // paths done, rate and ETA on stderr, about once a second

@@ -53,11 +53,14 @@ struct Tracker::Core {
   S t_reached;             // where the last segment stopped
   int cycle = 1;
 
-  Core(const Homotopy& hom, const TrackerOptions& opt) : H(hom), o(opt), n(hom.num_variables()), dense(n) {
-    if constexpr (std::is_same_v<S, Complex>)
-      lin = hom.make_linear_solver();
-    else
-      lin = hom.make_linear_solver_dd();
+  Core(const Homotopy& hom, const TrackerOptions& opt, std::unique_ptr<LinearSolverT<S>> solver = nullptr)
+      : H(hom), o(opt), n(hom.num_variables()), lin(std::move(solver)), dense(n) {
+    if (!lin) {
+      if constexpr (std::is_same_v<S, Complex>)
+        lin = hom.make_linear_solver();
+      else
+        lin = hom.make_linear_solver_dd();
+    }
     for (auto* v : {&x, &xp, &xtry, &k1, &k2, &k3, &k4, &dx, &h, &ht, &est, &est_prev, &xdot, &candidate}) v->resize(n);
     hx.resize(static_cast<std::size_t>(n) * n);
     w2.assign(n, 1.0);
@@ -499,6 +502,10 @@ struct Tracker::Core {
 
 Tracker::Tracker(const Homotopy& h, TrackerOptions options)
     : homotopy_(h), options_(options), core_(std::make_unique<Core<Complex>>(h, options_)),
+      core_dd_(std::make_unique<Core<ComplexDD>>(h, options_)) {}
+
+Tracker::Tracker(const Homotopy& h, TrackerOptions options, std::unique_ptr<LinearSolver> solver)
+    : homotopy_(h), options_(options), core_(std::make_unique<Core<Complex>>(h, options_, std::move(solver))),
       core_dd_(std::make_unique<Core<ComplexDD>>(h, options_)) {}
 
 Tracker::~Tracker() = default;

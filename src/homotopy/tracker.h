@@ -108,6 +108,8 @@ class Tracker {
   // The homotopy must outlive the tracker. One Tracker per thread; it is reused for many paths and owns
   // all its workspace, so tracking allocates only the PathResult.
   explicit Tracker(const Homotopy& h, TrackerOptions options = {});
+  // With `solver` for the double Jacobians instead of h.make_linear_solver() (a LaneGroup's lane).
+  Tracker(const Homotopy& h, TrackerOptions options, std::unique_ptr<LinearSolver> solver);
   ~Tracker();
   Tracker(const Tracker&) = delete;
   Tracker& operator=(const Tracker&) = delete;

@@ -144,6 +144,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
 
   homotopy::SolveOptions solve;
   solve.threads = options.threads;
+  solve.lanes = options.lanes;
   solve.progress = options.progress;
   solve.tracker = options.tracker;
   solve.remote = options.remote;

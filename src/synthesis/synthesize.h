@@ -25,6 +25,7 @@ namespace sixbar::synthesis {
 // by residuals in double-double instead of retracking whole paths in it (docs/benchmarks.md).
 struct SynthesisOptions {
   int threads = 0;
+  int lanes = 4;  // paths side by side on each thread (homotopy::SolveOptions::lanes)
   std::uint64_t seed = 1;  // the gamma of the homotopy
   bool progress = false;
   double physical_tolerance = 1e-6;    // relative, mechanism::is_physical

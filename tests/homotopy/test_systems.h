@@ -3,6 +3,8 @@
 // from TestSystem<Self> and implements `template <class S> void eval(x, p, f, jx, jp) const` with the
 // column-major Jacobian convention of System::evaluate.
 #include <complex>
+#include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -44,10 +46,27 @@ class Univariate : public TestSystem<Univariate> {
   std::vector<Complex> c_;
 };
 
-// (x - 1.1)(x - 2.3) plus K (x x) - (K x) x, which vanishes exactly but costs K * eps of rounding noise: in
-// double (eps ~ 1e-16) Newton cannot converge for K = 1e13, in double-double (eps ~ 1e-32) it can.
-// With m, the derivative carries m times that noise too (relative noise 0.1 for K = 1e9, m = 3e5): in
-// double the chord iteration then contracts erratically however exact its residual.
+// Rounding noise that never cancels: a unit roundoff of S (2^-53 in double, 2^-106 in double-double)
+// with a sign and a size in [0.5, 1) drawn from the bits of the leading double of z (splitmix64). The
+// rounding error of a real computation can vanish at lucky points, where a path then converges by chance;
+// this one cannot, so what the noise tests assert does not hang on the last bits of other arithmetic.
+inline double roundoff_jitter(double leading, double unit) {
+  std::uint64_t z;
+  std::memcpy(&z, &leading, sizeof z);
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  const double size = 0.5 + 0.5 * static_cast<double>(z >> 11) * 0x1.0p-53;
+  return (z & 1 ? size : -size) * unit;
+}
+inline double roundoff_of(const Complex& z) { return roundoff_jitter(z.real() + 3 * z.imag(), 0x1.0p-53); }
+inline double roundoff_of(const ComplexDD& z) { return roundoff_jitter(z.re.hi + 3 * z.im.hi, 0x1.0p-106); }
+
+// (x - 1.1)(x - 2.3) plus rounding noise of K |x|^2 unit roundoffs (roundoff_of): in double (eps ~ 1e-16)
+// Newton cannot converge for K = 1e13, in double-double (eps ~ 1e-32) it can. With m, the derivative
+// carries m times that noise too (relative noise 0.1..0.3 for K = 1e9, m = 1e6): in double the chord
+// iteration then contracts erratically however exact its residual.
 class NoisyQuadratic : public TestSystem<NoisyQuadratic> {
  public:
   explicit NoisyQuadratic(double k, double m = 0) : k_(k), m_(m) {}
@@ -56,8 +75,7 @@ class NoisyQuadratic : public TestSystem<NoisyQuadratic> {
   std::vector<int> degrees() const override { return {2}; }
   template <class S>
   void eval(const S* x, const S*, S* f, S* jx, S*) const {
-    const S k(k_);
-    const S noise = k * (x[0] * x[0]) - (k * x[0]) * x[0];
+    const S noise = S(k_ * roundoff_of(x[0])) * (x[0] * x[0]);
     f[0] = (x[0] - S(1.1)) * (x[0] - S(2.3)) + noise;
     if (jx) jx[0] = S(2.0) * x[0] - S(3.4) + S(m_) * noise;
   }

@@ -298,6 +298,37 @@ TEST(Solve, ResultsDoNotDependOnTheThreadCountAndArriveInPathOrder) {
   }
 }
 
+// Four paths side by side on each thread (SolveOptions::lanes, homotopy/lane_group.h) end bit for bit
+// where one path at a time ends, on one thread and two, and with a reorder window of one path a thread,
+// where lanes wait idle for the slowest path again and again (a lane that blocked its thread there
+// would deadlock: the path holding the window back may be in one of that thread's other lanes).
+TEST(Solve, PathsSideBySideEndWhereOnePathAtATimeEnds) {
+  const Cyclic f(6);
+  SolveOptions alone;
+  alone.threads = 1;
+  alone.lanes = 1;
+  const Collected reference = solve_all(f, {}, alone);
+  ASSERT_EQ(reference.endpoints.size(), 720u);
+  EXPECT_EQ(reference.summary.nonsingular_finite, 156u);
+  for (int threads : {1, 2})
+    for (std::size_t window : {std::size_t{256}, std::size_t{1}}) {
+      SolveOptions lanes;
+      lanes.threads = threads;
+      lanes.lanes = 4;
+      lanes.reorder_window = window;
+      const Collected c = solve_all(f, {}, lanes);
+      ASSERT_EQ(c.endpoints.size(), 720u);
+      for (std::size_t k = 0; k < c.endpoints.size(); ++k) {
+        const PathResult &a = reference.endpoints[k].result, &b = c.endpoints[k].result;
+        ASSERT_EQ(c.endpoints[k].path, k);
+        EXPECT_EQ(a.code, b.code) << "path " << k << ", " << threads << " threads, window " << window;
+        EXPECT_EQ(a.x, b.x) << "path " << k;  // bitwise
+        EXPECT_EQ(a.steps, b.steps) << "path " << k;
+        EXPECT_EQ(a.rejected_steps, b.rejected_steps) << "path " << k;
+      }
+    }
+}
+
 TEST(ParameterHomotopy, FindsAPlantedSolutionAndTracksItBack) {
   std::mt19937_64 rng(9);
   const Katsura f(3, true);
@@ -461,9 +492,9 @@ TEST(Tracker, CorrectorAcceptsPointsAtTheNoiseFloor) {
 // A Jacobian too noisy for the chord iteration in double, with residuals refined in double-double: the
 // corrector fails again and again at ever smaller steps. Stopped after 5 such rejections, each path goes
 // on in double-double from where it stopped and ends at its root, in fewer steps than without the limit
-// (about 130 against 1700, nearly all rejected).
+// (about 120 against 22,000, nearly all rejected).
 TEST(Tracker, NoisyRejectionLimitHandsAPathToDoubleDouble) {
-  const NoisyQuadratic f(1e9, 3e5);
+  const NoisyQuadratic f(1e9, 1e6);
   SolveOptions crawl;
   crawl.tracker.residual_refinement_below = 1e-4;
   crawl.tracker.double_double_resume = true;

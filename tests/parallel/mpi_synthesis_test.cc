@@ -60,6 +60,9 @@ TEST(MpiSynthesis, PlantedTaskGivesTheThreadedCountsAndLinkages) {
   const synthesis::SynthesisResult threaded = synthesis::synthesize(task, generic, options);
   MpiRemoteTracking remote(*testing::session, system);
   options.threads = 1;
+  // One local path at a time: four local lanes can claim all 11 paths before the other rank's first
+  // round trip. The threaded run keeps four lanes; their endpoints are one path's at a time bit for bit.
+  options.lanes = 1;
   options.remote = &remote;
   const synthesis::SynthesisResult mixed = synthesis::synthesize(task, generic, options);
   EXPECT_GT(remote.paths_tracked(), 0u) << "no path went to the other rank";
