@@ -20,20 +20,20 @@ using Lanes4 = ComplexLanes<4>;
 using Vector4 = Lanes4::Vector;
 
 // a * b + c, rounded once where the CPU has FMA.
-inline double fmadd(double a, double b, double c) {
-#if defined(__FMA__)
-  return std::fma(a, b, c);
-#else
-  return a * b + c;
-#endif
-}
+#if defined(__FMA__) || defined(FP_FAST_FMA)
+inline double fmadd(double a, double b, double c) { return std::fma(a, b, c); }
 inline Vector4 fmadd(Vector4 a, Vector4 b, Vector4 c) {
 #if defined(__FMA__)
   return _mm256_fmadd_pd(a, b, c);
 #else
-  return a * b + c;
+  for (int l = 0; l < 4; ++l) a[l] = std::fma(a[l], b[l], c[l]);
+  return a;
 #endif
 }
+#else
+inline double fmadd(double a, double b, double c) { return a * b + c; }
+inline Vector4 fmadd(Vector4 a, Vector4 b, Vector4 c) { return a * b + c; }
+#endif
 
 // The same formulas for std::complex<double> and for four lanes.
 template <class R>
