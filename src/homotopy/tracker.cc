@@ -287,8 +287,9 @@ struct Tracker::Core {
     return stalled;
   }
 
-  // Newton refinement at t; true when the updates shrink quadratically below `tolerance`.
-  bool newton_refine(S* v, S t, double tolerance, int max_iterations) {
+  // Newton refinement at t; true when the updates shrink quadratically below `tolerance`, or stop
+  // contracting while they and the one before are below `noise_floor` (TrackerOptions::refine_noise_below).
+  bool newton_refine(S* v, S t, double tolerance, int max_iterations, double noise_floor = 0) {
     double previous = std::numeric_limits<double>::infinity();
     update_weights(v);
     for (int j = 0; j < max_iterations; ++j) {
@@ -298,7 +299,11 @@ struct Tracker::Core {
       lin->solve(dx.data());
       const double e = wnorm(dx.data());
       if (!(e < std::numeric_limits<double>::infinity())) return false;
-      if (j > 0 && e > 0.25 * previous && e > tolerance) return false;  // linear (singular) or no convergence
+      if (j > 0 && e > 0.25 * previous && e > tolerance) {
+        if (std::max(e, previous) >= noise_floor) return false;  // linear (singular) or no convergence
+        for (int i = 0; i < n; ++i) v[i] += dx[i];
+        return true;  // at the noise floor
+      }
       for (int i = 0; i < n; ++i) v[i] += dx[i];
       if (e < tolerance) return true;
       previous = e;
@@ -525,7 +530,8 @@ PathResult Tracker::refine(const Complex* x, Complex t) {
     // double-double decides, converging quadratically at a nonsingular root only (DESIGN.md §3).
     Core<ComplexDD>& d = *core_dd_;
     for (int i = 0; i < n; ++i) d.xtry[i] = ComplexDD(r.x[i]);
-    converged = d.newton_refine(d.xtry.data(), ComplexDD(t), 1e-3 * options_.refine_tolerance, 6);
+    converged =
+        d.newton_refine(d.xtry.data(), ComplexDD(t), 1e-3 * options_.refine_tolerance, 6, options_.refine_noise_below);
     if (converged) {
       for (int i = 0; i < n; ++i) r.x[i] = to_double(d.xtry[i]);
       c.measure(r.x.data(), t, r.residual, r.condition);

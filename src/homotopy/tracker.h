@@ -96,6 +96,15 @@ struct TrackerOptions {
   // and circling them mixes nearby paths).
   double finish_condition = 1e6;
   double refine_tolerance = 1e-13; // weighted Newton update that counts as converged
+  // In double-double the refinement converges to 1e-3 refine_tolerance, or to its noise floor: two
+  // successive updates below this that stop contracting. A nonsingular endpoint of condition 1e11..1e12 at
+  // |x| ~ 2e2 (degree-8 terms of 1e18) has double-double residuals of 1e-14, and its updates stall at
+  // 1e-16..4e-16 however many are taken; whether the first update happened to fall below 1e-16 decided
+  // if the endpoint was kept (a physical orbit of planted case 0 came and went with the last bits of the
+  // LU; docs/benchmarks.md, "Ninth session"). A singular endpoint still cannot pass: Newton converges
+  // linearly there, from the double accuracy of its endgame (1e-8 at a double root), and a point within
+  // 1e-14 of a singular root has a condition number above max_condition. 0: off.
+  double refine_noise_below = 1e-14;
   bool double_double_pass = true;  // retrack failed paths in double-double
   // The double-double pass starts where the double pass stopped (its last accepted point), not at t_start:
   // on the task-space first stretch, whose double failures (2% of paths, step too small) come anywhere

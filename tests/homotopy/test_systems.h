@@ -5,6 +5,7 @@
 #include <complex>
 #include <cstdint>
 #include <cstring>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -47,21 +48,26 @@ class Univariate : public TestSystem<Univariate> {
 };
 
 // Rounding noise that never cancels: a unit roundoff of S (2^-53 in double, 2^-106 in double-double)
-// with a sign and a size in [0.5, 1) drawn from the bits of the leading double of z (splitmix64). The
-// rounding error of a real computation can vanish at lucky points, where a path then converges by chance;
-// this one cannot, so what the noise tests assert does not hang on the last bits of other arithmetic.
-inline double roundoff_jitter(double leading, double unit) {
-  std::uint64_t z;
-  std::memcpy(&z, &leading, sizeof z);
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  z ^= z >> 31;
+// with a sign and a size in [0.5, 1) drawn from every bit of z (splitmix64). The rounding error of a real
+// computation can vanish at lucky points, where a path then converges by chance; this one cannot, so what
+// the noise tests assert does not hang on the last bits of other arithmetic.
+inline double roundoff_jitter(std::initializer_list<double> bits_of, double unit) {
+  std::uint64_t z = 0;
+  for (double v : bits_of) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    z = (z ^ b) + 0x9e3779b97f4a7c15ULL;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    z ^= z >> 31;
+  }
   const double size = 0.5 + 0.5 * static_cast<double>(z >> 11) * 0x1.0p-53;
   return (z & 1 ? size : -size) * unit;
 }
-inline double roundoff_of(const Complex& z) { return roundoff_jitter(z.real() + 3 * z.imag(), 0x1.0p-53); }
-inline double roundoff_of(const ComplexDD& z) { return roundoff_jitter(z.re.hi + 3 * z.im.hi, 0x1.0p-106); }
+inline double roundoff_of(const Complex& z) { return roundoff_jitter({z.real(), z.imag()}, 0x1.0p-53); }
+inline double roundoff_of(const ComplexDD& z) {
+  return roundoff_jitter({z.re.hi, z.re.lo, z.im.hi, z.im.lo}, 0x1.0p-106);
+}
 
 // (x - 1.1)(x - 2.3) plus rounding noise of K |x|^2 unit roundoffs (roundoff_of): in double (eps ~ 1e-16)
 // Newton cannot converge for K = 1e13, in double-double (eps ~ 1e-32) it can. With m, the derivative

@@ -449,6 +449,32 @@ TEST(Tracker, DoubleDoublePassRescuesPathsThatFailInDouble) {
   }
 }
 
+// Round-off of 5e16 unit roundoffs: in double the paths fail, the double-double pass tracks them, and at
+// the roots Newton in double-double stalls at updates of 1e-16..5e-15, mostly above its tolerance (1e-16):
+// without the refinement's noise floor nonsingular roots read as singular, with it every one is kept.
+// Ten gammas, so that an update falling below 1e-16 by chance does not decide the test.
+TEST(Tracker, RefinementAcceptsNonsingularRootsAtItsNoiseFloor) {
+  const NoisyQuadratic f(5e16);
+  std::size_t kept = 0, kept_without = 0, singular_without = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    SolveOptions floor, no_floor;
+    floor.seed = no_floor.seed = seed;
+    no_floor.tracker.refine_noise_below = 0;
+    const Collected with = solve_all(f, {}, floor), without = solve_all(f, {}, no_floor);
+    kept += with.summary.nonsingular_finite;
+    kept_without += without.summary.nonsingular_finite;
+    singular_without += without.summary.singular;
+    for (const Endpoint& e : with.endpoints) {
+      EXPECT_TRUE(e.result.used_double_double);
+      const double root = std::abs(e.result.x[0] - 1.1) < 0.5 ? 1.1 : 2.3;
+      EXPECT_LT(std::abs(e.result.x[0] - root), 1e-12);
+    }
+  }
+  EXPECT_EQ(kept, 20u);
+  EXPECT_LT(kept_without, 15u);
+  EXPECT_EQ(kept_without + singular_without, 20u);
+}
+
 // Round-off of 1e9 * eps in every residual: in double the corrector cannot reach its tolerance and, without
 // the double-double pass, both paths fail; with residuals refined in double-double (the Jacobian stays in
 // double) both roots are found in double tracking, none retracked.
