@@ -79,28 +79,6 @@ unsigned BatchLU::factor(unsigned lanes) {
   return ok;
 }
 
-void BatchLU::solve(int lane, std::complex<double>* b) const {
-  const int n = n_;
-  const Lanes* m = lu_.data();
-  const std::vector<int>& pivot = pivot_[lane];
-  auto entry = [&](int i, int j) { return std::complex<double>(m[i + n * j].re[lane], m[i + n * j].im[lane]); };
-  for (int k = 0; k < n; ++k)
-    if (pivot[k] != k) std::swap(b[k], b[pivot[k]]);
-  for (int k = 0; k < n; ++k) {  // L y = P b, unit lower triangle
-    const std::complex<double> bk = b[k];
-    for (int i = k + 1; i < n; ++i) b[i] = fused::mul_sub(b[i], entry(i, k), bk);
-  }
-  for (int k = n - 1; k >= 0; --k) {  // U x = y
-    b[k] = fused::mul(b[k], std::complex<double>(inv_diag_[k].re[lane], inv_diag_[k].im[lane]));
-    const std::complex<double> bk = b[k];
-    for (int i = 0; i < k; ++i) b[i] = fused::mul_sub(b[i], entry(i, k), bk);
-  }
-}
-
-}  // namespace sixbar::homotopy
-
-namespace sixbar::homotopy {
-
 void BatchLU::solve(Lanes* b) const {
   const int n = n_;
   const Lanes* m = lu_.data();

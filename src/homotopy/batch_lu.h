@@ -1,8 +1,8 @@
 #pragma once
 // Four dense LU factorizations with partial pivoting side by side, one matrix per lane of
 // ComplexLanes<4>: a 10 x 10 complex factorization is bound by the latency of its dependent updates,
-// and four independent ones fill the pipeline (0.38 against 0.82 us a matrix, factor and two solves;
-// docs/benchmarks.md, "Ninth session"). Every lane does DenseLU's arithmetic in DenseLU's order, with
+// and four independent ones fill the pipeline (a factorization 0.26 against DenseLU's 0.49 us a matrix,
+// a solve 0.06 against 0.20 us; docs/benchmarks.md, "Ninth session"). Every lane does DenseLU's arithmetic in DenseLU's order, with
 // its own pivots, so its factors and solutions are DenseLU's bit for bit (tests/homotopy/batch_lu_test).
 #include <array>
 #include <complex>
@@ -22,10 +22,8 @@ class BatchLU {
   // Factors the lanes whose bit is set in `lanes` (the others are left as the identity); returns the
   // bits of those that succeeded (DenseLU::factor's test: every pivot nonzero and finite).
   unsigned factor(unsigned lanes);
-  // b := A^{-1} b with lane `lane`'s last factorization, which must have succeeded.
-  void solve(int lane, std::complex<double>* b) const;
-  // The same for every lane at once: lane l of b (n entries) with lane l's factorization. Lanes whose
-  // factorization failed give meaningless values (and leave the others alone).
+  // b := A^{-1} b for every lane at once: lane l of b (n entries) with lane l's last factorization.
+  // Lanes whose factorization failed give meaningless values (and leave the others alone).
   void solve(ComplexLanes<kLanes>* b) const;
 
  private:

@@ -1,5 +1,7 @@
 #include "homotopy/lane_group.h"
 
+#include <exception>
+
 #include <boost/context/fiber.hpp>
 #include <boost/context/fixedsize_stack.hpp>
 

@@ -7,7 +7,6 @@
 // (the lanes then start their next stretch of work in step), and all are done in one call. The
 // tracker's logic is untouched and a path's arithmetic is its own lane's (BatchLU agrees with DenseLU bit
 // for bit), so a path ends where it would alone. Measured: docs/benchmarks.md, "Ninth session".
-#include <exception>
 #include <functional>
 #include <memory>
 #include <vector>

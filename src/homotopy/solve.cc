@@ -132,7 +132,8 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
   const std::size_t max_batch =
       std::clamp<std::size_t>(num_paths / (8 * static_cast<std::size_t>(num_threads + num_slots)), 1, 64);
   // The reorder buffer: a ring of `window` slots; a worker takes path i only once i < next + window.
-  const std::size_t window = std::max<std::size_t>(options.reorder_window, 1) * static_cast<std::size_t>(num_threads + num_slots);
+  const std::size_t window =
+      std::max<std::size_t>(options.reorder_window, 1) * static_cast<std::size_t>(num_threads + num_slots);
   std::vector<std::optional<Endpoint>> ring(window);
   std::mutex mutex;
   std::condition_variable slot_free;
@@ -227,6 +228,20 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
     }
   };
 
+  // Tracks path `path` with `tracker` and delivers its endpoint; false (after fail()) on an exception.
+  auto track_one = [&](Tracker& tracker, std::size_t path, std::vector<Complex>& x0, std::vector<Endpoint>& done) {
+    done[0].path = path;
+    try {
+      start(path, x0.data());
+      done[0].result = tracker.track(x0.data(), options.start_time ? options.start_time(path) : Complex(1.0), 0.0);
+    } catch (...) {
+      fail();
+      return false;
+    }
+    deliver(path, done);
+    return true;
+  };
+
   auto worker = [&]() {
     std::unique_ptr<Tracker> tracker;
     std::vector<Complex> x0(n);
@@ -238,15 +253,7 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
     }
     for (;;) {
       const auto [first, last] = claim(1);
-      if (first == last) return;
-      done[0].path = first;
-      try {
-        start(first, x0.data());
-        done[0].result = tracker->track(x0.data(), options.start_time ? options.start_time(first) : Complex(1.0), 0.0);
-      } catch (...) {
-        return fail();
-      }
-      deliver(first, done);
+      if (first == last || !track_one(*tracker, first, x0, done)) return;
     }
   };
   // The same with four paths side by side on this thread (SolveOptions::lanes). A lane that finds the
@@ -271,16 +278,7 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
           continue;
         }
         const auto [first, last] = *claimed;
-        if (first == last) return;
-        done[0].path = first;
-        try {
-          start(first, x0.data());
-          done[0].result =
-              trackers[lane]->track(x0.data(), options.start_time ? options.start_time(first) : Complex(1.0), 0.0);
-        } catch (...) {
-          return fail();
-        }
-        deliver(first, done);
+        if (first == last || !track_one(*trackers[lane], first, x0, done)) return;
       }
     };
     auto wait_for_window = [&] {

@@ -37,8 +37,8 @@ TEST(BatchLU, EveryLaneIsDenseLUBitForBit) {
         batch.load(l, a[l].data());
       }
       const unsigned lanes = round % 5 == 4 ? 0b1011u : 0b1111u;  // now and then lane 2 sits out
-      if (n > 1 && round % 7 == 3) {  // a singular matrix in lane 1: its second column is twice its first
-        for (int i = 0; i < n; ++i) a[1][i + n] = 2.0 * a[1][i];
+      if (n > 1 && round % 7 == 3) {  // a singular matrix in lane 1: its second column is zero
+        for (int i = 0; i < n; ++i) a[1][i + n] = 0.0;
         batch.load(1, a[1].data());
       }
       const unsigned ok = batch.factor(lanes);
@@ -55,13 +55,11 @@ TEST(BatchLU, EveryLaneIsDenseLUBitForBit) {
         std::vector<C> b_dense = b;
         std::vector<ComplexLanes<4>> b_lanes(n, ComplexLanes<4>(C(1e300, -1e300)));  // other lanes: junk
         for (int i = 0; i < n; ++i) b_lanes[i].set_lane(l, b[i]);
-        batch.solve(l, b.data());
         batch.solve(b_lanes.data());
         dense.solve(b_dense.data());
-        for (int i = 0; i < n; ++i) {
-          ASSERT_TRUE(same_bits(b[i], b_dense[i])) << "n " << n << " lane " << l << " i " << i << ": " << b[i] << " vs " << b_dense[i];
-          ASSERT_TRUE(same_bits(b_lanes[i].lane(l), b_dense[i])) << "all lanes: n " << n << " lane " << l << " i " << i;
-        }
+        for (int i = 0; i < n; ++i)
+          ASSERT_TRUE(same_bits(b_lanes[i].lane(l), b_dense[i]))
+              << "n " << n << " lane " << l << " i " << i << ": " << b_lanes[i].lane(l) << " vs " << b_dense[i];
       }
     }
   }
