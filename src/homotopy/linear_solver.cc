@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <utility>
 
 #include "homotopy/fused.h"
@@ -13,26 +14,26 @@ namespace {
 
 // In double, every rounding is fixed (homotopy/fused.h), so that BatchLU's lanes agree with DenseLU bit
 // for bit; double-double keeps its own arithmetic.
-constexpr bool is_double(const std::complex<double>*) { return true; }
-constexpr bool is_double(const ComplexDD*) { return false; }
+template <class S>
+constexpr bool kIsDouble = std::is_same_v<S, std::complex<double>>;
 template <class S>
 double magnitude2(const S& z) {
-  if constexpr (is_double(static_cast<const S*>(nullptr))) return fused::abs2(z);
+  if constexpr (kIsDouble<S>) return fused::abs2(z);
   else return abs2(z);
 }
 template <class S>
 S product(const S& a, const S& b) {
-  if constexpr (is_double(static_cast<const S*>(nullptr))) return fused::mul(a, b);
+  if constexpr (kIsDouble<S>) return fused::mul(a, b);
   else return a * b;
 }
 template <class S>
 S minus_product(const S& c, const S& a, const S& b) {
-  if constexpr (is_double(static_cast<const S*>(nullptr))) return fused::mul_sub(c, a, b);
+  if constexpr (kIsDouble<S>) return fused::mul_sub(c, a, b);
   else return c - a * b;
 }
 template <class S>
 S inverse(const S& z) {
-  if constexpr (is_double(static_cast<const S*>(nullptr))) return fused::reciprocal(z);
+  if constexpr (kIsDouble<S>) return fused::reciprocal(z);
   else return S(1.0) / z;
 }
 

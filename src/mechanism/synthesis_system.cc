@@ -45,11 +45,13 @@ void evaluate_directional_system(const T* x, const T* p, const T* v, T* f, T* jx
   }
 }
 
-// The 40 parameters (and a direction) into the lanes of the three groups.
-void parameter_lanes(const Complex* p, const Complex* v, PositionLanes* groups) {
+// The 40 parameters (and a direction, when v is not null) into the lanes of the three groups, in double
+// or double-double.
+template <class S, class L>
+void parameter_lanes(const S* p, const S* v, PositionLanesT<L>* groups) {
   constexpr int last = kPositions - 1;
   for (int g = 0; g < kLaneGroups; ++g) {
-    PositionLanes& P = groups[g];
+    PositionLanesT<L>& P = groups[g];
     const int k = 4 * g;
     P.Q = load_lanes(p + index_Q(1), k, last);
     P.S = load_lanes(p + index_S(1), k, last);
@@ -79,14 +81,7 @@ void SynthesisSystem::evaluate_directional(const homotopy::ComplexDD* x, const h
   if (jx || fdp) return evaluate_directional_system(x, p, dp, f, jx, fdp);
   // A residual alone (the corrector's in double-double): four positions at a time in lanes.
   PositionLanesDD groups[kLaneGroups];
-  constexpr int last = kPositions - 1;
-  for (int g = 0; g < kLaneGroups; ++g) {
-    PositionLanesDD& P = groups[g];
-    P.Q = load_lanes(p + index_Q(1), 4 * g, last);
-    P.S = load_lanes(p + index_S(1), 4 * g, last);
-    P.Qb = load_lanes(p + index_Qb(1), 4 * g, last);
-    P.Sb = load_lanes(p + index_Sb(1), 4 * g, last);
-  }
+  parameter_lanes(p, static_cast<const homotopy::ComplexDD*>(nullptr), groups);
   evaluate_stephenson_residual_lanes(x, groups, f);
 }
 

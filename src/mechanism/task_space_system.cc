@@ -35,6 +35,30 @@ void to_parameters(const S* w, S* p, S* inv) {
   }
 }
 
+// The lanes of SynthesisSystem's evaluation filled from the task-space coordinates w directly, four u_k
+// at a time: Qb = (1 + eQ) / Q, and in direction dw (when not null), dQb = (deQ - Qb dQ) / Q (the same
+// for S); in double or double-double.
+template <class S, class L>
+void task_space_lanes(const S* w, const S* dw, PositionLanesT<L>* groups) {
+  constexpr int last = kPositions - 1;
+  const L one(1.0);
+  for (int g = 0; g < kLaneGroups; ++g) {
+    PositionLanesT<L>& P = groups[g];
+    const int k = 4 * g;
+    P.Q = load_lanes(w, k, last);
+    P.S = load_lanes(w + kPositions, k, last);
+    const L invQ = homotopy::reciprocal(P.Q), invS = homotopy::reciprocal(P.S);
+    P.Qb = (one + load_lanes(w + kU, k, last)) * invQ;
+    P.Sb = (one + load_lanes(w + kU + kPositions, k, last)) * invS;
+    if (dw) {
+      P.dQ = load_lanes(dw, k, last);
+      P.dS = load_lanes(dw + kPositions, k, last);
+      P.dQb = (load_lanes(dw + kU, k, last) - P.Qb * P.dQ) * invQ;
+      P.dSb = (load_lanes(dw + kU + kPositions, k, last) - P.Sb * P.dS) * invS;
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<Complex> task_space_coordinates(const std::vector<Complex>& p) {
@@ -113,44 +137,16 @@ void TaskSpaceSystem::evaluate(const ComplexDD* x, const ComplexDD* w, ComplexDD
 }
 void TaskSpaceSystem::evaluate_directional(const Complex* x, const Complex* w, const Complex* dw, Complex* f,
                                            Complex* jx, Complex* fdp) const {
-  // In double the lanes of SynthesisSystem's evaluation are filled here directly, four u_k at a time:
-  // Qb = (1 + eQ) / Q, and in direction dw, dQb = (deQ - Qb dQ) / Q (the same for S).
-  constexpr int last = kPositions - 1;
   PositionLanes groups[kLaneGroups];
-  const Lanes one(1.0);
-  for (int g = 0; g < kLaneGroups; ++g) {
-    PositionLanes& P = groups[g];
-    const int k = 4 * g;
-    P.Q = load_lanes(w, k, last);
-    P.S = load_lanes(w + kPositions, k, last);
-    const Lanes invQ = homotopy::reciprocal(P.Q), invS = homotopy::reciprocal(P.S);
-    P.Qb = (one + load_lanes(w + kU, k, last)) * invQ;
-    P.Sb = (one + load_lanes(w + kU + kPositions, k, last)) * invS;
-    if (fdp) {
-      P.dQ = load_lanes(dw, k, last);
-      P.dS = load_lanes(dw + kPositions, k, last);
-      P.dQb = (load_lanes(dw + kU, k, last) - P.Qb * P.dQ) * invQ;
-      P.dSb = (load_lanes(dw + kU + kPositions, k, last) - P.Sb * P.dS) * invS;
-    }
-  }
+  task_space_lanes(w, fdp ? dw : nullptr, groups);
   evaluate_stephenson_lanes(x, groups, f, jx, fdp);
 }
 void TaskSpaceSystem::evaluate_directional(const ComplexDD* x, const ComplexDD* w, const ComplexDD* dw,
                                            ComplexDD* f, ComplexDD* jx, ComplexDD* fdp) const {
   if (jx || fdp) return evaluate_directional_impl(x, w, dw, f, jx, fdp);
-  // A residual alone (the corrector's in double-double): the lanes of SynthesisSystem's residual filled
-  // here as in double, Qb = (1 + eQ) / Q (the same for S).
-  constexpr int last = kPositions - 1;
+  // A residual alone (the corrector's in double-double): the same lanes, without a direction.
   PositionLanesDD groups[kLaneGroups];
-  const homotopy::ComplexDDLanes one(1.0);
-  for (int g = 0; g < kLaneGroups; ++g) {
-    PositionLanesDD& P = groups[g];
-    const int k = 4 * g;
-    P.Q = load_lanes(w, k, last);
-    P.S = load_lanes(w + kPositions, k, last);
-    P.Qb = (one + load_lanes(w + kU, k, last)) * homotopy::reciprocal(P.Q);
-    P.Sb = (one + load_lanes(w + kU + kPositions, k, last)) * homotopy::reciprocal(P.S);
-  }
+  task_space_lanes(w, static_cast<const ComplexDD*>(nullptr), groups);
   evaluate_stephenson_residual_lanes(x, groups, f);
 }
 
