@@ -30,7 +30,7 @@ struct Tracker::Core {
   std::vector<double> w2;  // squared weights of the scaled norm, max(1, |x_i|^2)
   std::vector<double> valuation, valuation_previous, abs_previous;
   std::vector<int> diverging;  // checkpoints in a row at which coordinate i looked divergent
-  std::vector<ComplexDD> v_dd, h_dd;  // residual refinement (double core only)
+  std::vector<ComplexDD> v_dd, h_dd;  // residuals in double-double (double core only)
   // The valuation test while tracking: the last sample's |t - t_end| (0: none yet), |x_i|^2, valuations,
   // and how many samples in a row coordinate i looked divergent.
   S t_target;
@@ -71,7 +71,7 @@ struct Tracker::Core {
     sample_abs.resize(n);
     sample_valuation.resize(n);
     sample_count.resize(n);
-    if (kIsDouble && o.residual_refinement_below > 0) {
+    if (kIsDouble) {
       v_dd.resize(n);
       h_dd.resize(n);
     }
@@ -311,6 +311,27 @@ struct Tracker::Core {
     return false;
   }
 
+  // Newton's method with residuals in double-double and the double LU of dH/dx that `dense` holds
+  // (measure), on v_dd at t (double core only): iterative refinement, converging linearly at the rate
+  // cond(dH/dx) times the Jacobian's error in double. True when the updates contract below `tolerance`.
+  bool mixed_refine(S t, double tolerance, int max_iterations) {
+    if constexpr (kIsDouble) {
+      double previous = std::numeric_limits<double>::infinity();
+      for (int j = 0; j < max_iterations; ++j) {
+        H.evaluate(v_dd.data(), ComplexDD(t), h_dd.data(), nullptr, nullptr);
+        for (int i = 0; i < n; ++i) dx[i] = -to_double(h_dd[i]);
+        dense.solve(dx.data());
+        const double e = wnorm(dx.data());
+        if (!(e < 0.25 * previous)) return false;  // not contracting, or not finite
+        for (int i = 0; i < n; ++i) v_dd[i] += ComplexDD(dx[i]);
+        if (e < tolerance) return true;
+        previous = e;
+      }
+    }
+    (void)t, (void)tolerance, (void)max_iterations;
+    return false;
+  }
+
   // The Cauchy endgame (Morgan, Sommese & Wampler 1992): from v at t_end + rel D, loop around t_end on a
   // polygon of cauchy_samples chords until v returns after c loops; the mean of the samples is x(t_end) by
   // the trapezoid rule for Cauchy's integral formula in s = (t - t_end)^(1/c).
@@ -527,11 +548,22 @@ PathResult Tracker::refine(const Complex* x, Complex t) {
   c.measure(r.x.data(), t, r.residual, r.condition);
   if (!converged || r.condition > options_.verify_condition) {
     // Ill-conditioned, or a residual that vanished in double by luck (near a multiple root): Newton in
-    // double-double decides, converging quadratically at a nonsingular root only (DESIGN.md §3).
+    // double-double decides, converging quadratically at a nonsingular root only (DESIGN.md §3). It starts
+    // from iterative refinement (residuals in double-double, the double LU that measure left: a tenth of
+    // the cost of a double-double Jacobian and its LU an iteration), so that at a nonsingular root its first
+    // update is already below the tolerance. The double LU cannot judge: at a solution on a degenerate
+    // component (four barred pivots equal) its rounding reads as condition 1e13 and the refinement
+    // converged there, where the double-double Jacobian is singular (docs/benchmarks.md, "Tenth session").
+    const double tolerance = 1e-3 * options_.refine_tolerance;
     Core<ComplexDD>& d = *core_dd_;
-    for (int i = 0; i < n; ++i) d.xtry[i] = ComplexDD(r.x[i]);
-    converged =
-        d.newton_refine(d.xtry.data(), ComplexDD(t), 1e-3 * options_.refine_tolerance, 6, options_.refine_noise_below);
+    bool refined = false;
+    if (std::isfinite(r.condition)) {
+      for (int i = 0; i < n; ++i) c.v_dd[i] = ComplexDD(r.x[i]);
+      c.update_weights(r.x.data());
+      refined = c.mixed_refine(t, tolerance, 10);
+    }
+    for (int i = 0; i < n; ++i) d.xtry[i] = refined ? c.v_dd[i] : ComplexDD(r.x[i]);
+    converged = d.newton_refine(d.xtry.data(), ComplexDD(t), tolerance, 6, options_.refine_noise_below);
     if (converged) {
       for (int i = 0; i < n; ++i) r.x[i] = to_double(d.xtry[i]);
       c.measure(r.x.data(), t, r.residual, r.condition);

@@ -1,8 +1,10 @@
 #include "synthesis/synthesize.h"
 
 #include <algorithm>
+#include <chrono>
 #include <limits>
 
+#include "homotopy/distinct_endpoints.h"
 #include "homotopy/parameter_homotopy.h"
 #include "homotopy/solution_store.h"
 #include "mechanism/symmetry.h"
@@ -15,8 +17,17 @@ homotopy::TrackerOptions SynthesisOptions::first_tracker_options() {
   // Generic parameters to a generic point of the arc: as loose as monodromy's tracking
   // (GenericSetOptions::monodromy_tracker_options); a jump is caught as a duplicate endpoint.
   homotopy::TrackerOptions o;
-  o.predictor_target = 1e-3;
-  o.max_first_correction = 0.05;
+  // Every endpoint of the first stretch is a nonsingular solution at a generic point, one per orbit, so a
+  // path that jumps lands on another path's point (or on a member of its orbit) and both are retracked
+  // (first_retry_tracker): the step control can be loose. On 2000 paths of planted case 0 (one core,
+  // steps and rejections a path, paths ending elsewhere than at a 1000 times tighter predictor target):
+  // predictor 1e-3, update 0.05, corrector 1e-9: 110 steps (14 rejected), 0.72 ms, none elsewhere;
+  // 3e-3, 0.1, 1e-6: 90 steps (11 rejected), 0.53 ms, 7 elsewhere and 5 failed, all of them retracked.
+  // A corrector of 1e-9 rejected steps whose updates still contracted after 5 iterations
+  // (docs/benchmarks.md, "Tenth session").
+  o.predictor_target = 3e-3;
+  o.max_first_correction = 0.1;
+  o.newton_tolerance = 1e-6;
   o.endgame_start = 1e-6;
   // Every endpoint there is nonsingular: kept straight, whatever its condition (refinement checks it), not
   // circled (7% of the first stretch's time on 24,000 paths, the same endpoints).
@@ -101,6 +112,18 @@ homotopy::TrackerOptions SynthesisOptions::task_space_tracker_options() {
   return o;
 }
 
+homotopy::TrackerOptions SynthesisOptions::task_space_quick_tracker_options() {
+  // The task-space final tracker with steps aimed 10 times looser: 61 steps a path against 95 and 0.37 ms
+  // against 0.56 on 2000 paths of planted case 0, the same finite endpoints (one path ended on another's:
+  // a duplicate, retracked by the jump pass). Nothing it does not end finite is lost: a path that jumped
+  // onto a track to infinity or to a singular point ends there as the track's own path does, so every
+  // such path is tracked again with task_space_final_tracker (synthesize).
+  homotopy::TrackerOptions o = task_space_tracker_options();
+  o.predictor_target = 1e-4;
+  o.max_first_correction = 1e-2;
+  return o;
+}
+
 homotopy::TrackerOptions SynthesisOptions::jump_tracker_options() {
   // The careful tracker with steps aimed 100 times tighter (about 2.5 times the steps) and a budget to
   // match, in double-double where double fails: for the few paths that jumped.
@@ -132,6 +155,7 @@ homotopy::TrackerOptions SynthesisOptions::preimage_tracker_options() {
 }
 
 SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& generic, const SynthesisOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
   const TrackingSpace space(generic);
   const bool task_space = generic.task_space;
   const homotopy::TrackerOptions& final_tracker = task_space ? options.task_space_final_tracker : options.final_tracker;
@@ -152,9 +176,11 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   auto& summary = result.summary;
 
   // First stretch: the set's parameters to the route's middle point, where the final stretch starts
-  // (synthesis/route.h). Every solution there is isolated
-  // and nonsingular, so two paths that arrive in one orbit mean a jump: both are retracked, as are the
-  // (rare) failures, with the tracker's defaults.
+  // (synthesis/route.h). Every solution there is isolated and nonsingular, so two paths that arrive in one
+  // orbit mean a jump (homotopy/distinct_endpoints.h): both are retracked, as are the (rare) failures,
+  // with the tracker's defaults (first_retry_tracker), round by round until no two paths share an orbit.
+  // With the loose first tracker planted case 0 had 9 chains of jumps that one round left (docs/
+  // benchmarks.md, "Tenth session").
   const std::size_t num_paths = starts.size();
   std::vector<Complex> near(10 * num_paths);
   std::vector<std::uint8_t> arrived(num_paths, 0);
@@ -162,9 +188,6 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   std::size_t failed = 0, at_infinity = 0, singular = 0;
   const homotopy::ParameterHomotopy first(system, route.first_stretch.from, route.first_stretch.to,
                                           route.first_stretch.gamma);
-  homotopy::SolutionStore near_store(10, options.duplicate_tolerance);
-  std::vector<std::size_t> near_owner;  // path of each stored point
-  std::vector<Complex> near_orbit(60);
   homotopy::SolveSummary s1 = homotopy::track_paths(
       first, num_paths,
       [&](std::size_t path, Complex* x) { std::copy(starts[path].begin(), starts[path].end(), x); }, solve,
@@ -173,44 +196,42 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
         if (!homotopy::is_success(r.code)) return retrack.push_back(e.path);
         std::copy(r.x.begin(), r.x.end(), near.begin() + static_cast<std::ptrdiff_t>(10 * e.path));
         arrived[e.path] = 1;
-        // A path that jumped onto a group image of another path's track lands on no stored point but on
-        // a member of its orbit: every member is looked up (the store holds the paths' own points).
-        const int members = group.orbit(r.x.data(), near_orbit.data()) ? 6 : 1;
-        std::size_t index = homotopy::SolutionStore::npos;
-        for (int k = 0; k < members && index == homotopy::SolutionStore::npos; ++k)
-          index = near_store.find(near_orbit.data() + 10 * k);
-        if (index == homotopy::SolutionStore::npos) {
-          near_store.insert(r.x.data());
-          return near_owner.push_back(e.path);
-        }
-        retrack.push_back(e.path);
-        if (arrived[near_owner[index]] == 1) retrack.push_back(near_owner[index]), arrived[near_owner[index]] = 2;
       });
-  std::sort(retrack.begin(), retrack.end());
+  double seconds_retracks = 0;
+  std::size_t double_double_retracks = 0;
   solve.tracker = options.first_retry_tracker;
-  homotopy::SolveSummary s1b = homotopy::track_paths(
-      first, retrack.size(),
-      [&](std::size_t i, Complex* x) { std::copy(starts[retrack[i]].begin(), starts[retrack[i]].end(), x); }, solve,
-      [&](const homotopy::Endpoint& e) {
-        const std::size_t path = retrack[e.path];
-        const auto& r = e.result;
-        arrived[path] = 0;
-        if (homotopy::is_success(r.code)) {
-          std::copy(r.x.begin(), r.x.end(), near.begin() + static_cast<std::ptrdiff_t>(10 * path));
-          arrived[path] = 1;
-        } else if (r.code == homotopy::PathCode::at_infinity) {
-          ++at_infinity;
-        } else if (r.code == homotopy::PathCode::singular) {
-          ++singular;
-        } else {
-          ++failed;
-        }
+  std::vector<homotopy::PathCode> retrack_code(num_paths, homotopy::PathCode::success);
+  const homotopy::RetrackRounds rounds = homotopy::retrack_until_distinct(
+      10, retrack, near, arrived, &group, options.duplicate_tolerance, [&](const std::vector<std::size_t>& paths) {
+        const homotopy::SolveSummary round = homotopy::track_paths(
+            first, paths.size(),
+            [&](std::size_t i, Complex* x) { std::copy(starts[paths[i]].begin(), starts[paths[i]].end(), x); },
+            solve, [&](const homotopy::Endpoint& e) {
+              const std::size_t path = paths[e.path];
+              const auto& r = e.result;
+              arrived[path] = homotopy::is_success(r.code) ? 1 : 0;
+              retrack_code[path] = r.code;
+              if (arrived[path])
+                std::copy(r.x.begin(), r.x.end(), near.begin() + static_cast<std::ptrdiff_t>(10 * path));
+            });
+        seconds_retracks += round.seconds;
+        double_double_retracks += round.double_double;
       });
+  for (const homotopy::PathCode code : retrack_code) {
+    if (homotopy::is_success(code)) continue;
+    if (code == homotopy::PathCode::at_infinity) {
+      ++at_infinity;
+    } else if (code == homotopy::PathCode::singular) {
+      ++singular;
+    } else {
+      ++failed;
+    }
+  }
+  summary.first_retracked = rounds.paths;
   std::vector<std::size_t> near_path;
   for (std::size_t path = 0; path < num_paths; ++path)
     if (arrived[path]) near_path.push_back(path);
-  summary.first_retracked = retrack.size();
-  summary.seconds_first = s1.seconds + s1b.seconds;
+  summary.seconds_first = s1.seconds + seconds_retracks;
 
   // Final stretch: into the task in double (residuals in double-double where round-off shows, diverging
   // paths stopped by the valuation test or the stop norm); then the paths that stopped short, from where
@@ -296,7 +317,6 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   std::vector<std::size_t> retry;  // indices into near_path
   std::vector<Complex> retry_x;    // where each stopped, 10 values a path
   std::vector<Complex> retry_t;
-  solve.tracker = final_tracker;
   // The start of the i-th path of a pass over the final stretch: the middle point of path paths[i].
   auto start_at = [&](const std::vector<std::size_t>& paths) {
     return [&, paths_ptr = &paths](std::size_t i, Complex* x) {
@@ -304,15 +324,41 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
       std::copy(from, from + 10, x);
     };
   };
+  auto stopped_short = [&](const homotopy::PathResult& r, std::size_t i) {
+    retry.push_back(i);
+    retry_x.insert(retry_x.end(), r.x.begin(), r.x.end());
+    retry_t.push_back(r.t);
+  };
+  // From a task-space set nearly every path ends finite: a quick pass first (task_space_quick_tracker),
+  // then the careful one for the paths it did not end finite. A path that stopped short goes to the retry
+  // as from the careful pass; whatever the retry does not end finite is tracked over the whole stretch
+  // again with the careful tracker (below), so a path that jumped in the quick pass is caught either way.
+  std::vector<std::size_t> careful;  // indices into near_path
+  homotopy::SolveSummary s2q;
+  if (task_space) {
+    solve.tracker = options.task_space_quick_tracker;
+    s2q = homotopy::track_paths(
+        final_stretch, near_path.size(), start_at(near_path), solve, [&](const homotopy::Endpoint& e) {
+          const auto& r = e.result;
+          if (r.code == homotopy::PathCode::success) return accept(r, near_path[e.path]);
+          if (classify_stopped(r) == Stopped::short_of_task) return stopped_short(r, e.path);
+          careful.push_back(e.path);
+        });
+    std::sort(careful.begin(), careful.end());
+  } else {
+    careful.reserve(near_path.size());
+    for (std::size_t i = 0; i < near_path.size(); ++i) careful.push_back(i);
+  }
+  std::vector<std::size_t> careful_paths(careful.size());
+  for (std::size_t k = 0; k < careful.size(); ++k) careful_paths[k] = near_path[careful[k]];
+  solve.tracker = final_tracker;
   homotopy::SolveSummary s2 = homotopy::track_paths(
-      final_stretch, near_path.size(), start_at(near_path), solve, [&](const homotopy::Endpoint& e) {
+      final_stretch, careful.size(), start_at(careful_paths), solve, [&](const homotopy::Endpoint& e) {
         const auto& r = e.result;
-        if (r.code == homotopy::PathCode::success) return accept(r, near_path[e.path]);
+        if (r.code == homotopy::PathCode::success) return accept(r, careful_paths[e.path]);
         const Stopped how = classify_stopped(r);
         if (how != Stopped::short_of_task) return count_stopped(r, how);
-        retry.push_back(e.path);
-        retry_x.insert(retry_x.end(), r.x.begin(), r.x.end());
-        retry_t.push_back(r.t);
+        stopped_short(r, careful[e.path]);
       });
   // The retry starts where the path stopped (a planted linkage of condition 1.7e12 was lost when it
   // retracked the whole stretch: its path stopped at t = 2e-12 short of it in double, and from there the
@@ -383,8 +429,10 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   }
   for (std::size_t j = 0; j < result.linkages.size(); ++j) result.linkages[j].path = orbit_path[linkage_orbit[j]];
   summary.jump_retracked = jumped.size();
+  summary.final_careful = task_space ? careful.size() : 0;
   summary.final_retried = retry.size();
-  summary.seconds_final = s2.seconds + s3.seconds + s4.seconds + s5.seconds;
+  summary.seconds_final = s2q.seconds + s2.seconds + s3.seconds + s4.seconds + s5.seconds;
+  summary.seconds_final_careful = task_space ? s2.seconds : 0;
   summary.seconds_final_retries = s3.seconds + s4.seconds;
   summary.seconds_final_jumps = s5.seconds;
   summary.paths = starts.size();
@@ -394,9 +442,10 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   summary.singular = singular;
   summary.failed = failed;
   summary.double_double =
-      s1.double_double + s1b.double_double + s2.double_double + s3.double_double + s4.double_double +
+      s1.double_double + double_double_retracks + s2q.double_double + s2.double_double + s3.double_double + s4.double_double +
       s5.double_double;
-  summary.seconds = summary.seconds_first + summary.seconds_final;
+  // The whole call: the passes and what lies between them (the collision scans, the orbit stores).
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }
 

@@ -44,6 +44,10 @@ struct SynthesisOptions {
   // planted_synthesis_bench, docs/benchmarks.md), and planted case 16's more than 10,000 once the final
   // tracker hands crawling paths over early (TrackerOptions::max_noisy_rejections).
   homotopy::TrackerOptions task_space_final_tracker = task_space_tracker_options();
+  // The quick first pass over the final stretch from a task-space set; the paths it does not end finite
+  // are tracked again with task_space_final_tracker (a path that jumped onto a track to infinity or to a
+  // singular point ends there too, and only a duplicate finite endpoint would show it).
+  homotopy::TrackerOptions task_space_quick_tracker = task_space_quick_tracker_options();
   int task_space_retry_max_steps = 30000;
   // Both paths of every duplicate (two paths that ended in one orbit) are tracked over the final stretch
   // once more with this.
@@ -61,6 +65,7 @@ struct SynthesisOptions {
   static homotopy::TrackerOptions jump_tracker_options();
   static homotopy::TrackerOptions task_space_tracker_options();
   static homotopy::TrackerOptions task_space_jump_tracker_options();
+  static homotopy::TrackerOptions task_space_quick_tracker_options();
   // From a task back to the generic parameters (synthesis::planted_preimage): the careful tracker with its
   // double-double pass and 20,000 steps, and without the tests for paths to infinity (a generic target
   // has no endpoint there).
@@ -74,16 +79,18 @@ struct SynthesisSummary {
   std::size_t at_infinity = 0, singular = 0, failed = 0;  // paths
   std::size_t double_double = 0;       // paths retracked in double-double
   std::size_t first_retracked = 0;     // first-stretch paths retracked (failed, or landed on another's point)
+  std::size_t final_careful = 0;       // final-stretch paths the quick pass left to the careful one
   std::size_t final_retried = 0;       // final-stretch paths retried from where they stopped
   // Paths whose finite nonsingular endpoint another path had reached first (counted in neither
   // finite_nonsingular nor the other columns), after both paths of each were retracked with tighter step
   // control (jump_retracked of them): each is a path that jumped, and a solution missed.
   std::size_t duplicate_paths = 0;
   std::size_t jump_retracked = 0;
-  double seconds = 0;
-  double seconds_first = 0, seconds_final = 0;  // the two stretches (retries included)
-  // Of seconds_final: the retries of paths that stopped short of the task, and the jump pass.
-  double seconds_final_retries = 0, seconds_final_jumps = 0;
+  double seconds = 0;  // the whole synthesis, wall clock
+  double seconds_first = 0, seconds_final = 0;  // the two stretches' tracking (retries included)
+  // Of seconds_final: the careful pass (from a task-space set, over the paths the quick pass did not end
+  // finite), the retries of paths that stopped short of the task, and the jump pass.
+  double seconds_final_careful = 0, seconds_final_retries = 0, seconds_final_jumps = 0;
 };
 
 struct PhysicalSolution {
