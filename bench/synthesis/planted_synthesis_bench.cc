@@ -176,9 +176,9 @@ int main(int argc, char** argv) {
                 s.duplicate_paths,
                 s.double_double, s.seconds,
                 static_cast<double>(s.paths) / s.seconds, hit ? "found" : "MISSED", hit ? condition : exact.condition);
-    std::printf("     stretches: first %.1f s (%zu retracked), final %.1f s (%zu careful in %.1f s, %zu retried in %.1f s, "
+    std::printf("     stretches: first %.1f s (%zu retracked, %zu still colliding), final %.1f s (%zu careful in %.1f s, %zu retried in %.1f s, "
                 "%zu jump-retracked in %.1f s)\n",
-                s.seconds_first, s.first_retracked, s.seconds_final, s.final_careful, s.seconds_final_careful,
+                s.seconds_first, s.first_retracked, s.first_colliding, s.seconds_final, s.final_careful, s.seconds_final_careful,
                 s.final_retried, s.seconds_final_retries, s.jump_retracked, s.seconds_final_jumps);
     for (const auto& d : result.duplicates)
       std::printf("     duplicate: path %zu on the point of path %zu, distance %.1e, condition %.1e\n", d.path,

@@ -44,6 +44,16 @@ homotopy::TrackerOptions SynthesisOptions::first_tracker_options() {
   return o;
 }
 
+homotopy::TrackerOptions SynthesisOptions::first_tight_tracker_options() {
+  // The defaults with steps aimed 1000 times tighter (first_retry_tracker: 1e-4), double-double where
+  // double fails: for the few pairs of paths that the retry tracker too ended in one orbit.
+  homotopy::TrackerOptions o;
+  o.predictor_target = 1e-7;
+  o.max_first_correction = 1e-4;
+  o.max_steps = 40000;
+  return o;
+}
+
 homotopy::TrackerOptions SynthesisOptions::careful_tracker_options() {
   homotopy::TrackerOptions o;
   // Measured on planted tasks (bench/synthesis/planted_synthesis_bench, docs/benchmarks.md): from 1e-7
@@ -201,22 +211,32 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   std::size_t double_double_retracks = 0;
   solve.tracker = options.first_retry_tracker;
   std::vector<homotopy::PathCode> retrack_code(num_paths, homotopy::PathCode::success);
-  const homotopy::RetrackRounds rounds = homotopy::retrack_until_distinct(
-      10, retrack, near, arrived, &group, options.duplicate_tolerance, [&](const std::vector<std::size_t>& paths) {
-        const homotopy::SolveSummary round = homotopy::track_paths(
-            first, paths.size(),
-            [&](std::size_t i, Complex* x) { std::copy(starts[paths[i]].begin(), starts[paths[i]].end(), x); },
-            solve, [&](const homotopy::Endpoint& e) {
-              const std::size_t path = paths[e.path];
-              const auto& r = e.result;
-              arrived[path] = homotopy::is_success(r.code) ? 1 : 0;
-              retrack_code[path] = r.code;
-              if (arrived[path])
-                std::copy(r.x.begin(), r.x.end(), near.begin() + static_cast<std::ptrdiff_t>(10 * path));
-            });
-        seconds_retracks += round.seconds;
-        double_double_retracks += round.double_double;
-      });
+  auto track_again = [&](const std::vector<std::size_t>& paths) {
+    const homotopy::SolveSummary round = homotopy::track_paths(
+        first, paths.size(),
+        [&](std::size_t i, Complex* x) { std::copy(starts[paths[i]].begin(), starts[paths[i]].end(), x); }, solve,
+        [&](const homotopy::Endpoint& e) {
+          const std::size_t path = paths[e.path];
+          const auto& r = e.result;
+          arrived[path] = homotopy::is_success(r.code) ? 1 : 0;
+          retrack_code[path] = r.code;
+          if (arrived[path]) std::copy(r.x.begin(), r.x.end(), near.begin() + static_cast<std::ptrdiff_t>(10 * path));
+        });
+    seconds_retracks += round.seconds;
+    double_double_retracks += round.double_double;
+  };
+  const homotopy::RetrackRounds rounds =
+      homotopy::retrack_until_distinct(10, retrack, near, arrived, &group, options.duplicate_tolerance, track_again);
+  summary.first_retracked = rounds.paths;
+  // Paths the retry tracker too ended in one orbit (3 pairs in planted case 0): once more with tight steps.
+  std::vector<std::size_t> colliding = homotopy::colliding_paths(10, near, arrived, &group, options.duplicate_tolerance);
+  if (!colliding.empty()) {
+    solve.tracker = options.first_tight_tracker;
+    track_again(colliding);
+    summary.first_retracked += colliding.size();
+    colliding = homotopy::colliding_paths(10, near, arrived, &group, options.duplicate_tolerance);
+  }
+  summary.first_colliding = colliding.size();
   for (const homotopy::PathCode code : retrack_code) {
     if (homotopy::is_success(code)) continue;
     if (code == homotopy::PathCode::at_infinity) {
@@ -227,7 +247,6 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
       ++failed;
     }
   }
-  summary.first_retracked = rounds.paths;
   std::vector<std::size_t> near_path;
   for (std::size_t path = 0; path < num_paths; ++path)
     if (arrived[path]) near_path.push_back(path);

@@ -34,6 +34,8 @@ struct SynthesisOptions {
   int retry_max_steps = 3000;          // per pass, in the retry (double, then double-double) of a stopped path
   homotopy::TrackerOptions tracker = first_tracker_options();  // the first stretch
   homotopy::TrackerOptions first_retry_tracker;                // first-stretch failures and duplicates
+  // First-stretch paths that the retry tracker too ended in one orbit.
+  homotopy::TrackerOptions first_tight_tracker = first_tight_tracker_options();
   // The final stretch. A path that ends beyond its stop_norm (|x|_inf, |AB| = 1), or runs out of steps
   // beyond its large_norm, is counted at infinity, not retried (careful_tracker_options).
   homotopy::TrackerOptions final_tracker = careful_tracker_options();
@@ -61,6 +63,7 @@ struct SynthesisOptions {
   homotopy::RemoteTracking* remote = nullptr;
 
   static homotopy::TrackerOptions first_tracker_options();
+  static homotopy::TrackerOptions first_tight_tracker_options();
   static homotopy::TrackerOptions careful_tracker_options();
   static homotopy::TrackerOptions jump_tracker_options();
   static homotopy::TrackerOptions task_space_tracker_options();
@@ -79,6 +82,7 @@ struct SynthesisSummary {
   std::size_t at_infinity = 0, singular = 0, failed = 0;  // paths
   std::size_t double_double = 0;       // paths retracked in double-double
   std::size_t first_retracked = 0;     // first-stretch paths retracked (failed, or landed on another's point)
+  std::size_t first_colliding = 0;     // first-stretch paths that still share an orbit after their retrack
   std::size_t final_careful = 0;       // final-stretch paths the quick pass left to the careful one
   std::size_t final_retried = 0;       // final-stretch paths retried from where they stopped
   // Paths whose finite nonsingular endpoint another path had reached first (counted in neither
