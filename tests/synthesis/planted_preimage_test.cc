@@ -73,9 +73,12 @@ TEST(PlantedPreimage, SynthesisFromThePreimageReturnsThePlantedLinkage) {
   const SynthesisResult doubled = synthesize(task, twice, options);
   EXPECT_EQ(doubled.summary.paths, 2u);
   // The second path reaches a group image of the first one's point already in the first stretch, where
-  // every member of an orbit is looked up: both are retracked there.
-  EXPECT_EQ(doubled.summary.first_retracked, 2u);
+  // every member of an orbit is looked up: both are retracked there, with the retry tracker and then with
+  // the tight one, and still share the orbit.
+  EXPECT_EQ(doubled.summary.first_retracked, 4u);
+  EXPECT_EQ(doubled.summary.first_colliding, 2u);
   EXPECT_EQ(result.summary.first_retracked, 0u);
+  EXPECT_EQ(result.summary.first_colliding, 0u);
   EXPECT_EQ(doubled.summary.duplicate_paths, 1u);
   EXPECT_EQ(doubled.summary.jump_retracked, 2u);
   // The arrival is recorded: the second path, at the first one's point (one orbit: the same point up to
