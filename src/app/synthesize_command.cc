@@ -83,6 +83,8 @@ void run_synthesize(const SynthesizeFlags& flags) {
                       {"double_double", s.double_double},
                       {"duplicate_paths", s.duplicate_paths},
                       {"jump_retracked", s.jump_retracked},
+                      {"first_retracked", s.first_retracked},
+                      {"first_colliding", s.first_colliding},
                       {"seconds", s.seconds},
                       {"mpi_ranks", mpi_session().size()},
                       {"tracked_on_other_ranks", remote ? remote->paths_tracked() : 0},

@@ -228,12 +228,19 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   const homotopy::RetrackRounds rounds =
       homotopy::retrack_until_distinct(10, retrack, near, arrived, &group, options.duplicate_tolerance, track_again);
   summary.first_retracked = rounds.paths;
-  // Paths the retry tracker too ended in one orbit (3 pairs in planted case 0): once more with tight steps.
+  // Paths the retry tracker too ended in one orbit (3 pairs in planted case 0), or failed on: once more
+  // with tight steps. A failure there is a solution at the middle point that no path reaches (planted
+  // case 16 lost an orbit so).
   std::vector<std::size_t> colliding = homotopy::colliding_paths(10, near, arrived, &group, options.duplicate_tolerance);
-  if (!colliding.empty()) {
+  std::vector<std::size_t> tight = colliding;
+  for (std::size_t path = 0; path < num_paths; ++path)
+    if (!homotopy::is_success(retrack_code[path])) tight.push_back(path);
+  std::sort(tight.begin(), tight.end());
+  tight.erase(std::unique(tight.begin(), tight.end()), tight.end());
+  if (!tight.empty()) {
     solve.tracker = options.first_tight_tracker;
-    track_again(colliding);
-    summary.first_retracked += colliding.size();
+    track_again(tight);
+    summary.first_retracked += tight.size();
     colliding = homotopy::colliding_paths(10, near, arrived, &group, options.duplicate_tolerance);
   }
   summary.first_colliding = colliding.size();

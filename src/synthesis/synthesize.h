@@ -34,7 +34,7 @@ struct SynthesisOptions {
   int retry_max_steps = 3000;          // per pass, in the retry (double, then double-double) of a stopped path
   homotopy::TrackerOptions tracker = first_tracker_options();  // the first stretch
   homotopy::TrackerOptions first_retry_tracker;                // first-stretch failures and duplicates
-  // First-stretch paths that the retry tracker too ended in one orbit.
+  // First-stretch paths that the retry tracker too ended in one orbit, or failed on.
   homotopy::TrackerOptions first_tight_tracker = first_tight_tracker_options();
   // The final stretch. A path that ends beyond its stop_norm (|x|_inf, |AB| = 1), or runs out of steps
   // beyond its large_norm, is counted at infinity, not retried (careful_tracker_options).
