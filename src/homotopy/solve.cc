@@ -297,14 +297,16 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
   }();
   auto local_worker = [&] { use_lanes ? lane_worker() : worker(); };
 
-  // One per remote slot: the same paths, tracked there (PathJob of the same homotopy).
-  auto proxy = [&](int slot) {
+  // One per remote slot: the same paths, tracked there (PathJob of the same homotopy). Each slot's first
+  // batch is claimed before any thread starts: four local lanes a thread claimed every path of a short
+  // run before a remote rank's first round trip, and the other ranks got none.
+  auto proxy = [&](int slot, std::pair<std::size_t, std::size_t> reserved) {
     std::vector<Complex> x0(max_batch * static_cast<std::size_t>(n));
     std::vector<PathJob> jobs(max_batch);
     std::vector<PathResult> results(max_batch);
     std::vector<Endpoint> done;
-    for (;;) {
-      const auto [first, last] = claim(max_batch);
+    for (bool first_batch = true;; first_batch = false) {
+      const auto [first, last] = first_batch ? reserved : claim(max_batch);
       if (first == last) return;
       const std::size_t count = last - first;
       try {
@@ -327,8 +329,13 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
     }
   };
 
+  std::vector<std::pair<std::size_t, std::size_t>> reserved(static_cast<std::size_t>(num_slots));
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (auto& batch : reserved) batch = claim_locked(max_batch);
+  }
   std::vector<std::thread> threads;
-  for (int slot = 0; slot < num_slots; ++slot) threads.emplace_back(proxy, slot);
+  for (int slot = 0; slot < num_slots; ++slot) threads.emplace_back(proxy, slot, reserved[static_cast<std::size_t>(slot)]);
   for (int i = 1; i < num_threads; ++i) threads.emplace_back(local_worker);
   local_worker();
   for (auto& t : threads) t.join();
