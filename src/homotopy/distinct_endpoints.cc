@@ -5,26 +5,9 @@
 #include <limits>
 #include <random>
 
+#include "homotopy/solution_store.h"
+
 namespace sixbar::homotopy {
-
-namespace {
-
-// max(1, |x|_inf^2)
-double scale2_of(const Complex* x, int n) {
-  double m = 1;
-  for (int k = 0; k < n; ++k) m = std::max(m, std::norm(x[k]));
-  return m;
-}
-
-// SolutionStore's equality: max_k |a_k - b_k| <= tolerance max(1, |a|_inf, |b|_inf).
-bool same(const Complex* a, const Complex* b, int n, double tolerance) {
-  const double tol2 = tolerance * tolerance * std::max(scale2_of(a, n), scale2_of(b, n));
-  for (int k = 0; k < n; ++k)
-    if (!(std::norm(a[k] - b[k]) <= tol2)) return false;
-  return true;
-}
-
-}  // namespace
 
 // Each point gets two keys that are the same for every member of its orbit: the smallest of Re(w . m)
 // over the members m, over the orbit's largest coordinate, for two fixed random w. Two paths in one orbit
@@ -60,9 +43,8 @@ std::vector<std::size_t> colliding_paths(int n, const std::vector<Complex>& poin
   for (std::size_t path = 0; path < arrived.size(); ++path) {
     if (!arrived[path]) continue;
     const int members = members_of(path);
-    double scale2 = 1, key1 = std::numeric_limits<double>::infinity(), key2 = key1;
-    for (int m = 0; m < members; ++m) scale2 = std::max(scale2, scale2_of(orbit.data() + dimension * m, n));
-    const double scale = std::sqrt(scale2);
+    double scale = 1, key1 = std::numeric_limits<double>::infinity(), key2 = key1;
+    for (int m = 0; m < members; ++m) scale = std::max(scale, SolutionStore::scale(orbit.data() + dimension * m, n));
     for (int m = 0; m < members; ++m) {
       Complex dot1 = 0, dot2 = 0;
       for (std::size_t k = 0; k < dimension; ++k) {
@@ -83,7 +65,7 @@ std::vector<std::size_t> colliding_paths(int n, const std::vector<Complex>& poin
   auto in_orbit_of = [&](std::size_t path, const Complex* y) {
     const int members = members_of(path);
     for (int m = 0; m < members; ++m)
-      if (same(orbit.data() + dimension * m, y, n, tolerance)) return true;
+      if (SolutionStore::equal(orbit.data() + dimension * m, y, n, tolerance)) return true;
     return false;
   };
   std::vector<std::size_t> colliding;

@@ -5,15 +5,11 @@
 #include <random>
 
 namespace sixbar::homotopy {
-namespace {
-
-double scale_of(const Complex* x, int n) {
-  double s = 1.0;
-  for (int k = 0; k < n; ++k) s = std::max(s, std::abs(x[k]));
-  return s;
+double SolutionStore::scale(const Complex* x, int n) {
+  double s2 = 1.0;
+  for (int k = 0; k < n; ++k) s2 = std::max(s2, std::norm(x[k]));
+  return std::sqrt(s2);
 }
-
-}  // namespace
 
 SolutionStore::SolutionStore(int n, double tolerance) : n_(n), tolerance_(tolerance), weights_(n) {
   std::mt19937_64 rng(0x5eedb0a7);
@@ -29,18 +25,21 @@ SolutionStore::SolutionStore(int n, double tolerance) : n_(n), tolerance_(tolera
 }
 
 std::int64_t SolutionStore::bucket(const Complex* x) const {
-  double s = scale_of(x, n_);
+  double s = scale(x, n_);
   double proj = 0;
   for (int k = 0; k < n_; ++k) proj += (weights_[k] * x[k]).real();
   return static_cast<std::int64_t>(std::floor(proj / s / cell_));
 }
 
-bool SolutionStore::same(const Complex* a, const Complex* b) const {
-  double tol = tolerance_ * std::max(scale_of(a, n_), scale_of(b, n_));
-  for (int k = 0; k < n_; ++k)
-    if (std::abs(a[k] - b[k]) > tol) return false;
+bool SolutionStore::equal(const Complex* a, const Complex* b, int n, double tolerance) {
+  const double tol = tolerance * std::max(scale(a, n), scale(b, n));
+  const double tol2 = tol * tol;
+  for (int k = 0; k < n; ++k)
+    if (!(std::norm(a[k] - b[k]) <= tol2)) return false;
   return true;
 }
+
+bool SolutionStore::same(const Complex* a, const Complex* b) const { return equal(a, b, n_, tolerance_); }
 
 std::size_t SolutionStore::find(const Complex* x) const {
   if (!std::isfinite(x[0].real())) return npos;

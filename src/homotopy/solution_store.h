@@ -29,6 +29,11 @@ class SolutionStore {
 
   void reserve(std::size_t count);
 
+  // The store's equality of two points of C^n: max_k |a_k - b_k| <= tolerance max(scale(a), scale(b)),
+  // with scale(x) = max(1, |x|_inf).
+  static bool equal(const Complex* a, const Complex* b, int n, double tolerance);
+  static double scale(const Complex* x, int n);
+
  private:
   std::int64_t bucket(const Complex* x) const;
   bool same(const Complex* a, const Complex* b) const;
