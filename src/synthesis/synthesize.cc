@@ -46,7 +46,8 @@ homotopy::TrackerOptions SynthesisOptions::first_tracker_options() {
 
 homotopy::TrackerOptions SynthesisOptions::first_tight_tracker_options() {
   // The defaults with steps aimed 1000 times tighter (first_retry_tracker: 1e-4), double-double where
-  // double fails: for the few pairs of paths that the retry tracker too ended in one orbit.
+  // double fails: for the few pairs of paths that the retry tracker too ended in one orbit, and the
+  // paths it failed on.
   homotopy::TrackerOptions o;
   o.predictor_target = 1e-7;
   o.max_first_correction = 1e-4;
