@@ -16,16 +16,15 @@ void store_lanes(const L& v, int count, S* out) {
   for (int lane = 0; lane < count; ++lane) out[lane] = v.lane(lane);
 }
 
-}  // namespace
-
-void evaluate_stephenson_lanes(const Complex* x, const PositionLanes* groups, Complex* f, Complex* jx, Complex* fdp) {
+template <class S, class L>
+void evaluate_lanes(const S* x, const PositionLanesT<L>* groups, S* f, S* jx, S* fdp) {
   constexpr int n = 10;
-  Lanes xl[n];
-  for (int k = 0; k < n; ++k) xl[k] = Lanes(x[k]);
+  L xl[n];
+  for (int k = 0; k < n; ++k) xl[k] = broadcast_lanes(x[k]);
   for (int g = 0; g < kLaneGroups; ++g) {
-    const PositionLanes& P = groups[g];
-    Lanes dx[n], dp[4];
-    const Lanes e = stephenson_equation(xl, P.Q, P.S, P.Qb, P.Sb, jx ? dx : nullptr, fdp ? dp : nullptr);
+    const PositionLanesT<L>& P = groups[g];
+    L dx[n], dp[4];
+    const L e = stephenson_equation(xl, P.Q, P.S, P.Qb, P.Sb, jx ? dx : nullptr, fdp ? dp : nullptr);
     const int first = 4 * g, count = std::min(4, kPositions - first);
     store_lanes(e, count, f + first);
     if (jx)
@@ -34,16 +33,15 @@ void evaluate_stephenson_lanes(const Complex* x, const PositionLanes* groups, Co
   }
 }
 
-void evaluate_stephenson_residual_lanes(const homotopy::ComplexDD* x, const PositionLanesDD* groups,
-                                        homotopy::ComplexDD* f) {
-  constexpr int n = 10;
-  homotopy::ComplexDDLanes xl[n];
-  for (int k = 0; k < n; ++k) xl[k] = homotopy::make_lanes(x[k], x[k], x[k], x[k]);
-  for (int g = 0; g < kLaneGroups; ++g) {
-    const PositionLanesDD& P = groups[g];
-    const int first = 4 * g, count = std::min(4, kPositions - first);
-    store_lanes(equation_parts(xl, P.Q, P.S, P.Qb, P.Sb).E, count, f + first);
-  }
+}  // namespace
+
+void evaluate_stephenson_lanes(const Complex* x, const PositionLanes* groups, Complex* f, Complex* jx, Complex* fdp) {
+  evaluate_lanes(x, groups, f, jx, fdp);
+}
+
+void evaluate_stephenson_lanes(const homotopy::ComplexDD* x, const PositionLanesDD* groups, homotopy::ComplexDD* f,
+                               homotopy::ComplexDD* jx, homotopy::ComplexDD* fdp) {
+  evaluate_lanes(x, groups, f, jx, fdp);
 }
 
 }  // namespace sixbar::mechanism

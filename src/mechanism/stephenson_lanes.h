@@ -1,7 +1,7 @@
 #pragma once
 // The Stephenson II system four positions at a time: positions 1-4, 5-8 and 9-10 (lanes 2 and 3 of the
-// last group repeat position 10, their results dropped), in double (homotopy::ComplexLanes<4>) and, for a
-// residual alone, in double-double (homotopy::ComplexDDLanes). The hot path of every parameter homotopy:
+// last group repeat position 10, their results dropped), in double (homotopy::ComplexLanes<4>) and in
+// double-double (homotopy::ComplexDDLanes). The hot path of every parameter homotopy:
 // SynthesisSystem fills the lanes from its 40 parameters, TaskSpaceSystem from its task-space coordinates
 // directly, without the 40 parameters in between.
 #include <complex>
@@ -36,11 +36,16 @@ inline homotopy::ComplexDDLanes load_lanes(const homotopy::ComplexDD* v, int k, 
                               v[k + 3 <= last ? k + 3 : last]);
 }
 
-// f = E_1..E_10 at x; jx (column-major 10 x 10) when non-null; fdp[i] = sum_l dE_i/dp_l dp_l when non-null.
+// x broadcast to the four lanes.
+inline Lanes broadcast_lanes(const std::complex<double>& x) { return Lanes(x); }
+inline homotopy::ComplexDDLanes broadcast_lanes(const homotopy::ComplexDD& x) { return homotopy::make_lanes(x, x, x, x); }
+
+// f = E_1..E_10 at x; jx (column-major 10 x 10) when non-null; fdp[i] = sum_l dE_i/dp_l dp_l when non-null
+// (the directions of the groups are read only then). In double, and in double-double for the second pass,
+// the refinement's Newton step and the corrector's residuals.
 void evaluate_stephenson_lanes(const std::complex<double>* x, const PositionLanes* groups, std::complex<double>* f,
                                std::complex<double>* jx, std::complex<double>* fdp);
-// f = E_1..E_10 at x in double-double (the directions of the groups are not read).
-void evaluate_stephenson_residual_lanes(const homotopy::ComplexDD* x, const PositionLanesDD* groups,
-                                        homotopy::ComplexDD* f);
+void evaluate_stephenson_lanes(const homotopy::ComplexDD* x, const PositionLanesDD* groups, homotopy::ComplexDD* f,
+                               homotopy::ComplexDD* jx, homotopy::ComplexDD* fdp);
 
 }  // namespace sixbar::mechanism

@@ -30,21 +30,6 @@ void evaluate_system(const T* x, const T* p, T* f, T* jx, T* jp) {
   }
 }
 
-template <class T>
-void evaluate_directional_system(const T* x, const T* p, const T* v, T* f, T* jx, T* fdp) {
-  constexpr int n = 10;
-  T dx[n], dp[4];
-  for (int j = 1; j <= kPositions; ++j) {
-    const int i = j - 1;
-    f[i] = stephenson_equation(x, p[index_Q(j)], p[index_S(j)], p[index_Qb(j)], p[index_Sb(j)],
-                               jx ? dx : nullptr, fdp ? dp : nullptr);
-    if (jx)
-      for (int k = 0; k < n; ++k) jx[i + n * k] = dx[k];
-    if (fdp)
-      fdp[i] = dp[0] * v[index_Q(j)] + dp[1] * v[index_S(j)] + dp[2] * v[index_Qb(j)] + dp[3] * v[index_Sb(j)];
-  }
-}
-
 // The 40 parameters (and a direction, when v is not null) into the lanes of the three groups, in double
 // or double-double.
 template <class S, class L>
@@ -78,11 +63,9 @@ void SynthesisSystem::evaluate_directional(const Complex* x, const Complex* p, c
 void SynthesisSystem::evaluate_directional(const homotopy::ComplexDD* x, const homotopy::ComplexDD* p,
                                            const homotopy::ComplexDD* dp, homotopy::ComplexDD* f,
                                            homotopy::ComplexDD* jx, homotopy::ComplexDD* fdp) const {
-  if (jx || fdp) return evaluate_directional_system(x, p, dp, f, jx, fdp);
-  // A residual alone (the corrector's in double-double): four positions at a time in lanes.
   PositionLanesDD groups[kLaneGroups];
-  parameter_lanes(p, static_cast<const homotopy::ComplexDD*>(nullptr), groups);
-  evaluate_stephenson_residual_lanes(x, groups, f);
+  parameter_lanes(p, fdp ? dp : nullptr, groups);
+  evaluate_stephenson_lanes(x, groups, f, jx, fdp);
 }
 
 void SynthesisSystem::evaluate(const Complex* x, const Complex* p, Complex* f, Complex* jx, Complex* jp) const {

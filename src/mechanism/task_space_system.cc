@@ -113,21 +113,6 @@ void TaskSpaceSystem::evaluate_impl(const S* x, const S* w, S* f, S* jx, S* jp) 
   }
 }
 
-template <class S>
-void TaskSpaceSystem::evaluate_directional_impl(const S* x, const S* w, const S* dw, S* f, S* jx, S* fdp) const {
-  S* p = scratch<S>(2 * kNumParameters + kU);
-  S* inv = p + kNumParameters;
-  S* dp = inv + kU;
-  to_parameters(w, p, inv);
-  const bool directional = dw && fdp;  // a residual alone (the corrector in double-double) needs no direction
-  if (directional)
-    for (int k = 0; k < kU; ++k) {
-      dp[k] = dw[k];
-      dp[kU + k] = (dw[kU + k] - p[kU + k] * dw[k]) * inv[k];
-    }
-  full_.evaluate_directional(x, p, directional ? dp : nullptr, f, jx, fdp);
-}
-
 void TaskSpaceSystem::evaluate(const Complex* x, const Complex* w, Complex* f, Complex* jx, Complex* jp) const {
   evaluate_impl(x, w, f, jx, jp);
 }
@@ -143,11 +128,9 @@ void TaskSpaceSystem::evaluate_directional(const Complex* x, const Complex* w, c
 }
 void TaskSpaceSystem::evaluate_directional(const ComplexDD* x, const ComplexDD* w, const ComplexDD* dw,
                                            ComplexDD* f, ComplexDD* jx, ComplexDD* fdp) const {
-  if (jx || fdp) return evaluate_directional_impl(x, w, dw, f, jx, fdp);
-  // A residual alone (the corrector's in double-double): the same lanes, without a direction.
   PositionLanesDD groups[kLaneGroups];
-  task_space_lanes(w, static_cast<const ComplexDD*>(nullptr), groups);
-  evaluate_stephenson_residual_lanes(x, groups, f);
+  task_space_lanes(w, fdp ? dw : nullptr, groups);
+  evaluate_stephenson_lanes(x, groups, f, jx, fdp);
 }
 
 }  // namespace sixbar::mechanism

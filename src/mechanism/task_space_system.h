@@ -51,8 +51,6 @@ class TaskSpaceSystem final : public homotopy::System {
  private:
   template <class S>
   void evaluate_impl(const S* x, const S* w, S* f, S* jx, S* jp) const;
-  template <class S>
-  void evaluate_directional_impl(const S* x, const S* w, const S* dw, S* f, S* jx, S* fdp) const;
 
   SynthesisSystem full_;
 };

@@ -104,27 +104,50 @@ TEST(TaskSpaceSystem, LaneEvaluationAgreesWithTheGenericOne) {
   }
 }
 
-// A residual alone in double-double (the noisy corrector's) goes through lanes of four (homotopy/dd_lanes.h)
-// in both systems; the generic template gives the same to double-double accuracy.
-TEST(TaskSpaceSystem, DoubleDoubleResidualInLanesAgreesWithTheGenericOne) {
+// Double-double goes through lanes of four (homotopy/dd_lanes.h) in both systems: a residual alone (the
+// noisy corrector's), and f with dF/dx and the directional dF/dw (the second pass, the refinement's
+// Newton step). The generic template gives the same to double-double accuracy, every entry (a lane or a
+// position mixed up shows here).
+TEST(TaskSpaceSystem, DoubleDoubleInLanesAgreesWithTheGenericOne) {
   std::mt19937_64 rng(44);
   const TaskSpaceSystem system;
   const SynthesisSystem full;
+  const auto close = [](const ComplexDD& a, const ComplexDD& b) {
+    return std::sqrt(homotopy::abs2(a - b)) <= 1e-28 * (1 + std::abs(static_cast<Complex>(b)));
+  };
   for (int trial = 0; trial < 3; ++trial) {
     const std::vector<Complex> w = random_coordinates(rng, trial == 0 ? 0.0 : 0.1);
-    std::vector<ComplexDD> xd(10), wd(w.begin(), w.end()), f(10), g(10), jx(100), jp(10 * kNumParameters);
+    std::vector<ComplexDD> xd(10), wd(w.begin(), w.end()), dw(kNumParameters), f(10), g(10), jx(100), jxg(100),
+        fdp(10), jp(10 * kNumParameters);
     for (auto& v : xd) v = ComplexDD(testing::random_complex(rng));
+    for (auto& v : dw) v = ComplexDD(testing::random_complex(rng));
+    system.evaluate(xd.data(), wd.data(), g.data(), jxg.data(), jp.data());  // the generic template
     system.evaluate_directional(xd.data(), wd.data(), nullptr, f.data(), nullptr, nullptr);
-    system.evaluate(xd.data(), wd.data(), g.data(), jx.data(), jp.data());  // the generic template
-    std::vector<ComplexDD> pd(kNumParameters), h(10), hg(10);
-    for (int k = 0; k < kNumParameters; ++k) pd[k] = ComplexDD(testing::random_complex(rng));
-    full.evaluate_directional(xd.data(), pd.data(), nullptr, h.data(), nullptr, nullptr);
-    full.evaluate(xd.data(), pd.data(), hg.data(), jx.data(), nullptr);
     for (int i = 0; i < 10; ++i) {
-      const double scale = 1 + std::abs(static_cast<Complex>(g[i])), scale_full = 1 + std::abs(static_cast<Complex>(hg[i]));
-      EXPECT_LE(std::sqrt(homotopy::abs2(f[i] - g[i])), 1e-28 * scale) << i;
-      EXPECT_LE(std::sqrt(homotopy::abs2(h[i] - hg[i])), 1e-28 * scale_full) << i;
+      EXPECT_TRUE(close(f[i], g[i])) << "residual " << i;
       EXPECT_GT(std::abs(static_cast<Complex>(g[i])), 0);
+    }
+    system.evaluate_directional(xd.data(), wd.data(), dw.data(), f.data(), jx.data(), fdp.data());
+    for (int i = 0; i < 10; ++i) {
+      ComplexDD contracted(0.0);
+      for (int k = 0; k < kNumParameters; ++k) contracted = contracted + jp[i + 10 * k] * dw[k];
+      EXPECT_TRUE(close(f[i], g[i])) << i;
+      EXPECT_TRUE(close(fdp[i], contracted)) << i;
+      for (int k = 0; k < 10; ++k) EXPECT_TRUE(close(jx[i + 10 * k], jxg[i + 10 * k])) << i << " " << k;
+    }
+    // The 40-parameter system, at a point off the task space.
+    std::vector<ComplexDD> pd(kNumParameters), h(10), hg(10), jxh(100), jph(10 * kNumParameters), hdp(10);
+    for (int k = 0; k < kNumParameters; ++k) pd[k] = ComplexDD(testing::random_complex(rng));
+    full.evaluate(xd.data(), pd.data(), hg.data(), jxg.data(), jph.data());
+    full.evaluate_directional(xd.data(), pd.data(), nullptr, h.data(), nullptr, nullptr);
+    for (int i = 0; i < 10; ++i) EXPECT_TRUE(close(h[i], hg[i])) << "residual " << i;
+    full.evaluate_directional(xd.data(), pd.data(), dw.data(), h.data(), jxh.data(), hdp.data());
+    for (int i = 0; i < 10; ++i) {
+      ComplexDD contracted(0.0);
+      for (int k = 0; k < kNumParameters; ++k) contracted = contracted + jph[i + 10 * k] * dw[k];
+      EXPECT_TRUE(close(h[i], hg[i])) << i;
+      EXPECT_TRUE(close(hdp[i], contracted)) << i;
+      for (int k = 0; k < 10; ++k) EXPECT_TRUE(close(jxh[i + 10 * k], jxg[i + 10 * k])) << i << " " << k;
     }
   }
 }
