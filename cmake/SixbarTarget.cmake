@@ -10,9 +10,17 @@ function(sixbar_configure_target target)
     # values as failures themselves. Measured 1.8x on katsura-10 (docs/homotopy.md).
     -fcx-limited-range)
   if(SIXBAR_NATIVE)
-    # AVX-512 is left out: GCC 12 raises false -Wmaybe-uninitialized warnings inside Eigen's AVX-512
-    # complex kernels, and the small fixed-size work here gains nothing from it over AVX2 + FMA.
-    target_compile_options(${target} PRIVATE -march=native -mno-avx512f)
+    target_compile_options(${target} PRIVATE -march=native)
+  endif()
+endfunction()
+
+# sixbar_eigen_sources(FILES ...): sources that call Eigen's dense decompositions are compiled without
+# AVX-512. GCC 12 raises false -Wmaybe-uninitialized warnings inside Eigen's AVX-512 complex kernels, and
+# those small eigenvalue problems gain nothing from it; the lanes of the path trackers do (512-bit vectors
+# on a CPU with 512-bit units: docs/benchmarks.md, "Eleventh session"). Call it where the target is made.
+function(sixbar_eigen_sources)
+  if(SIXBAR_NATIVE)
+    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS -mno-avx512f)
   endif()
 endfunction()
 

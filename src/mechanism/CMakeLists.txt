@@ -14,3 +14,4 @@ sixbar_library(mechanism
     uneliminated_system.cc
     task_space_system.cc
   DEPS sixbar_homotopy Eigen3::Eigen)
+sixbar_eigen_sources(position_analysis.cc)

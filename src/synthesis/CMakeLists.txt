@@ -5,3 +5,4 @@ sixbar_library(synthesis
     task_space_set.cc
     route.cc
   DEPS sixbar_mechanism sixbar_homotopy Eigen3::Eigen)
+sixbar_eigen_sources(start_pair.cc)
