@@ -80,6 +80,7 @@ inline DDLanes operator/(const DDLanes& a, const DDLanes& b) {
 }
 
 struct ComplexDDLanes {
+  static constexpr int kWidth = 4;
   DDLanes re, im;
 
   ComplexDDLanes() : re(), im() {}

@@ -1,51 +1,73 @@
 #pragma once
-// The Stephenson II system four positions at a time: positions 1-4, 5-8 and 9-10 (lanes 2 and 3 of the
-// last group repeat position 10, their results dropped), in double (homotopy::ComplexLanes<4>) and in
-// double-double (homotopy::ComplexDDLanes). The hot path of every parameter homotopy:
+// The Stephenson II system several positions at a time, in lanes: the hot path of every parameter
+// homotopy. The ten positions are split into groups, each evaluated in one lane type; a group's lanes past
+// position 10 repeat it and their results are dropped.
+// - In double with 512-bit vectors (AVX-512): positions 1-8 in lanes of eight, 9-10 in lanes of two. On
+//   such a CPU eight lanes cost about what four do (docs/benchmarks.md, "Eleventh session").
+// - In double otherwise: 1-4, 5-8 and 9-10 in lanes of four (homotopy::ComplexLanes<4>).
+// - In double-double: 1-4, 5-8 and 9-10 in homotopy::ComplexDDLanes.
 // SynthesisSystem fills the lanes from its 40 parameters, TaskSpaceSystem from its task-space coordinates
 // directly, without the 40 parameters in between.
+#include <algorithm>
 #include <complex>
+#include <tuple>
+#include <utility>
 
 #include "homotopy/complex_lanes.h"
 #include "homotopy/dd_lanes.h"
 
 namespace sixbar::mechanism {
 
-using Lanes = homotopy::ComplexLanes<4>;
-
-inline constexpr int kLaneGroups = 3;
-
-// The parameters of one group of four positions and, for a directional derivative, their direction.
+// The parameters of one group of positions and, for a directional derivative, their direction.
 template <class L>
 struct PositionLanesT {
   L Q, S, Qb, Sb;
   L dQ, dS, dQb, dSb;
 };
-using PositionLanes = PositionLanesT<Lanes>;
+
+#if defined(__AVX512F__)
+using PositionGroups =
+    std::tuple<PositionLanesT<homotopy::ComplexLanes<8>>, PositionLanesT<homotopy::ComplexLanes<2>>>;
+#else
+using PositionGroups = std::tuple<PositionLanesT<homotopy::ComplexLanes<4>>, PositionLanesT<homotopy::ComplexLanes<4>>,
+                                  PositionLanesT<homotopy::ComplexLanes<4>>>;
+#endif
 using PositionLanesDD = PositionLanesT<homotopy::ComplexDDLanes>;
+using PositionGroupsDD = std::tuple<PositionLanesDD, PositionLanesDD, PositionLanesDD>;
 
-// Lanes k..k+3 of v (clamped to v[last]): four consecutive complex numbers, deinterleaved.
-inline Lanes load_lanes(const std::complex<double>* v, int k, int last) {
-  const std::complex<double> a = v[k], b = v[k + 1 <= last ? k + 1 : last], c = v[k + 2 <= last ? k + 2 : last],
-                             d = v[k + 3 <= last ? k + 3 : last];
-  return Lanes(Lanes::Vector{a.real(), b.real(), c.real(), d.real()}, Lanes::Vector{a.imag(), b.imag(), c.imag(), d.imag()});
+// f(group, first) for each group in order, `first` the index (0-based) of the group's first position.
+template <class Groups, class F>
+void for_each_group(Groups& groups, F&& f) {
+  int first = 0;
+  std::apply(
+      [&](auto&... group) {
+        ((f(group, first), first += std::decay_t<decltype(group.Q)>::kWidth), ...);
+      },
+      groups);
 }
 
-inline homotopy::ComplexDDLanes load_lanes(const homotopy::ComplexDD* v, int k, int last) {
-  return homotopy::make_lanes(v[k], v[k + 1 <= last ? k + 1 : last], v[k + 2 <= last ? k + 2 : last],
-                              v[k + 3 <= last ? k + 3 : last]);
+// Lanes k, k+1, ... of v (indices clamped to last): consecutive complex numbers, deinterleaved.
+template <class L>
+L load_lanes(const std::complex<double>* v, int k, int last) {
+  typename L::Vector re, im;
+  for (int l = 0; l < L::kWidth; ++l) {
+    const std::complex<double> z = v[std::min(k + l, last)];
+    re[l] = z.real();
+    im[l] = z.imag();
+  }
+  return L(re, im);
 }
-
-// x broadcast to the four lanes.
-inline Lanes broadcast_lanes(const std::complex<double>& x) { return Lanes(x); }
-inline homotopy::ComplexDDLanes broadcast_lanes(const homotopy::ComplexDD& x) { return homotopy::make_lanes(x, x, x, x); }
+template <class L>
+L load_lanes(const homotopy::ComplexDD* v, int k, int last) {
+  return homotopy::make_lanes(v[k], v[std::min(k + 1, last)], v[std::min(k + 2, last)], v[std::min(k + 3, last)]);
+}
 
 // f = E_1..E_10 at x; jx (column-major 10 x 10) when non-null; fdp[i] = sum_l dE_i/dp_l dp_l when non-null
 // (the directions of the groups are read only then). In double, and in double-double for the second pass,
 // the refinement's Newton step and the corrector's residuals.
-void evaluate_stephenson_lanes(const std::complex<double>* x, const PositionLanes* groups, std::complex<double>* f,
+void evaluate_stephenson_lanes(const std::complex<double>* x, const PositionGroups& groups, std::complex<double>* f,
                                std::complex<double>* jx, std::complex<double>* fdp);
-void evaluate_stephenson_lanes(const homotopy::ComplexDD* x, const PositionLanesDD* groups, homotopy::ComplexDD* f,
+void evaluate_stephenson_lanes(const homotopy::ComplexDD* x, const PositionGroupsDD& groups, homotopy::ComplexDD* f,
                                homotopy::ComplexDD* jx, homotopy::ComplexDD* fdp);
 
 }  // namespace sixbar::mechanism

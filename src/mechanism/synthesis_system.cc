@@ -30,32 +30,31 @@ void evaluate_system(const T* x, const T* p, T* f, T* jx, T* jp) {
   }
 }
 
-// The 40 parameters (and a direction, when v is not null) into the lanes of the three groups, in double
+// The 40 parameters (and a direction, when v is not null) into the lanes of the groups, in double
 // or double-double.
-template <class S, class L>
-void parameter_lanes(const S* p, const S* v, PositionLanesT<L>* groups) {
+template <class S, class Groups>
+void parameter_lanes(const S* p, const S* v, Groups& groups) {
   constexpr int last = kPositions - 1;
-  for (int g = 0; g < kLaneGroups; ++g) {
-    PositionLanesT<L>& P = groups[g];
-    const int k = 4 * g;
-    P.Q = load_lanes(p + index_Q(1), k, last);
-    P.S = load_lanes(p + index_S(1), k, last);
-    P.Qb = load_lanes(p + index_Qb(1), k, last);
-    P.Sb = load_lanes(p + index_Sb(1), k, last);
+  for_each_group(groups, [&](auto& P, int k) {
+    using L = std::decay_t<decltype(P.Q)>;
+    P.Q = load_lanes<L>(p + index_Q(1), k, last);
+    P.S = load_lanes<L>(p + index_S(1), k, last);
+    P.Qb = load_lanes<L>(p + index_Qb(1), k, last);
+    P.Sb = load_lanes<L>(p + index_Sb(1), k, last);
     if (v) {
-      P.dQ = load_lanes(v + index_Q(1), k, last);
-      P.dS = load_lanes(v + index_S(1), k, last);
-      P.dQb = load_lanes(v + index_Qb(1), k, last);
-      P.dSb = load_lanes(v + index_Sb(1), k, last);
+      P.dQ = load_lanes<L>(v + index_Q(1), k, last);
+      P.dS = load_lanes<L>(v + index_S(1), k, last);
+      P.dQb = load_lanes<L>(v + index_Qb(1), k, last);
+      P.dSb = load_lanes<L>(v + index_Sb(1), k, last);
     }
-  }
+  });
 }
 
 }  // namespace
 
 void SynthesisSystem::evaluate_directional(const Complex* x, const Complex* p, const Complex* dp, Complex* f,
                                            Complex* jx, Complex* fdp) const {
-  PositionLanes groups[kLaneGroups];
+  PositionGroups groups;
   parameter_lanes(p, fdp ? dp : nullptr, groups);
   evaluate_stephenson_lanes(x, groups, f, jx, fdp);
 }
@@ -63,7 +62,7 @@ void SynthesisSystem::evaluate_directional(const Complex* x, const Complex* p, c
 void SynthesisSystem::evaluate_directional(const homotopy::ComplexDD* x, const homotopy::ComplexDD* p,
                                            const homotopy::ComplexDD* dp, homotopy::ComplexDD* f,
                                            homotopy::ComplexDD* jx, homotopy::ComplexDD* fdp) const {
-  PositionLanesDD groups[kLaneGroups];
+  PositionGroupsDD groups;
   parameter_lanes(p, fdp ? dp : nullptr, groups);
   evaluate_stephenson_lanes(x, groups, f, jx, fdp);
 }

@@ -35,28 +35,27 @@ void to_parameters(const S* w, S* p, S* inv) {
   }
 }
 
-// The lanes of SynthesisSystem's evaluation filled from the task-space coordinates w directly, four u_k
+// The lanes of SynthesisSystem's evaluation filled from the task-space coordinates w directly, a group of u_k
 // at a time: Qb = (1 + eQ) / Q, and in direction dw (when not null), dQb = (deQ - Qb dQ) / Q (the same
 // for S); in double or double-double.
-template <class S, class L>
-void task_space_lanes(const S* w, const S* dw, PositionLanesT<L>* groups) {
+template <class S, class Groups>
+void task_space_lanes(const S* w, const S* dw, Groups& groups) {
   constexpr int last = kPositions - 1;
-  const L one(1.0);
-  for (int g = 0; g < kLaneGroups; ++g) {
-    PositionLanesT<L>& P = groups[g];
-    const int k = 4 * g;
-    P.Q = load_lanes(w, k, last);
-    P.S = load_lanes(w + kPositions, k, last);
+  for_each_group(groups, [&](auto& P, int k) {
+    using L = std::decay_t<decltype(P.Q)>;
+    const L one(1.0);
+    P.Q = load_lanes<L>(w, k, last);
+    P.S = load_lanes<L>(w + kPositions, k, last);
     const L invQ = homotopy::reciprocal(P.Q), invS = homotopy::reciprocal(P.S);
-    P.Qb = (one + load_lanes(w + kU, k, last)) * invQ;
-    P.Sb = (one + load_lanes(w + kU + kPositions, k, last)) * invS;
+    P.Qb = (one + load_lanes<L>(w + kU, k, last)) * invQ;
+    P.Sb = (one + load_lanes<L>(w + kU + kPositions, k, last)) * invS;
     if (dw) {
-      P.dQ = load_lanes(dw, k, last);
-      P.dS = load_lanes(dw + kPositions, k, last);
-      P.dQb = (load_lanes(dw + kU, k, last) - P.Qb * P.dQ) * invQ;
-      P.dSb = (load_lanes(dw + kU + kPositions, k, last) - P.Sb * P.dS) * invS;
+      P.dQ = load_lanes<L>(dw, k, last);
+      P.dS = load_lanes<L>(dw + kPositions, k, last);
+      P.dQb = (load_lanes<L>(dw + kU, k, last) - P.Qb * P.dQ) * invQ;
+      P.dSb = (load_lanes<L>(dw + kU + kPositions, k, last) - P.Sb * P.dS) * invS;
     }
-  }
+  });
 }
 
 }  // namespace
@@ -122,13 +121,13 @@ void TaskSpaceSystem::evaluate(const ComplexDD* x, const ComplexDD* w, ComplexDD
 }
 void TaskSpaceSystem::evaluate_directional(const Complex* x, const Complex* w, const Complex* dw, Complex* f,
                                            Complex* jx, Complex* fdp) const {
-  PositionLanes groups[kLaneGroups];
+  PositionGroups groups;
   task_space_lanes(w, fdp ? dw : nullptr, groups);
   evaluate_stephenson_lanes(x, groups, f, jx, fdp);
 }
 void TaskSpaceSystem::evaluate_directional(const ComplexDD* x, const ComplexDD* w, const ComplexDD* dw,
                                            ComplexDD* f, ComplexDD* jx, ComplexDD* fdp) const {
-  PositionLanesDD groups[kLaneGroups];
+  PositionGroupsDD groups;
   task_space_lanes(w, fdp ? dw : nullptr, groups);
   evaluate_stephenson_lanes(x, groups, f, jx, fdp);
 }
