@@ -9,6 +9,11 @@ function(sixbar_configure_target target)
     # library call per product otherwise): the numerics keep |z| far below 1e154 and treat non-finite
     # values as failures themselves. Measured 1.8x on katsura-10 (docs/homotopy.md).
     -fcx-limited-range)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC notes that passing the lanes' vector types by value would change the ABI between code built with
+    # and without AVX (AVX-512): every translation unit here is built with the same flags.
+    target_compile_options(${target} PRIVATE -Wno-psabi)
+  endif()
   if(SIXBAR_NATIVE)
     target_compile_options(${target} PRIVATE -march=native)
   endif()
