@@ -115,40 +115,33 @@ TEST(TaskSpaceSystem, DoubleDoubleInLanesAgreesWithTheGenericOne) {
   const auto close = [](const ComplexDD& a, const ComplexDD& b) {
     return std::sqrt(homotopy::abs2(a - b)) <= 1e-28 * (1 + std::abs(static_cast<Complex>(b)));
   };
-  for (int trial = 0; trial < 3; ++trial) {
-    const std::vector<Complex> w = random_coordinates(rng, trial == 0 ? 0.0 : 0.1);
-    std::vector<ComplexDD> xd(10), wd(w.begin(), w.end()), dw(kNumParameters), f(10), g(10), jx(100), jxg(100),
-        fdp(10), jp(10 * kNumParameters);
-    for (auto& v : xd) v = ComplexDD(testing::random_complex(rng));
-    for (auto& v : dw) v = ComplexDD(testing::random_complex(rng));
-    system.evaluate(xd.data(), wd.data(), g.data(), jxg.data(), jp.data());  // the generic template
-    system.evaluate_directional(xd.data(), wd.data(), nullptr, f.data(), nullptr, nullptr);
+  // The lanes (evaluate_directional) against the generic template (evaluate, dF/dp contracted) at p.
+  const auto check = [&](const homotopy::System& s, const std::vector<ComplexDD>& x, const std::vector<ComplexDD>& p,
+                         const std::vector<ComplexDD>& dp, const char* which) {
+    std::vector<ComplexDD> f(10), g(10), jx(100), jxg(100), fdp(10), jp(10 * kNumParameters);
+    s.evaluate(x.data(), p.data(), g.data(), jxg.data(), jp.data());
+    s.evaluate_directional(x.data(), p.data(), nullptr, f.data(), nullptr, nullptr);
     for (int i = 0; i < 10; ++i) {
-      EXPECT_TRUE(close(f[i], g[i])) << "residual " << i;
+      EXPECT_TRUE(close(f[i], g[i])) << which << " residual " << i;
       EXPECT_GT(std::abs(static_cast<Complex>(g[i])), 0);
     }
-    system.evaluate_directional(xd.data(), wd.data(), dw.data(), f.data(), jx.data(), fdp.data());
+    s.evaluate_directional(x.data(), p.data(), dp.data(), f.data(), jx.data(), fdp.data());
     for (int i = 0; i < 10; ++i) {
       ComplexDD contracted(0.0);
-      for (int k = 0; k < kNumParameters; ++k) contracted = contracted + jp[i + 10 * k] * dw[k];
-      EXPECT_TRUE(close(f[i], g[i])) << i;
-      EXPECT_TRUE(close(fdp[i], contracted)) << i;
-      for (int k = 0; k < 10; ++k) EXPECT_TRUE(close(jx[i + 10 * k], jxg[i + 10 * k])) << i << " " << k;
+      for (int k = 0; k < kNumParameters; ++k) contracted = contracted + jp[i + 10 * k] * dp[k];
+      EXPECT_TRUE(close(f[i], g[i])) << which << " " << i;
+      EXPECT_TRUE(close(fdp[i], contracted)) << which << " " << i;
+      for (int k = 0; k < 10; ++k) EXPECT_TRUE(close(jx[i + 10 * k], jxg[i + 10 * k])) << which << " " << i << " " << k;
     }
-    // The 40-parameter system, at a point off the task space.
-    std::vector<ComplexDD> pd(kNumParameters), h(10), hg(10), jxh(100), jph(10 * kNumParameters), hdp(10);
-    for (int k = 0; k < kNumParameters; ++k) pd[k] = ComplexDD(testing::random_complex(rng));
-    full.evaluate(xd.data(), pd.data(), hg.data(), jxg.data(), jph.data());
-    full.evaluate_directional(xd.data(), pd.data(), nullptr, h.data(), nullptr, nullptr);
-    for (int i = 0; i < 10; ++i) EXPECT_TRUE(close(h[i], hg[i])) << "residual " << i;
-    full.evaluate_directional(xd.data(), pd.data(), dw.data(), h.data(), jxh.data(), hdp.data());
-    for (int i = 0; i < 10; ++i) {
-      ComplexDD contracted(0.0);
-      for (int k = 0; k < kNumParameters; ++k) contracted = contracted + jph[i + 10 * k] * dw[k];
-      EXPECT_TRUE(close(h[i], hg[i])) << i;
-      EXPECT_TRUE(close(hdp[i], contracted)) << i;
-      for (int k = 0; k < 10; ++k) EXPECT_TRUE(close(jxh[i + 10 * k], jxg[i + 10 * k])) << i << " " << k;
-    }
+  };
+  for (int trial = 0; trial < 3; ++trial) {
+    const std::vector<Complex> w = random_coordinates(rng, trial == 0 ? 0.0 : 0.1);
+    std::vector<ComplexDD> xd(10), wd(w.begin(), w.end()), dw(kNumParameters), pd(kNumParameters);
+    for (auto& v : xd) v = ComplexDD(testing::random_complex(rng));
+    for (auto& v : dw) v = ComplexDD(testing::random_complex(rng));
+    for (auto& v : pd) v = ComplexDD(testing::random_complex(rng));
+    check(system, xd, wd, dw, "task space");
+    check(full, xd, pd, dw, "40 parameters, off the task space");
   }
 }
 
