@@ -59,6 +59,7 @@ L load_lanes(const std::complex<double>* v, int k, int last) {
 }
 template <class L>
 L load_lanes(const homotopy::ComplexDD* v, int k, int last) {
+  static_assert(L::kWidth == 4, "double-double lanes come in fours");
   return homotopy::make_lanes(v[k], v[std::min(k + 1, last)], v[std::min(k + 2, last)], v[std::min(k + 3, last)]);
 }
 
