@@ -1,9 +1,9 @@
 #pragma once
 // W complex numbers evaluated in lock-step, stored as a vector of real parts and a vector of imaginary
-// parts (GCC/Clang vector extensions: AVX2 registers for W = 4, AVX-512 ones for W = 8, split into narrower
-// ones where the CPU has none). A system whose equations share one formula with different coefficients (the ten Stephenson
-// II positions, say) evaluates W equations at the cost of about one: templated code written for
-// std::complex<double> runs unchanged on ComplexLanes<W>.
+// parts (GCC/Clang vector extensions: AVX2 registers for W = 4, AVX-512 ones for W = 8, split into
+// narrower ones where the CPU has none). A system whose equations share one formula with different
+// coefficients (the ten Stephenson II positions, say) evaluates W equations at the cost of about one:
+// templated code written for std::complex<double> runs unchanged on ComplexLanes<W>.
 #include <complex>
 
 namespace sixbar::homotopy {

@@ -11,7 +11,7 @@
 #include <algorithm>
 #include <complex>
 #include <tuple>
-#include <utility>
+#include <type_traits>
 
 #include "homotopy/complex_lanes.h"
 #include "homotopy/dd_lanes.h"
