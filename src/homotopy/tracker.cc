@@ -158,19 +158,21 @@ struct Tracker::Core {
     }
   }
 
-  // Tracks v along the straight segment from ta to tb with adaptive RK4 steps and Newton correction.
-  PathCode track_segment(S* v, S ta, S tb, int budget) {
+  // Tracks v along the straight segment from ta to tb with adaptive RK4 steps and Newton correction. A step
+  // is at most max_step times the segment's length, or times `cap_length` where that is given.
+  PathCode track_segment(S* v, S ta, S tb, int budget, double cap_length = 0) {
     const S dT = tb - ta;
     const double L = std::sqrt(abs2(dT));
     t_reached = ta;
     if (L == 0) return PathCode::success;
+    const double cap = o.max_step * (cap_length > 0 ? cap_length : L);
     double s = 0;
     bool have_k1 = false;
     int used = 0;
     while (s < 1) {
       if (used >= budget || steps + rejected >= o.max_steps) return PathCode::too_many_steps;
       if (large_since >= 0 && steps + rejected - large_since >= o.large_norm_steps) return PathCode::too_many_steps;
-      double hs = std::min(std::min(step, o.max_step * L) / L, 1.0 - s);
+      double hs = std::min(std::min(step, cap) / L, 1.0 - s);
       const bool last = s + hs >= 1.0 - 1e-12;
       if (last) hs = 1.0 - s;
       const S t = ta + S(s) * dT;
@@ -458,14 +460,18 @@ struct Tracker::Core {
       }
       have_previous = true;
       const bool decide = rel <= o.endgame_decision_radius;
-      // A smooth endpoint: track straight to t_end within a small budget.
+      // A smooth endpoint: track straight to t_end within a small budget. Its steps are capped as on the
+      // whole path, not as on this short segment: where the endgame starts at 1e-6 or 1e-12 of the path,
+      // the segment's own cap (a quarter of it) cost four steps for nothing (docs/benchmarks.md, "Twelfth
+      // session").
       if (finite_looking && attempts < o.max_finish_attempts) {
         ++attempts;
         std::copy(x.begin(), x.end(), xtry.begin());
         const double saved_step = step;
-        if (track_segment(xtry.data(), t, t_end, o.finish_max_steps) == PathCode::success) {
+        if (track_segment(xtry.data(), t, t_end, o.finish_max_steps, path_length) == PathCode::success) {
           double residual = 0, condition = 0;
-          measure(xtry.data(), t_end, residual, condition);
+          // Any condition passes an infinite finish_condition (refinement measures the endpoint anyway).
+          if (std::isfinite(o.finish_condition)) measure(xtry.data(), t_end, residual, condition);
           if (condition <= o.finish_condition) {
             std::copy(xtry.begin(), xtry.end(), x.begin());
             t_reached = t_end;
