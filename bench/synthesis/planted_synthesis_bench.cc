@@ -30,6 +30,7 @@
 #include "mechanism/planting.h"
 #include "synthesis/generic_set.h"
 #include "synthesis/planted_preimage.h"
+#include "synthesis/route_pilot.h"
 #include "synthesis/synthesize.h"
 
 namespace {
@@ -143,6 +144,10 @@ int main(int argc, char** argv) {
     options.lanes = lanes;
     options.seed = static_cast<std::uint64_t>(c + 1);
     options.progress = progress;
+    // The route pilot first, so that the planted preimage is tracked along the route synthesis takes.
+    const synthesis::RoutePilot pilot = synthesis::pilot_route(task, generic, options);
+    options.seed = pilot.seed;
+    options.route_candidates = 1;
 
     // The exact solution of the task as rounded to double, refined in double-double (condition 1e8 to
     // 1e12: the unrounded linkage can be 1e-5 away from it), and its preimage at the generic parameters
@@ -161,6 +166,9 @@ int main(int argc, char** argv) {
     }
 
     synthesis::SynthesisResult result = synthesis::synthesize(task, set, options);
+    result.summary.seconds += pilot.seconds;  // as synthesize reports it when it runs the pilot itself
+    result.summary.seconds_pilot = pilot.seconds;
+    result.summary.route_candidate = pilot.candidate;
     ++synthesized;
     double best = 1e300, condition = 0;
     for (const auto& s : result.linkages) {
@@ -176,9 +184,9 @@ int main(int argc, char** argv) {
                 s.duplicate_paths,
                 s.double_double, s.seconds,
                 static_cast<double>(s.paths) / s.seconds, hit ? "found" : "MISSED", hit ? condition : exact.condition);
-    std::printf("     stretches: first %.1f s (%zu retracked, %zu still colliding), final %.1f s (%zu careful in %.1f s, %zu retried in %.1f s, "
+    std::printf("     pilot %.1f s (candidate %d), first %.1f s (%zu retracked, %zu still colliding), final %.1f s (%zu careful in %.1f s, %zu retried in %.1f s, "
                 "%zu jump-retracked in %.1f s)\n",
-                s.seconds_first, s.first_retracked, s.first_colliding, s.seconds_final, s.final_careful, s.seconds_final_careful,
+                s.seconds_pilot, s.route_candidate, s.seconds_first, s.first_retracked, s.first_colliding, s.seconds_final, s.final_careful, s.seconds_final_careful,
                 s.final_retried, s.seconds_final_retries, s.jump_retracked, s.seconds_final_jumps);
     for (const auto& d : result.duplicates)
       std::printf("     duplicate: path %zu on the point of path %zu, distance %.1e, condition %.1e\n", d.path,

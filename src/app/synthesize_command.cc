@@ -1,5 +1,6 @@
 // `sixbar synthesize TASKS.json [--generic FILE] [--out DIR]`: every Stephenson II linkage through 11
 // task positions, by the parameter homotopy from the generic set (paper §8, issue 5).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -22,6 +23,7 @@ struct SynthesizeFlags {
   std::string tasks, generic, out = "out/synthesis";
   int threads = 0;
   std::uint64_t seed = 1;
+  int route_candidates = synthesis::SynthesisOptions().route_candidates;
   bool progress = true;
 };
 
@@ -65,6 +67,7 @@ void run_synthesize(const SynthesizeFlags& flags) {
   synthesis::SynthesisOptions options;
   options.threads = local_threads(flags.threads);
   options.seed = flags.seed;
+  options.route_candidates = flags.route_candidates;
   options.progress = flags.progress;
   // under mpirun: the other ranks' workers
   const auto remote = stephenson_remote_tracking(flags.threads, generic.task_space);
@@ -86,6 +89,9 @@ void run_synthesize(const SynthesizeFlags& flags) {
                       {"first_retracked", s.first_retracked},
                       {"first_colliding", s.first_colliding},
                       {"seconds", s.seconds},
+                      {"route_seed", s.route_seed},
+                      {"route_candidate", s.route_candidate},
+                      {"seconds_pilot", s.seconds_pilot},
                       {"mpi_ranks", mpi_session().size()},
                       {"tracked_on_other_ranks", remote ? remote->paths_tracked() : 0},
                       {"generic_set", {{"file", generic_path.string()},
@@ -94,9 +100,11 @@ void run_synthesize(const SynthesizeFlags& flags) {
                                        {"parameter_space", generic.task_space ? "task_space" : "full"}}}};
   io::save_json_file(fs::path(flags.out) / "summary.json", summary);
   std::printf("paths %zu (one per orbit): %zu finite nonsingular solutions, %zu physical, %zu at infinity, "
-              "%zu singular, %zu failed, %.1f s\nwritten: %s/linkages.csv, %s/summary.json\n",
+              "%zu singular, %zu failed, %.1f s\nroute: seed %llu (candidate %d of %d; `--seed %llu --route-candidates 1` "
+              "repeats it)\nwritten: %s/linkages.csv, %s/summary.json\n",
               s.paths, s.finite_nonsingular, s.physical, s.at_infinity, s.singular, s.failed, s.seconds,
-              flags.out.c_str(), flags.out.c_str());
+              static_cast<unsigned long long>(s.route_seed), s.route_candidate, std::max(1, flags.route_candidates),
+              static_cast<unsigned long long>(s.route_seed), flags.out.c_str(), flags.out.c_str());
 }
 
 const CommandRegistration registration({"synthesize", 50, [](CLI::App& app) {
@@ -107,7 +115,11 @@ const CommandRegistration registration({"synthesize", 50, [](CLI::App& app) {
   command->add_option("--out", flags->out, "Output folder")->capture_default_str();
   command->add_option("--threads", flags->threads, "Worker threads per rank (0: all cores, under mpirun the rank's share)")
       ->check(CLI::NonNegativeNumber);
-  command->add_option("--seed", flags->seed, "Seed of the homotopy's gamma");
+  command->add_option("--seed", flags->seed, "Seed of the homotopy's gamma (the route pilot's first candidate)");
+  command->add_option("--route-candidates", flags->route_candidates,
+                      "Gammas the route pilot tries on a sample of the paths, keeping the one of fewest steps (1: the seed's)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
   command->add_flag("!--no-progress", flags->progress, "No progress line on stderr");
   command->callback([flags] { run_synthesize(*flags); });
 }});

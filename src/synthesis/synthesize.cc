@@ -9,6 +9,7 @@
 #include "homotopy/solution_store.h"
 #include "mechanism/symmetry.h"
 #include "synthesis/route.h"
+#include "synthesis/route_pilot.h"
 #include "synthesis/tracking_space.h"
 
 namespace sixbar::synthesis {
@@ -175,7 +176,8 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   mechanism::StephensonGroupAction group;
   const std::vector<std::vector<Complex>> starts = generic.representative_rows();
   const double c = options.final_stretch;
-  const Route route = synthesis_route(generic, task, homotopy::gamma_from_seed(options.seed), c);
+  const RoutePilot pilot = pilot_route(task, generic, options);
+  const Route route = synthesis_route(generic, task, homotopy::gamma_from_seed(pilot.seed), c);
 
   homotopy::SolveOptions solve;
   solve.threads = options.threads;
@@ -185,6 +187,9 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   solve.remote = options.remote;
   SynthesisResult result;
   auto& summary = result.summary;
+  summary.route_seed = pilot.seed;
+  summary.route_candidate = pilot.candidate;
+  summary.seconds_pilot = pilot.seconds;
 
   // First stretch: the set's parameters to the route's middle point, where the final stretch starts
   // (synthesis/route.h). Every solution there is isolated and nonsingular, so two paths that arrive in one

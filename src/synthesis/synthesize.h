@@ -26,7 +26,13 @@ namespace sixbar::synthesis {
 struct SynthesisOptions {
   int threads = 0;
   int lanes = 4;  // paths side by side on each thread (homotopy::SolveOptions::lanes)
-  std::uint64_t seed = 1;  // the gamma of the homotopy
+  std::uint64_t seed = 1;  // the gamma of the homotopy (candidate 0 of the route pilot)
+  // The route pilot (synthesis/route_pilot.h): this many candidate gammas, each tried on a sample of
+  // min(pilot_paths, orbits / pilot_share) paths; 1: the seed's gamma, no pilot. From the task-space set
+  // the pilot takes 1-2% of a synthesis (8 x 256 paths over both stretches).
+  int route_candidates = 8;
+  std::size_t pilot_paths = 256;
+  std::size_t pilot_share = 64;
   bool progress = false;
   double physical_tolerance = 1e-6;    // relative, mechanism::is_physical
   double duplicate_tolerance = 1e-7;   // relative, distinct finite solutions
@@ -95,6 +101,11 @@ struct SynthesisSummary {
   // Of seconds_final: the careful pass (from a task-space set, over the paths the quick pass did not end
   // finite), the retries of paths that stopped short of the task, and the jump pass.
   double seconds_final_careful = 0, seconds_final_retries = 0, seconds_final_jumps = 0;
+  // The route pilot: the seed of the gamma tracked (SynthesisOptions::seed with one candidate repeats the
+  // run), its candidate index, and the pilot's seconds (in `seconds`).
+  std::uint64_t route_seed = 0;
+  int route_candidate = 0;
+  double seconds_pilot = 0;
 };
 
 struct PhysicalSolution {

@@ -156,6 +156,12 @@ TEST(GenericCli, TaskSpaceSetIsDerivedCachedAndUsed) {
   const std::string text = buffer.str();
   EXPECT_NE(text.find("task_space"), std::string::npos) << text;
   EXPECT_NE(text.find("\"paths\": " + std::to_string(set.orbits())), std::string::npos) << text;
+  // A set this small gives the route pilot no sample: the default seed's gamma, reported for a rerun.
+  EXPECT_NE(text.find("\"route_seed\": 1,"), std::string::npos) << text;
+  EXPECT_NE(r.output.find("--seed 1 --route-candidates 1"), std::string::npos) << r.output;
+  r = run_sixbar("synthesize '" + std::string(SIXBAR_SOURCE_DIR) + "/examples/tasks.json' --route-candidates 0", cache);
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("--route-candidates: Value 0 not in range 1 to 64"), std::string::npos) << r.output;
 }
 
 TEST(GenericCli, BadInputIsRefusedClearly) {

@@ -8,3 +8,6 @@ sixbar_test(planted_preimage_test
 sixbar_test(task_space_set_test
   SOURCES task_space_set_test.cc
   DEPS sixbar_synthesis)
+sixbar_test(route_pilot_test
+  SOURCES route_pilot_test.cc
+  DEPS sixbar_synthesis)
