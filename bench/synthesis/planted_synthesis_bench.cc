@@ -4,7 +4,7 @@
 //
 // Usage: planted_synthesis_bench SET [--cases N] [--seed S] [--threads T] [--lanes L] [--orbits K] [--node K]
 //                                [--only C] [--max-condition X] [--with-preimage] [--keep-singular]
-//                                [--check-stall] [--progress]
+//                                [--check-stall] [--progress] [--route-candidates K]
 // SET is a generic set (`sixbar generic`) or a monodromy checkpoint (its largest node, or --node K).
 // --orbits K uses the set's first K orbits only. --with-preimage adds the planted linkage's own preimage
 // at the generic parameters to the set (as tests/synthesis does), so that a miss means a lost path, not
@@ -18,6 +18,8 @@
 // --keep-singular keeps it instead. --check-stall synthesizes each case once more without the final
 // trackers' stall test (TrackerOptions::stall_ratio) and prints the finite and physical solutions it
 // then finds: more of them would be endpoints the stall test took for paths to infinity.
+// --route-candidates K sets SynthesisOptions::route_candidates (1: each case's own gamma, no pilot); the
+// pilot runs before the planted preimage is tracked, along the route it chose, and its seconds count.
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -70,12 +72,13 @@ int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr, "usage: %s SET [--cases N] [--seed S] [--threads T] [--lanes L] [--orbits K] [--node K] "
                          "[--only C] [--max-condition X] [--with-preimage] [--keep-singular] [--check-stall] "
-                         "[--progress]\n",
+                         "[--progress] [--route-candidates K]\n",
                  argv[0]);
     return 2;
   }
   std::string set_path = argv[1];
   int cases = 20, threads = 2, lanes = 4, node = -1, only = -1;
+  int route_candidates = synthesis::SynthesisOptions().route_candidates;
   double max_condition = 0;
   std::uint64_t seed = 2024;
   std::size_t orbits = 0;
@@ -97,6 +100,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--keep-singular")) keep_singular = true;
     else if (!std::strcmp(argv[i], "--check-stall")) check_stall = true;
     else if (!std::strcmp(argv[i], "--progress")) progress = true;
+    else if (!std::strcmp(argv[i], "--route-candidates")) route_candidates = std::stoi(next());
     else {
       std::fprintf(stderr, "unknown argument %s\n", argv[i]);
       return 2;
@@ -144,6 +148,7 @@ int main(int argc, char** argv) {
     options.lanes = lanes;
     options.seed = static_cast<std::uint64_t>(c + 1);
     options.progress = progress;
+    options.route_candidates = route_candidates;
     // The route pilot first, so that the planted preimage is tracked along the route synthesis takes.
     const synthesis::RoutePilot pilot = synthesis::pilot_route(task, generic, options);
     options.seed = pilot.seed;
@@ -184,9 +189,10 @@ int main(int argc, char** argv) {
                 s.duplicate_paths,
                 s.double_double, s.seconds,
                 static_cast<double>(s.paths) / s.seconds, hit ? "found" : "MISSED", hit ? condition : exact.condition);
-    std::printf("     pilot %.1f s (candidate %d), first %.1f s (%zu retracked, %zu still colliding), final %.1f s (%zu careful in %.1f s, %zu retried in %.1f s, "
+    std::printf("     pilot %.1f s (candidate %d), first %.1f s (%.1f steps a path, %zu retracked, %zu still colliding), final %.1f s (%.1f steps a path, %zu careful in %.1f s, %zu retried in %.1f s, "
                 "%zu jump-retracked in %.1f s)\n",
-                s.seconds_pilot, s.route_candidate, s.seconds_first, s.first_retracked, s.first_colliding, s.seconds_final, s.final_careful, s.seconds_final_careful,
+                s.seconds_pilot, s.route_candidate, s.seconds_first, static_cast<double>(s.steps_first) / static_cast<double>(s.paths), s.first_retracked, s.first_colliding, s.seconds_final,
+                static_cast<double>(s.steps_final) / static_cast<double>(s.paths), s.final_careful, s.seconds_final_careful,
                 s.final_retried, s.seconds_final_retries, s.jump_retracked, s.seconds_final_jumps);
     for (const auto& d : result.duplicates)
       std::printf("     duplicate: path %zu on the point of path %zu, distance %.1e, condition %.1e\n", d.path,

@@ -172,6 +172,7 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
         default: ++summary.failed; break;
       }
       if (r.used_double_double) ++summary.double_double;
+      summary.steps += static_cast<std::size_t>(r.steps) + static_cast<std::size_t>(r.rejected_steps);
       try {
         if (sink) sink(e);
       } catch (...) {

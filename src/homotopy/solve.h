@@ -56,6 +56,7 @@ struct SolveSummary {
   std::size_t failed = 0;              // paths with a tracking failure
   std::size_t real = 0;                // distinct real successes
   std::size_t double_double = 0;       // paths retracked in double-double
+  std::size_t steps = 0;               // steps of all paths, accepted and rejected, double-double included
   double seconds = 0;                  // wall time
 };
 

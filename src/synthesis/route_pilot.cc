@@ -9,6 +9,24 @@
 
 namespace sixbar::synthesis {
 
+namespace {
+
+// The sum of the paths' steps, each at most twice the median: the few paths that crawl near a real task
+// (the careful pass's, thousands of steps each) decide a plain sum over a sample of 256 by chance. On
+// planted case 17 the plain sum of 256 paths ranked the candidates' costs unlike 4096 other paths did
+// (docs/benchmarks.md, "Twelfth session").
+std::size_t winsorized_sum(std::vector<std::size_t> steps) {
+  if (steps.empty()) return 0;
+  const std::vector<std::size_t> all = steps;
+  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+  const std::size_t cap = 2 * steps[steps.size() / 2];
+  std::size_t sum = 0;
+  for (std::size_t s : all) sum += std::min(s, cap);
+  return sum;
+}
+
+}  // namespace
+
 std::uint64_t route_candidate_seed(std::uint64_t seed, int k) {
   return k == 0 ? seed : homotopy::path_seed(seed, static_cast<std::size_t>(k));
 }
@@ -31,10 +49,11 @@ RoutePilot pilot_route(const mechanism::Parameters& task, const GenericSet& set,
   solve.lanes = options.lanes;
   std::vector<Complex> near(10 * pilot.paths);
   std::vector<std::size_t> arrived;
+  std::vector<std::size_t> path_steps(pilot.paths);
   for (int k = 0; k < options.route_candidates; ++k) {
     const Route route =
         synthesis_route(set, task, homotopy::gamma_from_seed(route_candidate_seed(options.seed, k)), options.final_stretch);
-    std::size_t steps = 0;
+    std::fill(path_steps.begin(), path_steps.end(), 0);
     arrived.clear();
     const homotopy::ParameterHomotopy first(system, route.first_stretch.from, route.first_stretch.to,
                                             route.first_stretch.gamma);
@@ -47,7 +66,7 @@ RoutePilot pilot_route(const mechanism::Parameters& task, const GenericSet& set,
         },
         solve,
         [&](const homotopy::Endpoint& e) {
-          steps += static_cast<std::size_t>(e.result.steps + e.result.rejected_steps);
+          path_steps[e.path] += static_cast<std::size_t>(e.result.steps + e.result.rejected_steps);
           if (!homotopy::is_success(e.result.code)) return;
           std::copy(e.result.x.begin(), e.result.x.end(), near.begin() + static_cast<std::ptrdiff_t>(10 * e.path));
           arrived.push_back(e.path);
@@ -68,7 +87,7 @@ RoutePilot pilot_route(const mechanism::Parameters& task, const GenericSet& set,
           },
           solve,
           [&](const homotopy::Endpoint& e) {
-            steps += static_cast<std::size_t>(e.result.steps + e.result.rejected_steps);
+            path_steps[paths[e.path]] += static_cast<std::size_t>(e.result.steps + e.result.rejected_steps);
             if (e.result.code != homotopy::PathCode::success) not_finite.push_back(paths[e.path]);
           });
     };
@@ -78,8 +97,8 @@ RoutePilot pilot_route(const mechanism::Parameters& task, const GenericSet& set,
     } else {
       track_final(options.final_tracker, arrived);
     }
-    pilot.steps.push_back(steps);
-    if (steps < pilot.steps[static_cast<std::size_t>(pilot.candidate)]) pilot.candidate = k;
+    pilot.steps.push_back(winsorized_sum(path_steps));
+    if (pilot.steps.back() < pilot.steps[static_cast<std::size_t>(pilot.candidate)]) pilot.candidate = k;
   }
   pilot.seed = route_candidate_seed(options.seed, pilot.candidate);
   pilot.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -5,7 +5,8 @@
 // benchmarks.md, "Twelfth session"). The pilot tracks an evenly spaced sample of the set's paths along the
 // route of each candidate seed, over both stretches as synthesis tracks them (from a task-space set: the
 // quick final pass, then the careful one for the paths it did not end finite), and picks the seed whose
-// sample took the fewest steps (accepted and rejected). Candidate 0 is SynthesisOptions::seed itself;
+// sample took the fewest steps (accepted and rejected; each path's at most twice the sample's median,
+// so that the rare crawling path does not decide). Candidate 0 is SynthesisOptions::seed itself;
 // each candidate is a random gamma, so the choice keeps the gamma trick's probability-one guarantee.
 #include <cstdint>
 #include <vector>
@@ -20,7 +21,7 @@ struct RoutePilot {
   std::uint64_t seed = 0;   // the chosen candidate's seed (SynthesisOptions::seed for another run to reuse)
   int candidate = 0;        // its index among the candidates
   std::size_t paths = 0;    // sample paths a candidate (0: no pilot ran)
-  std::vector<std::size_t> steps;  // the sample's steps (accepted and rejected) over both stretches, a candidate
+  std::vector<std::size_t> steps;  // a candidate: its sample's steps over both stretches, as compared
   double seconds = 0;
 };
 

@@ -214,6 +214,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
         arrived[e.path] = 1;
       });
   double seconds_retracks = 0;
+  std::size_t steps_retracks = 0;
   std::size_t double_double_retracks = 0;
   solve.tracker = options.first_retry_tracker;
   std::vector<homotopy::PathCode> retrack_code(num_paths, homotopy::PathCode::success);
@@ -229,6 +230,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
           if (arrived[path]) std::copy(r.x.begin(), r.x.end(), near.begin() + static_cast<std::ptrdiff_t>(10 * path));
         });
     seconds_retracks += round.seconds;
+    steps_retracks += round.steps;
     double_double_retracks += round.double_double;
   };
   const homotopy::RetrackRounds rounds =
@@ -264,6 +266,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   for (std::size_t path = 0; path < num_paths; ++path)
     if (arrived[path]) near_path.push_back(path);
   summary.seconds_first = s1.seconds + seconds_retracks;
+  summary.steps_first = s1.steps + steps_retracks;
 
   // Final stretch: into the task in double (residuals in double-double where round-off shows, diverging
   // paths stopped by the valuation test or the stop norm); then the paths that stopped short, from where
@@ -464,6 +467,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   summary.final_careful = task_space ? careful.size() : 0;
   summary.final_retried = retry.size();
   summary.seconds_final = s2q.seconds + s2.seconds + s3.seconds + s4.seconds + s5.seconds;
+  summary.steps_final = s2q.steps + s2.steps + s3.steps + s4.steps + s5.steps;
   summary.seconds_final_careful = task_space ? s2.seconds : 0;
   summary.seconds_final_retries = s3.seconds + s4.seconds;
   summary.seconds_final_jumps = s5.seconds;

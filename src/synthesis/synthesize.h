@@ -101,6 +101,9 @@ struct SynthesisSummary {
   // Of seconds_final: the careful pass (from a task-space set, over the paths the quick pass did not end
   // finite), the retries of paths that stopped short of the task, and the jump pass.
   double seconds_final_careful = 0, seconds_final_retries = 0, seconds_final_jumps = 0;
+  // The two stretches' steps, accepted and rejected, over all their passes: the work done, which unlike
+  // the seconds does not move with the machine's speed.
+  std::size_t steps_first = 0, steps_final = 0;
   // The route pilot: the seed of the gamma tracked (SynthesisOptions::seed with one candidate repeats the
   // run), its candidate index, and the pilot's seconds (in `seconds`).
   std::uint64_t route_seed = 0;
