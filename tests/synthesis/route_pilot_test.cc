@@ -3,6 +3,7 @@
 #include "synthesis/route_pilot.h"
 
 #include <algorithm>
+#include <optional>
 #include <random>
 #include <set>
 
@@ -19,6 +20,19 @@ namespace {
 
 using testing::small_generic_set;
 
+// The task-space set derived from a small generic set of `orbits` orbits.
+GenericSet task_space_set(std::size_t orbits) {
+  TaskSpaceSetOptions derive;
+  derive.threads = 2;
+  return derive_task_space_set(small_generic_set(orbits), derive);
+}
+
+// The first planted task of the bench's draws (value() throws, failing the test, should none be drawn).
+mechanism::PlantedTask first_planted_task() {
+  std::mt19937_64 rng(2024);
+  return mechanism::plant_task(rng).value();
+}
+
 TEST(RoutePilot, CandidateZeroIsTheSeedAndTheOthersDiffer) {
   std::set<std::uint64_t> seeds;
   for (int k = 0; k < 8; ++k) seeds.insert(route_candidate_seed(5, k));
@@ -29,13 +43,9 @@ TEST(RoutePilot, CandidateZeroIsTheSeedAndTheOthersDiffer) {
 // The pilot keeps the candidate whose sample took the fewest steps, synthesis tracks along it (the same
 // result as asking for that seed alone), and a planted linkage whose preimage was tracked along it is found.
 TEST(RoutePilot, SynthesisFollowsTheCandidateOfFewestSteps) {
-  TaskSpaceSetOptions derive;
-  derive.threads = 2;
-  const GenericSet set = derive_task_space_set(small_generic_set(30), derive);  // 12-20 orbits
-  std::mt19937_64 rng(2024);
-  auto planted = mechanism::plant_task(rng);
-  ASSERT_TRUE(planted.has_value());
-  const mechanism::Parameters task = mechanism::task_parameters(planted->tasks);
+  const GenericSet set = task_space_set(30);  // 12-20 orbits
+  const mechanism::PlantedTask planted = first_planted_task();
+  const mechanism::Parameters task = mechanism::task_parameters(planted.tasks);
   SynthesisOptions options;
   options.threads = 2;
   options.route_candidates = 4;
@@ -74,31 +84,17 @@ TEST(RoutePilot, SynthesisFollowsTheCandidateOfFewestSteps) {
   EXPECT_EQ(repeated.summary.at_infinity + repeated.summary.singular + repeated.summary.failed,
             chosen.summary.at_infinity + chosen.summary.singular + chosen.summary.failed);
 
-  const PlantedPreimage path = planted_preimage(task, planted->linkage, set, pilot.seed);
+  const PlantedPreimage path = planted_preimage(task, planted.linkage, set, pilot.seed);
   ASSERT_TRUE(path.ok());
-  GenericSet with_planted = set;
-  with_planted.representatives.insert(with_planted.representatives.end(), path.preimage.x.begin(),
-                                      path.preimage.x.end());
-  const SynthesisResult result = synthesize(task, with_planted, alone);
-  const mechanism::Linkage p = path.linkage();
-  double best = 1e300;
-  for (const auto& s : result.linkages) {
-    const auto& l = s.linkage;
-    best = std::min(best, std::max({std::abs(l.C - p.C), std::abs(l.D - p.D), std::abs(l.F - p.F),
-                                    std::abs(l.G - p.G), std::abs(l.H - p.H)}));
-  }
-  EXPECT_LT(best, 1e-8) << "condition " << path.at_task.condition;
+  const SynthesisResult result = synthesize(task, testing::with_preimage(set, path), alone);
+  EXPECT_LT(testing::nearest_linkage(result, path.linkage()), 1e-8) << "condition " << path.at_task.condition;
 }
 
 // One candidate, or a sample below 16 paths (the default share of a small set): no pilot, the seed's gamma.
 TEST(RoutePilot, NoPilotForOneCandidateOrASmallSample) {
-  TaskSpaceSetOptions derive;
-  derive.threads = 2;
-  const GenericSet set = derive_task_space_set(small_generic_set(4), derive);
-  std::mt19937_64 rng(2024);
-  auto planted = mechanism::plant_task(rng);
-  ASSERT_TRUE(planted.has_value());
-  const mechanism::Parameters task = mechanism::task_parameters(planted->tasks);
+  const GenericSet set = task_space_set(4);
+  const mechanism::PlantedTask planted = first_planted_task();
+  const mechanism::Parameters task = mechanism::task_parameters(planted.tasks);
   SynthesisOptions options;
   options.threads = 2;
   options.seed = 11;

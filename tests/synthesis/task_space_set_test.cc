@@ -102,19 +102,11 @@ TEST(TaskSpaceSet, SynthesisFindsPlantedLinkagesAndRefusesComplexTasks) {
     options.seed = static_cast<std::uint64_t>(c + 1);
     const PlantedPreimage path = planted_preimage(task, planted->linkage, set, options.seed);
     ASSERT_TRUE(path.ok()) << "case " << c;
-    GenericSet with_planted = set;
-    with_planted.representatives.insert(with_planted.representatives.end(), path.preimage.x.begin(),
-                                        path.preimage.x.end());
+    const GenericSet with_planted = testing::with_preimage(set, path);
     const SynthesisResult result = synthesize(task, with_planted, options);
     EXPECT_EQ(result.summary.paths, with_planted.orbits());
-    const mechanism::Linkage p = path.linkage();
-    double best = 1e300;
-    for (const auto& s : result.linkages) {
-      const auto& l = s.linkage;
-      best = std::min(best, std::max({std::abs(l.C - p.C), std::abs(l.D - p.D), std::abs(l.F - p.F),
-                                      std::abs(l.G - p.G), std::abs(l.H - p.H)}));
-    }
-    EXPECT_LT(best, 1e-8) << "case " << c << " (condition " << path.at_task.condition << ")";
+    EXPECT_LT(testing::nearest_linkage(result, path.linkage()), 1e-8)
+        << "case " << c << " (condition " << path.at_task.condition << ")";
     EXPECT_EQ(result.summary.physical % 2, 0u);
     // A complex task, off the task space, is refused rather than tracked to a subset of its solutions.
     mechanism::Parameters complex_task = task;

@@ -2,9 +2,12 @@
 // Shared helpers of the synthesis tests: a small generic set (monodromy stopped after a few orbits; tests
 // never run the full set) and parameter vectors as mechanism::Parameters.
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "synthesis/generic_set.h"
+#include "synthesis/planted_preimage.h"
+#include "synthesis/synthesize.h"
 
 namespace sixbar::synthesis::testing {
 
@@ -20,6 +23,24 @@ inline mechanism::Parameters as_parameters(const std::vector<Complex>& p) {
   mechanism::Parameters out;
   std::copy(p.begin(), p.end(), out.begin());
   return out;
+}
+
+// `set` with the planted linkage's preimage added as one more orbit.
+inline GenericSet with_preimage(const GenericSet& set, const PlantedPreimage& path) {
+  GenericSet out = set;
+  out.representatives.insert(out.representatives.end(), path.preimage.x.begin(), path.preimage.x.end());
+  return out;
+}
+
+// The distance (max over the five joints) from `linkage` to the nearest physical solution synthesized.
+inline double nearest_linkage(const SynthesisResult& result, const mechanism::Linkage& linkage) {
+  double best = 1e300;
+  for (const auto& s : result.linkages) {
+    const auto& l = s.linkage;
+    best = std::min(best, std::max({std::abs(l.C - linkage.C), std::abs(l.D - linkage.D), std::abs(l.F - linkage.F),
+                                    std::abs(l.G - linkage.G), std::abs(l.H - linkage.H)}));
+  }
+  return best;
 }
 
 }  // namespace sixbar::synthesis::testing
