@@ -1,6 +1,5 @@
 // `sixbar synthesize TASKS.json [--generic FILE] [--out DIR]`: every Stephenson II linkage through 11
 // task positions, by the parameter homotopy from the generic set (paper §8, issue 5).
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -103,7 +102,7 @@ void run_synthesize(const SynthesizeFlags& flags) {
               "%zu singular, %zu failed, %.1f s\nroute: seed %llu (candidate %d of %d; `--seed %llu --route-candidates 1` "
               "repeats it)\nwritten: %s/linkages.csv, %s/summary.json\n",
               s.paths, s.finite_nonsingular, s.physical, s.at_infinity, s.singular, s.failed, s.seconds,
-              static_cast<unsigned long long>(s.route_seed), s.route_candidate, std::max(1, flags.route_candidates),
+              static_cast<unsigned long long>(s.route_seed), s.route_candidate, flags.route_candidates,
               static_cast<unsigned long long>(s.route_seed), flags.out.c_str(), flags.out.c_str());
 }
 

@@ -15,13 +15,14 @@ namespace {
 // (the careful pass's, thousands of steps each) decide a plain sum over a sample of 256 by chance. On
 // planted case 17 the plain sum of 256 paths ranked the candidates' costs unlike 4096 other paths did
 // (docs/benchmarks.md, "Twelfth session").
-std::size_t winsorized_sum(std::vector<std::size_t> steps) {
+std::size_t winsorized_sum(const std::vector<std::size_t>& steps) {
   if (steps.empty()) return 0;
-  const std::vector<std::size_t> all = steps;
-  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
-  const std::size_t cap = 2 * steps[steps.size() / 2];
+  std::vector<std::size_t> order = steps;
+  const auto middle = order.begin() + static_cast<std::ptrdiff_t>(order.size() / 2);
+  std::nth_element(order.begin(), middle, order.end());
+  const std::size_t cap = 2 * *middle;
   std::size_t sum = 0;
-  for (std::size_t s : all) sum += std::min(s, cap);
+  for (std::size_t s : steps) sum += std::min(s, cap);
   return sum;
 }
 
