@@ -190,10 +190,10 @@ int main(int argc, char** argv) {
                 s.double_double, s.seconds,
                 static_cast<double>(s.paths) / s.seconds, hit ? "found" : "MISSED", hit ? condition : exact.condition);
     std::printf("     pilot %.1f s (candidate %d), first %.1f s (%.1f steps a path, %zu retracked, %zu still colliding), final %.1f s (%.1f steps a path, %zu careful in %.1f s, %zu retried in %.1f s, "
-                "%zu jump-retracked in %.1f s)\n",
+                "%zu jump-retracked in %.1f s, %zu rescued by a cognate in %.1f s)\n",
                 s.seconds_pilot, s.route_candidate, s.seconds_first, static_cast<double>(s.steps_first) / static_cast<double>(s.paths), s.first_retracked, s.first_colliding, s.seconds_final,
                 static_cast<double>(s.steps_final) / static_cast<double>(s.paths), s.final_careful, s.seconds_final_careful,
-                s.final_retried, s.seconds_final_retries, s.jump_retracked, s.seconds_final_jumps);
+                s.final_retried, s.seconds_final_retries, s.jump_retracked, s.seconds_final_jumps, s.cognate_rescued, s.seconds_final_cognates);
     for (const auto& d : result.duplicates)
       std::printf("     duplicate: path %zu on the point of path %zu, distance %.1e, condition %.1e\n", d.path,
                   d.other_path, d.distance, d.condition);

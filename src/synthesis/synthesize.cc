@@ -8,6 +8,7 @@
 #include "homotopy/parameter_homotopy.h"
 #include "homotopy/solution_store.h"
 #include "mechanism/symmetry.h"
+#include "synthesis/cognate_rescue.h"
 #include "synthesis/route.h"
 #include "synthesis/route_pilot.h"
 #include "synthesis/tracking_space.h"
@@ -349,6 +350,14 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
       case Stopped::short_of_task: std::abs(r.t) < 1e-3 * c ? ++singular : ++failed; break;
     }
   };
+  // Paths that ended singular or stopped short of the task for good, with where they ended: tried again
+  // in the other members of their orbits (below) before they are counted.
+  struct Unresolved {
+    std::size_t path;
+    homotopy::PathResult result;
+    Stopped how;
+  };
+  std::vector<Unresolved> unresolved;
   std::vector<std::size_t> retry;  // indices into near_path
   std::vector<Complex> retry_x;    // where each stopped, 10 values a path
   std::vector<Complex> retry_t;
@@ -392,8 +401,9 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
         const auto& r = e.result;
         if (r.code == homotopy::PathCode::success) return accept(r, careful_paths[e.path]);
         const Stopped how = classify_stopped(r);
-        if (how != Stopped::short_of_task) return count_stopped(r, how);
-        stopped_short(r, careful[e.path]);
+        if (how == Stopped::short_of_task) return stopped_short(r, careful[e.path]);
+        if (how == Stopped::diverged && !task_space) return count_stopped(r, how);
+        unresolved.push_back({careful_paths[e.path], r, how});
       });
   // The retry starts where the path stopped (a planted linkage of condition 1.7e12 was lost when it
   // retracked the whole stretch: its path stopped at t = 2e-12 short of it in double, and from there the
@@ -424,8 +434,33 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
         const auto& whole = e.result;
         if (whole.code == homotopy::PathCode::success) return accept(whole, again_paths[e.path]);
         const auto& r = resumed[again[e.path]];  // the resumed attempt got further
-        count_stopped(r, classify_stopped(r));
+        const Stopped how = classify_stopped(r);
+        if (how == Stopped::diverged && !task_space) return count_stopped(r, how);
+        unresolved.push_back({again_paths[e.path], r, how});
       });
+
+  // Every path that ended singular or stopped short of the task, and from a task-space set (where a path
+  // at infinity is rare) every path at infinity too, is tried in the cognates of its orbit
+  // (synthesis/cognate_rescue.h): the tracked member of an orbit can end singular where its cognates do
+  // not. The cognates of an endpoint at the task are refined with the retry's tracker, the others
+  // tracked from the middle point with the final tracker and its double-double pass.
+  std::sort(unresolved.begin(), unresolved.end(), [](const Unresolved& a, const Unresolved& b) { return a.path < b.path; });
+  std::vector<StoppedPath> stopped;
+  stopped.reserve(unresolved.size());
+  for (const Unresolved& u : unresolved) stopped.push_back({u.path, u.result});
+  homotopy::TrackerOptions from_middle = final_tracker;
+  from_middle.double_double_pass = true;
+  from_middle.double_double_resume = true;
+  const CognateRescue rescue = rescue_by_cognates(
+      final_stretch, stopped, [&](std::size_t path) { return near.data() + 10 * path; }, solve, solve.tracker, from_middle);
+  for (std::size_t u = 0; u < unresolved.size(); ++u) {
+    if (homotopy::is_success(rescue.endpoints[u].code)) {
+      accept(rescue.endpoints[u], unresolved[u].path);
+    } else {
+      count_stopped(unresolved[u].result, unresolved[u].how);
+    }
+  }
+  summary.cognate_rescued = rescue.rescued;
 
   // Jumps: both paths of every duplicate are tracked over the final stretch once more with tighter step
   // control (SynthesisOptions::jump_tracker). Where the two now end in different orbits, the one not
@@ -466,8 +501,9 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   summary.jump_retracked = jumped.size();
   summary.final_careful = task_space ? careful.size() : 0;
   summary.final_retried = retry.size();
-  summary.seconds_final = s2q.seconds + s2.seconds + s3.seconds + s4.seconds + s5.seconds;
-  summary.steps_final = s2q.steps + s2.steps + s3.steps + s4.steps + s5.steps;
+  summary.seconds_final = s2q.seconds + s2.seconds + s3.seconds + s4.seconds + s5.seconds + rescue.seconds;
+  summary.steps_final = s2q.steps + s2.steps + s3.steps + s4.steps + s5.steps + rescue.steps;
+  summary.seconds_final_cognates = rescue.seconds;
   summary.seconds_final_careful = task_space ? s2.seconds : 0;
   summary.seconds_final_retries = s3.seconds + s4.seconds;
   summary.seconds_final_jumps = s5.seconds;
@@ -479,7 +515,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   summary.failed = failed;
   summary.double_double =
       s1.double_double + double_double_retracks + s2q.double_double + s2.double_double + s3.double_double + s4.double_double +
-      s5.double_double;
+      s5.double_double + rescue.double_double;
   // The whole call: the passes and what lies between them (the collision scans, the orbit stores).
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;

@@ -96,11 +96,16 @@ struct SynthesisSummary {
   // control (jump_retracked of them): each is a path that jumped, and a solution missed.
   std::size_t duplicate_paths = 0;
   std::size_t jump_retracked = 0;
+  // Paths that ended singular or stopped short of the task (or at infinity, from a task-space set) in the
+  // member of their orbit that they tracked, and finite nonsingular in one of its cognates
+  // (synthesis/cognate_rescue.h); counted in finite_nonsingular.
+  std::size_t cognate_rescued = 0;
   double seconds = 0;  // the whole synthesis, wall clock
   double seconds_first = 0, seconds_final = 0;  // the two stretches' tracking (retries included)
   // Of seconds_final: the careful pass (from a task-space set, over the paths the quick pass did not end
   // finite), the retries of paths that stopped short of the task, and the jump pass.
   double seconds_final_careful = 0, seconds_final_retries = 0, seconds_final_jumps = 0;
+  double seconds_final_cognates = 0;  // the cognates of paths that did not end finite (cognate_rescued)
   // The two stretches' steps, accepted and rejected, over all their passes: the work done, which unlike
   // the seconds does not move with the machine's speed.
   std::size_t steps_first = 0, steps_final = 0;

@@ -11,3 +11,6 @@ sixbar_test(task_space_set_test
 sixbar_test(route_pilot_test
   SOURCES route_pilot_test.cc
   DEPS sixbar_synthesis)
+sixbar_test(cognate_rescue_test
+  SOURCES cognate_rescue_test.cc
+  DEPS sixbar_synthesis)

@@ -1,0 +1,195 @@
+// synthesis::rescue_by_cognates, and synthesis through it: a planted linkage whose tracked member of the
+// orbit ends singular is found through a cognate. The members of a planted orbit differ in condition at
+// their task, so a max_condition between them makes one member singular and leaves another nonsingular,
+// as rounding and degenerate limits do at real tasks (synthesis/cognate_rescue.h).
+#include "synthesis/cognate_rescue.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "homotopy/parameter_homotopy.h"
+#include "homotopy/tracker.h"
+#include "mechanism/planting.h"
+#include "mechanism/symmetry.h"
+#include "synthesis/planted_preimage.h"
+#include "synthesis/route.h"
+#include "synthesis/tracking_space.h"
+#include "test_support.h"
+
+namespace sixbar::synthesis {
+namespace {
+
+using testing::small_generic_set;
+
+// A planted task, its exact solution's orbit there, and the final stretch of one route to it.
+struct PlantedOrbit {
+  GenericSet set;
+  mechanism::Parameters task{};
+  mechanism::Linkage linkage;                      // the exact solution of the rounded task
+  homotopy::PathResult preimage;                   // of member 0, at the set's parameters
+  std::vector<Complex> members;                    // at the task, 6 x 10
+  std::vector<double> condition;                   // of each member at the task
+  std::size_t worst = 0, best = 0;                 // members of the largest and smallest condition
+};
+
+constexpr std::uint64_t kSeed = 3;
+
+// The fifth of the bench's draws: its cognates' conditions at the task are 1.4e11, 1.1e12 and 1.2e12
+// (the first draw's lie within a factor 1.8).
+constexpr int kDraw = 4;
+
+PlantedOrbit planted_orbit() {
+  PlantedOrbit o;
+  o.set = small_generic_set(5);
+  std::mt19937_64 rng(2024);
+  mechanism::PlantedTask planted = mechanism::plant_task(rng).value();
+  for (int d = 0; d < kDraw; ++d) planted = mechanism::plant_task(rng).value();
+  o.task = mechanism::task_parameters(planted.tasks);
+  const PlantedPreimage path = planted_preimage(o.task, planted.linkage, o.set, kSeed);
+  EXPECT_TRUE(path.ok());
+  o.linkage = path.linkage();
+  o.preimage = path.preimage;
+  o.members.resize(60);
+  EXPECT_TRUE(mechanism::StephensonGroupAction().orbit(path.at_task.x.data(), o.members.data()));
+  const Route route = synthesis_route(o.set, o.task, homotopy::gamma_from_seed(kSeed), SynthesisOptions().final_stretch);
+  const TrackingSpace space(o.set);
+  const homotopy::ParameterHomotopy final_stretch(space.system(), route.final_stretch.from, route.final_stretch.to,
+                                                  route.final_stretch.gamma);
+  homotopy::Tracker refine(final_stretch, SynthesisOptions::careful_tracker_options());
+  for (int k = 0; k < 6; ++k) {
+    const homotopy::PathResult r = refine.refine(o.members.data() + 10 * k, 0.0);
+    EXPECT_TRUE(homotopy::is_success(r.code)) << "member " << k;
+    o.condition.push_back(r.condition);
+  }
+  // Among the cognate triple (members 0-2; 3-5 are the same geometries relabelled).
+  o.worst = static_cast<std::size_t>(std::max_element(o.condition.begin(), o.condition.begin() + 3) - o.condition.begin());
+  o.best = static_cast<std::size_t>(std::min_element(o.condition.begin(), o.condition.begin() + 3) - o.condition.begin());
+  return o;
+}
+
+// The distance from x to the nearest member of the orbit, relative to max(1, |x|).
+double orbit_distance(const std::vector<Complex>& members, const Complex* x) {
+  double best = 1e300;
+  for (int k = 0; k < 6; ++k) {
+    double d = 0, scale = 1;
+    for (int i = 0; i < 10; ++i) d = std::max(d, std::abs(x[i] - members[10 * k + i])), scale = std::max(scale, std::abs(x[i]));
+    best = std::min(best, d / scale);
+  }
+  return best;
+}
+
+// The final-stretch setup for rescue_by_cognates: the homotopy and the middle point of the worst member.
+struct FinalStretch {
+  Route route;
+  TrackingSpace space;
+  homotopy::ParameterHomotopy homotopy;
+  std::vector<Complex> middle;  // of the worst member
+
+  explicit FinalStretch(const PlantedOrbit& o)
+      : route(synthesis_route(o.set, o.task, homotopy::gamma_from_seed(kSeed), SynthesisOptions().final_stretch)),
+        space(o.set),
+        homotopy(space.system(), route.final_stretch.from, route.final_stretch.to, route.final_stretch.gamma) {
+    const homotopy::ParameterHomotopy back(space.system(), route.final_stretch.to, route.final_stretch.from,
+                                           1.0 / route.final_stretch.gamma);
+    homotopy::Tracker tracker(back, SynthesisOptions::preimage_tracker_options());
+    const homotopy::PathResult r = tracker.track(o.members.data() + 10 * o.worst);
+    EXPECT_TRUE(homotopy::is_success(r.code));
+    middle = r.x;
+  }
+};
+
+homotopy::SolveOptions two_threads() {
+  homotopy::SolveOptions solve;
+  solve.threads = 2;
+  return solve;
+}
+
+TEST(CognateRescue, RefinesTheCognatesOfASingularEndpointAtTheTask) {
+  const PlantedOrbit o = planted_orbit();
+  ASSERT_GT(o.condition[o.worst], 4 * o.condition[o.best]);
+  FinalStretch f(o);
+  // Between the two: the worst member is singular at the task, its best conditioned cognate is not.
+  homotopy::TrackerOptions at_task = SynthesisOptions::careful_tracker_options();
+  at_task.max_condition = std::sqrt(o.condition[o.worst] * o.condition[o.best]);
+  homotopy::Tracker refine(f.homotopy, at_task);
+  StoppedPath stopped{7, refine.refine(o.members.data() + 10 * o.worst, 0.0)};
+  ASSERT_EQ(stopped.result.code, homotopy::PathCode::singular);
+
+  const CognateRescue rescue = rescue_by_cognates(
+      f.homotopy, {stopped}, [&](std::size_t path) {
+        EXPECT_EQ(path, 7u);
+        return f.middle.data();
+      },
+      two_threads(), at_task, at_task);
+  ASSERT_EQ(rescue.endpoints.size(), 1u);
+  const homotopy::PathResult& e = rescue.endpoints[0];
+  ASSERT_TRUE(homotopy::is_success(e.code)) << homotopy::to_string(e.code);
+  EXPECT_EQ(rescue.rescued, 1u);
+  EXPECT_EQ(rescue.tracked, 0u);  // refined where it ended, not tracked again
+  EXPECT_LT(orbit_distance(o.members, e.x.data()), 1e-10);
+  EXPECT_NEAR(e.condition, o.condition[o.best], 1e-3 * o.condition[o.best]);  // the best conditioned cognate
+}
+
+TEST(CognateRescue, TracksTheCognatesFromTheMiddlePointOfAPathThatStoppedShort) {
+  const PlantedOrbit o = planted_orbit();
+  FinalStretch f(o);
+  // Stopped at t = 0.3, somewhere off the path: only the middle point is of use.
+  StoppedPath stopped{0, {}};
+  stopped.result.x = f.middle;
+  stopped.result.t = 0.3;
+  stopped.result.code = homotopy::PathCode::step_too_small;
+  const homotopy::TrackerOptions careful = SynthesisOptions::careful_tracker_options();
+  const CognateRescue rescue = rescue_by_cognates(
+      f.homotopy, {stopped}, [&](std::size_t) { return f.middle.data(); }, two_threads(), careful, careful);
+  const homotopy::PathResult& e = rescue.endpoints.at(0);
+  ASSERT_TRUE(homotopy::is_success(e.code)) << homotopy::to_string(e.code);
+  EXPECT_EQ(rescue.rescued, 1u);
+  EXPECT_EQ(rescue.tracked, 2u);  // kappa1 and kappa2 of the middle point
+  EXPECT_LT(orbit_distance(o.members, e.x.data()), 1e-10);
+  EXPECT_GT(rescue.steps, 0u);
+}
+
+TEST(CognateRescue, LeavesAnOrbitThatIsSingularInEveryCognate) {
+  const PlantedOrbit o = planted_orbit();
+  FinalStretch f(o);
+  homotopy::TrackerOptions strict = SynthesisOptions::careful_tracker_options();
+  strict.max_condition = 0.5 * *std::min_element(o.condition.begin(), o.condition.end());
+  homotopy::Tracker refine(f.homotopy, strict);
+  const StoppedPath stopped{0, refine.refine(o.members.data() + 10 * o.worst, 0.0)};
+  ASSERT_EQ(stopped.result.code, homotopy::PathCode::singular);
+  const CognateRescue rescue = rescue_by_cognates(
+      f.homotopy, {stopped}, [&](std::size_t) { return f.middle.data(); }, two_threads(), strict, strict);
+  EXPECT_FALSE(homotopy::is_success(rescue.endpoints.at(0).code));
+  EXPECT_EQ(rescue.rescued, 0u);
+  EXPECT_EQ(rescue.tracked, 2u);  // refined, then tracked from the middle point, in vain
+}
+
+// Synthesis from a set whose one path is the planted orbit's worst conditioned member, with the final
+// trackers' max_condition between it and the best: the planted linkage is found through a cognate.
+TEST(CognateRescue, SynthesisFindsAPlantedLinkageThroughACognate) {
+  const PlantedOrbit o = planted_orbit();
+  ASSERT_GT(o.condition[o.worst], 4 * o.condition[o.best]);
+  GenericSet one = o.set;
+  std::vector<Complex> preimages(60);
+  ASSERT_TRUE(mechanism::StephensonGroupAction().orbit(o.preimage.x.data(), preimages.data()));
+  one.representatives.assign(preimages.begin() + 10 * static_cast<std::ptrdiff_t>(o.worst),
+                             preimages.begin() + 10 * static_cast<std::ptrdiff_t>(o.worst) + 10);
+  SynthesisOptions options;
+  options.threads = 2;
+  options.seed = kSeed;
+  options.route_candidates = 1;
+  const double between = std::sqrt(o.condition[o.worst] * o.condition[o.best]);
+  options.final_tracker.max_condition = options.jump_tracker.max_condition = between;
+  const SynthesisResult result = synthesize(o.task, one, options);
+  EXPECT_EQ(result.summary.paths, 1u);
+  EXPECT_EQ(result.summary.cognate_rescued, 1u);
+  EXPECT_EQ(result.summary.singular, 0u);
+  EXPECT_EQ(result.summary.finite_nonsingular, 6u);
+  EXPECT_LT(testing::nearest_linkage(result, o.linkage), 1e-8);
+}
+
+}  // namespace
+}  // namespace sixbar::synthesis
