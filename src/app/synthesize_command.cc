@@ -85,11 +85,13 @@ void run_synthesize(const SynthesizeFlags& flags) {
                       {"double_double", s.double_double},
                       {"duplicate_paths", s.duplicate_paths},
                       {"jump_retracked", s.jump_retracked},
+                      {"cognate_rescued", s.cognate_rescued},
                       {"first_retracked", s.first_retracked},
                       {"first_colliding", s.first_colliding},
                       {"seconds", s.seconds},
                       {"route_seed", s.route_seed},
                       {"route_candidate", s.route_candidate},
+                      {"pilot_paths", s.pilot_paths},
                       {"seconds_pilot", s.seconds_pilot},
                       {"mpi_ranks", mpi_session().size()},
                       {"tracked_on_other_ranks", remote ? remote->paths_tracked() : 0},
@@ -99,11 +101,17 @@ void run_synthesize(const SynthesizeFlags& flags) {
                                        {"parameter_space", generic.task_space ? "task_space" : "full"}}}};
   io::save_json_file(fs::path(flags.out) / "summary.json", summary);
   std::printf("paths %zu (one per orbit): %zu finite nonsingular solutions, %zu physical, %zu at infinity, "
-              "%zu singular, %zu failed, %.1f s\nroute: seed %llu (candidate %d of %d; `--seed %llu --route-candidates 1` "
-              "repeats it)\nwritten: %s/linkages.csv, %s/summary.json\n",
-              s.paths, s.finite_nonsingular, s.physical, s.at_infinity, s.singular, s.failed, s.seconds,
-              static_cast<unsigned long long>(s.route_seed), s.route_candidate, flags.route_candidates,
-              static_cast<unsigned long long>(s.route_seed), flags.out.c_str(), flags.out.c_str());
+              "%zu singular, %zu failed, %.1f s\n",
+              s.paths, s.finite_nonsingular, s.physical, s.at_infinity, s.singular, s.failed, s.seconds);
+  const auto seed = static_cast<unsigned long long>(s.route_seed);
+  if (s.pilot_paths > 0)
+    std::printf("route: seed %llu (candidate %d of %d, each tried on %zu paths; `--seed %llu --route-candidates 1` "
+                "repeats it)\n", seed, s.route_candidate, flags.route_candidates, s.pilot_paths, seed);
+  else if (flags.route_candidates > 1)
+    std::printf("route: seed %llu (no route pilot: %zu paths are too few for a sample)\n", seed, s.paths);
+  else
+    std::printf("route: seed %llu (no route pilot asked for)\n", seed);
+  std::printf("written: %s/linkages.csv, %s/summary.json\n", flags.out.c_str(), flags.out.c_str());
 }
 
 const CommandRegistration registration({"synthesize", 50, [](CLI::App& app) {

@@ -190,6 +190,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   auto& summary = result.summary;
   summary.route_seed = pilot.seed;
   summary.route_candidate = pilot.candidate;
+  summary.pilot_paths = pilot.paths;
   summary.seconds_pilot = pilot.seconds;
 
   // First stretch: the set's parameters to the route's middle point, where the final stretch starts

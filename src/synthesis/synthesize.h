@@ -113,6 +113,7 @@ struct SynthesisSummary {
   // run), its candidate index, and the pilot's seconds (in `seconds`).
   std::uint64_t route_seed = 0;
   int route_candidate = 0;
+  std::size_t pilot_paths = 0;  // the pilot's sample, paths a candidate (0: no pilot ran)
   double seconds_pilot = 0;
 };
 

@@ -158,7 +158,11 @@ TEST(GenericCli, TaskSpaceSetIsDerivedCachedAndUsed) {
   EXPECT_NE(text.find("\"paths\": " + std::to_string(set.orbits())), std::string::npos) << text;
   // A set this small gives the route pilot no sample: the default seed's gamma, reported for a rerun.
   EXPECT_NE(text.find("\"route_seed\": 1,"), std::string::npos) << text;
-  EXPECT_NE(r.output.find("--seed 1 --route-candidates 1"), std::string::npos) << r.output;
+  EXPECT_NE(text.find("\"pilot_paths\": 0,"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"cognate_rescued\": "), std::string::npos) << text;
+  EXPECT_NE(r.output.find("route: seed 1 (no route pilot: " + std::to_string(set.orbits()) + " paths are too few"),
+            std::string::npos)
+      << r.output;
   r = run_sixbar("synthesize '" + std::string(SIXBAR_SOURCE_DIR) + "/examples/tasks.json' --route-candidates 0", cache);
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("--route-candidates: Value 0 not in range 1 to 64"), std::string::npos) << r.output;
