@@ -351,11 +351,10 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
       case Stopped::short_of_task: std::abs(r.t) < 1e-3 * c ? ++singular : ++failed; break;
     }
   };
-  // Paths that ended singular or stopped short of the task for good, with where they ended: tried again
-  // in the other members of their orbits (below) before they are counted.
+  // Paths that ended singular or stopped short of the task for good (from a task-space set, at infinity
+  // too), with where they ended: tried in the cognates of their orbits (below) before they are counted.
   struct Unresolved {
-    std::size_t path;
-    homotopy::PathResult result;
+    StoppedPath stopped;
     Stopped how;
   };
   std::vector<Unresolved> unresolved;
@@ -404,7 +403,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
         const Stopped how = classify_stopped(r);
         if (how == Stopped::short_of_task) return stopped_short(r, careful[e.path]);
         if (how == Stopped::diverged && !task_space) return count_stopped(r, how);
-        unresolved.push_back({careful_paths[e.path], r, how});
+        unresolved.push_back({{careful_paths[e.path], r}, how});
       });
   // The retry starts where the path stopped (a planted linkage of condition 1.7e12 was lost when it
   // retracked the whole stretch: its path stopped at t = 2e-12 short of it in double, and from there the
@@ -437,7 +436,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
         const auto& r = resumed[again[e.path]];  // the resumed attempt got further
         const Stopped how = classify_stopped(r);
         if (how == Stopped::diverged && !task_space) return count_stopped(r, how);
-        unresolved.push_back({again_paths[e.path], r, how});
+        unresolved.push_back({{again_paths[e.path], r}, how});
       });
 
   // Every path that ended singular or stopped short of the task, and from a task-space set (where a path
@@ -445,10 +444,11 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   // (synthesis/cognate_rescue.h): the tracked member of an orbit can end singular where its cognates do
   // not. The cognates of an endpoint at the task are refined with the retry's tracker, the others
   // tracked from the middle point with the final tracker and its double-double pass.
-  std::sort(unresolved.begin(), unresolved.end(), [](const Unresolved& a, const Unresolved& b) { return a.path < b.path; });
+  std::sort(unresolved.begin(), unresolved.end(),
+            [](const Unresolved& a, const Unresolved& b) { return a.stopped.path < b.stopped.path; });
   std::vector<StoppedPath> stopped;
   stopped.reserve(unresolved.size());
-  for (const Unresolved& u : unresolved) stopped.push_back({u.path, u.result});
+  for (const Unresolved& u : unresolved) stopped.push_back(u.stopped);
   homotopy::TrackerOptions from_middle = final_tracker;
   from_middle.double_double_pass = true;
   from_middle.double_double_resume = true;
@@ -456,9 +456,9 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
       final_stretch, stopped, [&](std::size_t path) { return near.data() + 10 * path; }, solve, solve.tracker, from_middle);
   for (std::size_t u = 0; u < unresolved.size(); ++u) {
     if (homotopy::is_success(rescue.endpoints[u].code)) {
-      accept(rescue.endpoints[u], unresolved[u].path);
+      accept(rescue.endpoints[u], unresolved[u].stopped.path);
     } else {
-      count_stopped(unresolved[u].result, unresolved[u].how);
+      count_stopped(unresolved[u].stopped.result, unresolved[u].how);
     }
   }
   summary.cognate_rescued = rescue.rescued;
