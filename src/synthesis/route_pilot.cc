@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "homotopy/parameter_homotopy.h"
+#include "synthesis/cognate_choice.h"
 #include "synthesis/route.h"
 #include "synthesis/tracking_space.h"
 
@@ -72,10 +73,12 @@ RoutePilot pilot_route(const mechanism::Parameters& task, const GenericSet& set,
           std::copy(e.result.x.begin(), e.result.x.end(), near.begin() + static_cast<std::ptrdiff_t>(10 * e.path));
           arrived.push_back(e.path);
         });
-    // The final stretch as synthesize tracks it: from a task-space set the quick pass, then the careful
-    // tracker for the paths the quick pass did not end finite.
+    // The final stretch as synthesize tracks it: from the best conditioned cognates, then from a
+    // task-space set the quick pass, then the careful tracker for the paths the quick pass did not end finite.
     const homotopy::ParameterHomotopy final_stretch(system, route.final_stretch.from, route.final_stretch.to,
                                                     route.final_stretch.gamma);
+    std::sort(arrived.begin(), arrived.end());
+    if (options.best_conditioned_start) choose_best_conditioned_cognates(final_stretch, 1.0, near, arrived, options.threads);
     auto track_final = [&](const homotopy::TrackerOptions& tracker, std::vector<std::size_t>& not_finite) {
       std::vector<std::size_t> paths;
       paths.swap(not_finite);

@@ -8,6 +8,7 @@
 #include "homotopy/parameter_homotopy.h"
 #include "homotopy/solution_store.h"
 #include "mechanism/symmetry.h"
+#include "synthesis/cognate_choice.h"
 #include "synthesis/cognate_rescue.h"
 #include "synthesis/route.h"
 #include "synthesis/route_pilot.h"
@@ -282,6 +283,10 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   std::vector<Complex> orbit(60);
   const homotopy::ParameterHomotopy final_stretch(system, route.final_stretch.from, route.final_stretch.to,
                                                   route.final_stretch.gamma);
+  // Each path starts the final stretch from the best conditioned member of its cognate triple at the middle
+  // point (synthesis/cognate_choice.h): fewer steps than from the member the set stores.
+  if (options.best_conditioned_start)
+    choose_best_conditioned_cognates(final_stretch, 1.0, near, near_path, options.threads);
   // Stores the orbit of a finite nonsingular endpoint of `path`: the orbit's number, and whether the
   // endpoint was new (false: the orbit of another path, whose number is returned, and the stored point the
   // endpoint matched).
@@ -290,6 +295,8 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
     bool inserted;
     std::size_t point;
   };
+  constexpr double kNearlyPhysical = 1e4;
+  homotopy::Tracker member_refiner(final_stretch, final_tracker);
   auto store = [&](const homotopy::PathResult& r, std::size_t path) -> Stored {
     const int members = group.orbit(r.x.data(), orbit.data()) ? 6 : 1;
     const std::size_t id = orbit_path.size();
@@ -307,8 +314,17 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
       orbit_of.push_back(id);
       mechanism::Unknowns u;
       std::copy(x, x + 10, u.begin());
-      if (!mechanism::is_physical(u, options.physical_tolerance)) continue;
-      if (!physical.insert(x).second) continue;
+      if (!mechanism::is_physical(u, options.physical_tolerance)) {
+        // The other members are the group's maps of the endpoint, rational maps that can magnify its
+        // rounding: one that is nearly physical is refined at the task before it is judged (planted case
+        // 10, 40,000 orbits: 12 physical solutions lost without, from ill-conditioned members).
+        if (k == 0 || !mechanism::is_physical(u, kNearlyPhysical * options.physical_tolerance)) continue;
+        const homotopy::PathResult refined = member_refiner.refine(x, 0.0);
+        if (!homotopy::is_success(refined.code)) continue;
+        std::copy(refined.x.begin(), refined.x.end(), u.begin());
+        if (!mechanism::is_physical(u, options.physical_tolerance)) continue;
+      }
+      if (!physical.insert(u.data()).second) continue;
       result.linkages.push_back({mechanism::linkage_from_unknowns(u), path, k, mechanism::relative_residual(u, task),
                                  r.condition});
       linkage_orbit.push_back(id);

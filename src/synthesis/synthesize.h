@@ -62,6 +62,9 @@ struct SynthesisOptions {
   homotopy::TrackerOptions jump_tracker = jump_tracker_options();
   // The same from a task-space set: it tells finite from infinite as task_space_final_tracker does.
   homotopy::TrackerOptions task_space_jump_tracker = task_space_jump_tracker_options();
+  // Start each final-stretch path from the cognate of smallest condition number at the middle point
+  // (synthesis/cognate_choice.h); false: from the member the set stores (the same orbits, more steps).
+  bool best_conditioned_start = true;
   // Keep every finite nonsingular orbit's first endpoint (SynthesisResult::finite).
   bool keep_finite = false;
   // Paths tracked in other processes too (MPI ranks serving mechanism::SynthesisSystem, docs/mpi.md);

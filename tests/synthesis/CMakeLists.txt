@@ -14,3 +14,6 @@ sixbar_test(route_pilot_test
 sixbar_test(cognate_rescue_test
   SOURCES cognate_rescue_test.cc
   DEPS sixbar_synthesis)
+sixbar_test(cognate_choice_test
+  SOURCES cognate_choice_test.cc
+  DEPS sixbar_synthesis)

@@ -168,7 +168,9 @@ TEST(CognateRescue, LeavesAnOrbitThatIsSingularInEveryCognate) {
 }
 
 // Synthesis from a set whose one path is the planted orbit's worst conditioned member, with the final
-// trackers' max_condition between it and the best: the planted linkage is found through a cognate.
+// trackers' max_condition between it and the best: tracked from the stored member (no choice of the
+// starting cognate), the planted linkage is found through a cognate; with the default choice, the path
+// starts from a cognate that needs no rescue.
 TEST(CognateRescue, SynthesisFindsAPlantedLinkageThroughACognate) {
   const PlantedOrbit o = planted_orbit();
   ASSERT_GT(o.condition[o.worst], 4 * o.condition[o.best]);
@@ -183,12 +185,15 @@ TEST(CognateRescue, SynthesisFindsAPlantedLinkageThroughACognate) {
   options.route_candidates = 1;
   const double between = std::sqrt(o.condition[o.worst] * o.condition[o.best]);
   options.final_tracker.max_condition = options.jump_tracker.max_condition = between;
-  const SynthesisResult result = synthesize(o.task, one, options);
-  EXPECT_EQ(result.summary.paths, 1u);
-  EXPECT_EQ(result.summary.cognate_rescued, 1u);
-  EXPECT_EQ(result.summary.singular, 0u);
-  EXPECT_EQ(result.summary.finite_nonsingular, 6u);
-  EXPECT_LT(testing::nearest_linkage(result, o.linkage), 1e-8);
+  for (const bool choose : {false, true}) {
+    options.best_conditioned_start = choose;
+    const SynthesisResult result = synthesize(o.task, one, options);
+    EXPECT_EQ(result.summary.paths, 1u);
+    EXPECT_EQ(result.summary.cognate_rescued, choose ? 0u : 1u) << "choice " << choose;
+    EXPECT_EQ(result.summary.singular, 0u);
+    EXPECT_EQ(result.summary.finite_nonsingular, 6u);
+    EXPECT_LT(testing::nearest_linkage(result, o.linkage), 1e-8);
+  }
 }
 
 }  // namespace
