@@ -77,7 +77,6 @@ RoutePilot pilot_route(const mechanism::Parameters& task, const GenericSet& set,
     // task-space set the quick pass, then the careful tracker for the paths the quick pass did not end finite.
     const homotopy::ParameterHomotopy final_stretch(system, route.final_stretch.from, route.final_stretch.to,
                                                     route.final_stretch.gamma);
-    std::sort(arrived.begin(), arrived.end());
     if (options.best_conditioned_start) choose_best_conditioned_cognates(final_stretch, 1.0, near, arrived, options.threads);
     auto track_final = [&](const homotopy::TrackerOptions& tracker, std::vector<std::size_t>& not_finite) {
       std::vector<std::size_t> paths;
