@@ -1,8 +1,12 @@
 #pragma once
 // Four double-double numbers in lock-step (homotopy::DD, vectorized): high and low parts as vectors of four
-// doubles, the same error-free transformations lane by lane. Complex double-double lanes on top let the
-// templated equation code evaluate four equations in double-double at about the cost of one, as
-// ComplexLanes does in double (homotopy/complex_lanes.h).
+// doubles. Complex double-double lanes on top let the templated equation code evaluate four equations in
+// double-double at about the cost of one, as ComplexLanes does in double (homotopy/complex_lanes.h).
+// They serve residuals and Jacobians, whose rounding is bounded relative to the size of their terms, and
+// take the cheaper forms of the operations (Hida, Li & Bailey's "sloppy" sum, a fused complex product):
+// errors below about 2^-104 (|a| + |b|) for a sum and 2^-103 |a| |b| for a product, where homotopy::DD's
+// sum is accurate relative to |a + b|. A residual in double-double costs 1.5 us instead of 2.6 us
+// (docs/benchmarks.md, "Fourteenth session").
 #include "homotopy/complex_lanes.h"
 #include "homotopy/double_double.h"
 
@@ -48,13 +52,11 @@ inline Vector product_error(Vector a, Vector b, Vector p) {
 
 inline DDLanes operator-(const DDLanes& a) { return {-a.hi, -a.lo}; }
 
+// The high parts' exact sum, the low parts added to its error: the error is below about 2^-104 (|a| + |b|).
 inline DDLanes operator+(const DDLanes& a, const DDLanes& b) {
   using namespace dd_lanes_detail;
   DDLanes s = two_sum(a.hi, b.hi);
-  const DDLanes t = two_sum(a.lo, b.lo);
-  s.lo += t.hi;
-  s = quick_two_sum(s.hi, s.lo);
-  s.lo += t.lo;
+  s.lo += a.lo + b.lo;
   return quick_two_sum(s.hi, s.lo);
 }
 inline DDLanes operator-(const DDLanes& a, const DDLanes& b) { return a + (-b); }
@@ -96,8 +98,18 @@ struct ComplexDDLanes {
     return {a.re - b.re, a.im - b.im};
   }
   friend ComplexDDLanes operator-(const ComplexDDLanes& a) { return {-a.re, -a.im}; }
+  // Each part as one fused sum of two products: the two high products' sum and exact errors, the cross
+  // terms added to the low part, one renormalization. The error is below about 2^-103 (|a| |b|), as with
+  // the four products and two sums apart, at half their operations.
   friend ComplexDDLanes operator*(const ComplexDDLanes& a, const ComplexDDLanes& b) {
-    return {a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re};
+    using namespace dd_lanes_detail;
+    const Vector rr = a.re.hi * b.re.hi, ii = a.im.hi * b.im.hi, ri = a.re.hi * b.im.hi, ir = a.im.hi * b.re.hi;
+    DDLanes re = two_sum(rr, -ii), im = two_sum(ri, ir);
+    re.lo += (product_error(a.re.hi, b.re.hi, rr) - product_error(a.im.hi, b.im.hi, ii)) +
+             ((a.re.hi * b.re.lo + a.re.lo * b.re.hi) - (a.im.hi * b.im.lo + a.im.lo * b.im.hi));
+    im.lo += (product_error(a.re.hi, b.im.hi, ri) + product_error(a.im.hi, b.re.hi, ir)) +
+             ((a.re.hi * b.im.lo + a.re.lo * b.im.hi) + (a.im.hi * b.re.lo + a.im.lo * b.re.hi));
+    return {two_sum(re.hi, re.lo), two_sum(im.hi, im.lo)};
   }
   ComplexDDLanes& operator+=(const ComplexDDLanes& b) { return *this = *this + b; }
 };
@@ -109,10 +121,11 @@ inline ComplexDDLanes make_lanes(const ComplexDD& a, const ComplexDD& b, const C
           DDLanes(V{a.im.hi, b.im.hi, c.im.hi, d.im.hi}, V{a.im.lo, b.im.lo, c.im.lo, d.im.lo})};
 }
 
-// 1 / z as ComplexDD's division computes it: conj(z) / |z|^2.
+// 1 / z = conj(z) / |z|^2, by one division and two products.
 inline ComplexDDLanes reciprocal(const ComplexDDLanes& z) {
   const DDLanes d = z.re * z.re + z.im * z.im;
-  return {z.re / d, (-z.im) / d};
+  const DDLanes inverse = DDLanes(1.0) / d;
+  return {z.re * inverse, -(z.im * inverse)};
 }
 
 }  // namespace sixbar::homotopy

@@ -18,9 +18,8 @@ DD random_dd(std::mt19937_64& rng) {
   return DD(hi) + DD(hi * 1e-17 * g(rng));
 }
 
-bool same(DD a, DD b) { return a.hi == b.hi && a.lo == b.lo; }
-
-// Each lane computes what DD computes, bit for bit: the same error-free transformations, lane by lane.
+// Each lane computes what DD computes, to double-double accuracy: products and quotients within an ulp of
+// the low part, sums (the cheaper form) within 2^-104 of the operands' size.
 TEST(DDLanes, EveryLaneIsTheScalarDoubleDouble) {
   std::mt19937_64 rng(7);
   for (int trial = 0; trial < 200; ++trial) {
@@ -34,8 +33,10 @@ TEST(DDLanes, EveryLaneIsTheScalarDoubleDouble) {
     lb = DDLanes(DDLanes::Vector{b[0].hi, b[1].hi, b[2].hi, b[3].hi}, DDLanes::Vector{b[0].lo, b[1].lo, b[2].lo, b[3].lo});
     const DDLanes sum = la + lb, difference = la - lb, product = la * lb, quotient = la / lb;
     for (int k = 0; k < 4; ++k) {
-      EXPECT_TRUE(same(sum.lane(k), a[k] + b[k])) << trial << " " << k;
-      EXPECT_TRUE(same(difference.lane(k), a[k] - b[k])) << trial << " " << k;
+      const DD size = DD(std::abs(a[k].hi)) + DD(std::abs(b[k].hi));
+      const DD sum_error = sum.lane(k) - (a[k] + b[k]), difference_error = difference.lane(k) - (a[k] - b[k]);
+      EXPECT_LE(std::abs(sum_error.hi), 1e-31 * size.hi) << trial << " " << k;
+      EXPECT_LE(std::abs(difference_error.hi), 1e-31 * size.hi) << trial << " " << k;
       // Products and quotients within an ulp of the low part (the compiler may contract a low-part sum).
       EXPECT_EQ(product.lane(k).hi, (a[k] * b[k]).hi);
       EXPECT_NEAR(product.lane(k).lo, (a[k] * b[k]).lo, 1e-31 * std::abs((a[k] * b[k]).hi));
