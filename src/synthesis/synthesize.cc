@@ -127,14 +127,19 @@ homotopy::TrackerOptions SynthesisOptions::task_space_tracker_options() {
 }
 
 homotopy::TrackerOptions SynthesisOptions::task_space_quick_tracker_options() {
-  // The task-space final tracker with steps aimed 10 times looser: 61 steps a path against 95 and 0.37 ms
-  // against 0.56 on 2000 paths of planted case 0, the same finite endpoints (one path ended on another's:
-  // a duplicate, retracked by the jump pass). Nothing it does not end finite is lost: a path that jumped
-  // onto a track to infinity or to a singular point ends there as the track's own path does, so every
-  // such path is tracked again with task_space_final_tracker (synthesize).
+  // The task-space final tracker with steps aimed 30 times looser (predictor target 3e-4, first updates up
+  // to 3e-2). Nothing it does not end finite is lost: a path that jumped onto a track to infinity or to a
+  // singular point ends there as the track's own path does, so every such path is tracked again with
+  // task_space_final_tracker (synthesize), and one that jumped onto a finite track ends on another path's
+  // point, a duplicate that the jump pass retracks. Measured on planted case 0 (docs/benchmarks.md):
+  // - 10 times looser (1e-4, 1e-2): 61 steps a path against 95 and 0.37 ms against 0.56 on 2000 paths,
+  //   the same finite endpoints (one duplicate);
+  // - 30 times (3e-4, 3e-2; "Fourteenth session"): 51.5 steps a path against 64.1 for 1e-4 on 2000 paths,
+  //   2 more left to the careful pass; on the first 40,000 orbits a final stretch of 48.6 steps a path
+  //   against 58.0 and 15% less time, the same counts.
   homotopy::TrackerOptions o = task_space_tracker_options();
-  o.predictor_target = 1e-4;
-  o.max_first_correction = 1e-2;
+  o.predictor_target = 3e-4;
+  o.max_first_correction = 3e-2;
   return o;
 }
 
