@@ -473,6 +473,10 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   homotopy::TrackerOptions from_middle = final_tracker;
   from_middle.double_double_pass = true;
   from_middle.double_double_resume = true;
+  // From a task-space set, a path at infinity may have passed the stop norm in mid-arc, in every member
+  // of its orbit, and come back to a finite endpoint: the cognates go on past it, and the tests for
+  // infinity (valuation, stall, the large-norm budget) end the ones that diverge.
+  if (task_space) from_middle.stop_norm = std::numeric_limits<double>::infinity();
   const CognateRescue rescue = rescue_by_cognates(
       final_stretch, stopped, [&](std::size_t path) { return near.data() + 10 * path; }, solve, solve.tracker, from_middle);
   for (std::size_t u = 0; u < unresolved.size(); ++u) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -194,6 +195,41 @@ TEST(CognateRescue, SynthesisFindsAPlantedLinkageThroughACognate) {
     EXPECT_EQ(result.summary.finite_nonsingular, 6u);
     EXPECT_LT(testing::nearest_linkage(result, o.linkage), 1e-8);
   }
+}
+
+// From a task-space set a path at infinity is tried in its cognates without the stop norm, so an orbit
+// whose members all pass it and come back finite is found. At real tasks they pass it in mid-arc
+// (docs/benchmarks.md, "Thirteenth session"); here the final trackers' stop norm lies below every member's
+// size at the task, so that every member passes it on its way there.
+TEST(CognateRescue, SynthesisFromATaskSpaceSetTracksCognatesPastTheStopNorm) {
+  const GenericSet set = testing::small_task_space_set(4);
+  std::mt19937_64 rng(2024);
+  const mechanism::PlantedTask planted = mechanism::plant_task(rng).value();
+  const mechanism::Parameters task = mechanism::task_parameters(planted.tasks);
+  const PlantedPreimage path = planted_preimage(task, planted.linkage, set, kSeed);
+  ASSERT_TRUE(path.ok());
+  std::vector<Complex> members(60);
+  ASSERT_TRUE(mechanism::StephensonGroupAction().orbit(path.at_task.x.data(), members.data()));
+  double smallest = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 6; ++k) {
+    double size = 0;
+    for (int i = 0; i < 10; ++i) size = std::max(size, std::abs(members[10 * k + i]));
+    smallest = std::min(smallest, size);
+  }
+  GenericSet one = set;
+  one.representatives = path.preimage.x;
+  SynthesisOptions options;
+  options.threads = 2;
+  options.seed = kSeed;
+  options.route_candidates = 1;
+  options.task_space_quick_tracker.stop_norm = options.task_space_final_tracker.stop_norm =
+      options.task_space_jump_tracker.stop_norm = 0.5 * smallest;
+  const SynthesisResult result = synthesize(task, one, options);
+  EXPECT_EQ(result.summary.paths, 1u);
+  EXPECT_EQ(result.summary.cognate_rescued, 1u);
+  EXPECT_EQ(result.summary.at_infinity, 0u);
+  EXPECT_EQ(result.summary.finite_nonsingular, 6u);
+  EXPECT_LT(testing::nearest_linkage(result, path.linkage()), 1e-8);
 }
 
 }  // namespace

@@ -12,20 +12,12 @@
 #include "mechanism/planting.h"
 #include "mechanism/task_positions.h"
 #include "synthesis/planted_preimage.h"
-#include "synthesis/task_space_set.h"
 #include "test_support.h"
 
 namespace sixbar::synthesis {
 namespace {
 
-using testing::small_generic_set;
-
-// The task-space set derived from a small generic set of `orbits` orbits.
-GenericSet task_space_set(std::size_t orbits) {
-  TaskSpaceSetOptions derive;
-  derive.threads = 2;
-  return derive_task_space_set(small_generic_set(orbits), derive);
-}
+using testing::small_task_space_set;
 
 // The first planted task of the bench's draws (value() throws, failing the test, should none be drawn).
 mechanism::PlantedTask first_planted_task() {
@@ -43,7 +35,7 @@ TEST(RoutePilot, CandidateZeroIsTheSeedAndTheOthersDiffer) {
 // The pilot keeps the candidate whose sample took the fewest steps, synthesis tracks along it (the same
 // result as asking for that seed alone), and a planted linkage whose preimage was tracked along it is found.
 TEST(RoutePilot, SynthesisFollowsTheCandidateOfFewestSteps) {
-  const GenericSet set = task_space_set(30);  // 12-20 orbits
+  const GenericSet set = small_task_space_set(30);  // 12-20 orbits
   const mechanism::PlantedTask planted = first_planted_task();
   const mechanism::Parameters task = mechanism::task_parameters(planted.tasks);
   SynthesisOptions options;
@@ -92,7 +84,7 @@ TEST(RoutePilot, SynthesisFollowsTheCandidateOfFewestSteps) {
 
 // One candidate, or a sample below 16 paths (the default share of a small set): no pilot, the seed's gamma.
 TEST(RoutePilot, NoPilotForOneCandidateOrASmallSample) {
-  const GenericSet set = task_space_set(4);
+  const GenericSet set = small_task_space_set(4);
   const mechanism::PlantedTask planted = first_planted_task();
   const mechanism::Parameters task = mechanism::task_parameters(planted.tasks);
   SynthesisOptions options;

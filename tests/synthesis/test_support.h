@@ -1,6 +1,7 @@
 #pragma once
 // Shared helpers of the synthesis tests: a small generic set (monodromy stopped after a few orbits; tests
-// never run the full set) and parameter vectors as mechanism::Parameters.
+// never run the full set), the task-space set derived from it, and parameter vectors as
+// mechanism::Parameters.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -8,6 +9,7 @@
 #include "synthesis/generic_set.h"
 #include "synthesis/planted_preimage.h"
 #include "synthesis/synthesize.h"
+#include "synthesis/task_space_set.h"
 
 namespace sixbar::synthesis::testing {
 
@@ -17,6 +19,13 @@ inline GenericSet small_generic_set(std::size_t orbits) {
   options.seed = 7;
   options.target_orbits = orbits;
   return compute_generic_set(options);
+}
+
+// The task-space set derived from small_generic_set(orbits).
+inline GenericSet small_task_space_set(std::size_t orbits) {
+  TaskSpaceSetOptions derive;
+  derive.threads = 2;
+  return derive_task_space_set(small_generic_set(orbits), derive);
 }
 
 inline mechanism::Parameters as_parameters(const std::vector<Complex>& p) {
