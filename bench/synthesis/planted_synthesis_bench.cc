@@ -20,20 +20,30 @@
 // then finds: more of them would be endpoints the stall test took for paths to infinity.
 // --route-candidates K sets SynthesisOptions::route_candidates (1: each case's own gamma, no pilot); the
 // pilot runs before the planted preimage is tracked, along the route it chose, and its seconds count.
+// Before the cases and after them a machine reference is printed (reference_milliseconds): a fixed piece of
+// the set's first-stretch work on one thread, whose steps do not change, so that the seconds of runs made on
+// other days can be compared through it.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "homotopy/parameter_homotopy.h"
 #include "homotopy/set_file.h"
+#include "homotopy/solve.h"
+#include "homotopy/tracker.h"
 #include "mechanism/planting.h"
 #include "synthesis/generic_set.h"
 #include "synthesis/planted_preimage.h"
+#include "synthesis/route.h"
 #include "synthesis/route_pilot.h"
 #include "synthesis/synthesize.h"
+#include "synthesis/tracking_space.h"
 
 namespace {
 
@@ -64,6 +74,32 @@ synthesis::GenericSet load_set(const std::string& path, int node) {
 double max_distance(const mechanism::Linkage& a, const mechanism::Linkage& b) {
   return std::max({std::abs(a.C - b.C), std::abs(a.D - b.D), std::abs(a.F - b.F), std::abs(a.G - b.G),
                    std::abs(a.H - b.H)});
+}
+
+// The machine's speed, to compare the seconds of runs made on other days (the machine's speed has moved by
+// up to 48% between sessions, docs/benchmarks.md): milliseconds a path for the first stretch of the set's
+// first 256 orbits toward the first planted task (seed 2024, gamma of seed 1), one tracker on this thread,
+// the least of three runs. The steps are fixed by the set, so only the machine moves this figure.
+double reference_milliseconds(const synthesis::GenericSet& set) {
+  std::mt19937_64 rng(2024);
+  const auto planted = mechanism::plant_task(rng);
+  if (!planted) return 0;
+  const synthesis::TrackingSpace space(set);
+  const synthesis::Route route =
+      synthesis::synthesis_route(set, mechanism::task_parameters(planted->tasks), homotopy::gamma_from_seed(1),
+                                 synthesis::SynthesisOptions().final_stretch);
+  const homotopy::ParameterHomotopy first(space.system(), route.first_stretch.from, route.first_stretch.to,
+                                          route.first_stretch.gamma);
+  homotopy::Tracker tracker(first, synthesis::SynthesisOptions::first_tracker_options());
+  const std::size_t paths = std::min<std::size_t>(256, set.orbits());
+  double best = std::numeric_limits<double>::infinity();
+  for (int run = 0; run < 3 && paths > 0; ++run) {
+    const auto started = std::chrono::steady_clock::now();
+    for (std::size_t i = 0; i < paths; ++i) tracker.track(&set.representatives[10 * i]);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    best = std::min(best, 1e3 * seconds / static_cast<double>(paths));
+  }
+  return best;
 }
 
 }  // namespace
@@ -111,6 +147,8 @@ int main(int argc, char** argv) {
   std::printf("set %s: %zu orbits (%s); %d cases, seed %llu, %d threads%s\n", set_path.c_str(), generic.orbits(),
               generic.status.c_str(), cases, static_cast<unsigned long long>(seed), threads,
               with_preimage ? ", planted preimage added" : "");
+  const double reference_start = reference_milliseconds(generic);
+  std::printf("machine reference: %.3f ms a path (first stretch of 256 orbits, one thread)\n", reference_start);
   std::printf("%4s %8s %8s %8s %8s %8s %6s %6s %6s %8s %8s %8s  %s\n", "case", "paths", "finite", "physical",
               "infinity", "singular", "failed", "jump", "dup", "dd", "seconds", "paths/s", "planted (condition)");
 
@@ -227,5 +265,7 @@ int main(int argc, char** argv) {
   if (redrawn > 0) std::printf(", %d singular planted linkages redrawn", redrawn);
   if (check_stall) std::printf(", %ld finite solutions found only without the stall test", stall_lost);
   std::printf("\nmean %.2f s per case\n", total.seconds / std::max(1, synthesized));
+  std::printf("machine reference: %.3f ms a path at the start, %.3f at the end\n", reference_start,
+              reference_milliseconds(generic));
   return 0;
 }
