@@ -78,12 +78,15 @@ double max_distance(const mechanism::Linkage& a, const mechanism::Linkage& b) {
 
 // The machine's speed, to compare the seconds of runs made on other days (the machine's speed has moved by
 // up to 48% between sessions, docs/benchmarks.md): milliseconds a path for the first stretch of the set's
-// first 256 orbits toward the first planted task (seed 2024, gamma of seed 1), one tracker on this thread,
+// first kReferencePaths orbits toward the first planted task (seed 2024, gamma of seed 1), one tracker on this thread,
 // the least of three runs. The steps are fixed by the set, so only the machine moves this figure.
+constexpr std::size_t kReferencePaths = 256;
+
 double reference_milliseconds(const synthesis::GenericSet& set) {
   std::mt19937_64 rng(2024);
   const auto planted = mechanism::plant_task(rng);
-  if (!planted) return 0;
+  const std::size_t paths = std::min<std::size_t>(kReferencePaths, set.orbits());
+  if (!planted || paths == 0) return std::numeric_limits<double>::quiet_NaN();  // printed as nan: not measured
   const synthesis::TrackingSpace space(set);
   const synthesis::Route route =
       synthesis::synthesis_route(set, mechanism::task_parameters(planted->tasks), homotopy::gamma_from_seed(1),
@@ -91,9 +94,8 @@ double reference_milliseconds(const synthesis::GenericSet& set) {
   const homotopy::ParameterHomotopy first(space.system(), route.first_stretch.from, route.first_stretch.to,
                                           route.first_stretch.gamma);
   homotopy::Tracker tracker(first, synthesis::SynthesisOptions::first_tracker_options());
-  const std::size_t paths = std::min<std::size_t>(256, set.orbits());
   double best = std::numeric_limits<double>::infinity();
-  for (int run = 0; run < 3 && paths > 0; ++run) {
+  for (int run = 0; run < 3; ++run) {
     const auto started = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < paths; ++i) tracker.track(&set.representatives[10 * i]);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -148,7 +150,8 @@ int main(int argc, char** argv) {
               generic.status.c_str(), cases, static_cast<unsigned long long>(seed), threads,
               with_preimage ? ", planted preimage added" : "");
   const double reference_start = reference_milliseconds(generic);
-  std::printf("machine reference: %.3f ms a path (first stretch of 256 orbits, one thread)\n", reference_start);
+  std::printf("machine reference: %.3f ms a path (first stretch of %zu orbits, one thread)\n", reference_start,
+              std::min<std::size_t>(kReferencePaths, generic.orbits()));
   std::printf("%4s %8s %8s %8s %8s %8s %6s %6s %6s %8s %8s %8s  %s\n", "case", "paths", "finite", "physical",
               "infinity", "singular", "failed", "jump", "dup", "dd", "seconds", "paths/s", "planted (condition)");
 

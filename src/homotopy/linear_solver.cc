@@ -98,4 +98,29 @@ void DenseLU<Scalar>::solve(Scalar* b) const {
 template class DenseLU<std::complex<double>>;
 template class DenseLU<ComplexDD>;
 
+template <class Scalar>
+double condition_number(DenseLU<Scalar>& lu, const Scalar* a, Scalar* column) {
+  const int n = lu.size();
+  double norm_a = 0;
+  for (int k = 0; k < n; ++k) {
+    double sum = 0;
+    for (int i = 0; i < n; ++i) sum += std::sqrt(abs2(a[i + n * k]));
+    norm_a = std::max(norm_a, sum);
+  }
+  if (!lu.factor(a)) return std::numeric_limits<double>::infinity();
+  double norm_inv = 0;
+  for (int k = 0; k < n; ++k) {
+    std::fill(column, column + n, Scalar(0.0));
+    column[k] = Scalar(1.0);
+    lu.solve(column);
+    double sum = 0;
+    for (int i = 0; i < n; ++i) sum += std::sqrt(abs2(column[i]));
+    norm_inv = std::max(norm_inv, sum);
+  }
+  return std::isfinite(norm_a * norm_inv) ? std::max(1.0, norm_a) * norm_inv : std::numeric_limits<double>::infinity();
+}
+
+template double condition_number(DenseLU<std::complex<double>>&, const std::complex<double>*, std::complex<double>*);
+template double condition_number(DenseLU<ComplexDD>&, const ComplexDD*, ComplexDD*);
+
 }  // namespace sixbar::homotopy

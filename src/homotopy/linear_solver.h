@@ -31,6 +31,7 @@ class DenseLU final : public LinearSolverT<Scalar> {
   explicit DenseLU(int n);
   bool factor(const Scalar* a) override;
   void solve(Scalar* b) const override;
+  int size() const { return n_; }
   // Magnitudes of the largest and smallest pivot of the last factorization: a cheap conditioning hint.
   double pivot_ratio() const { return pivot_ratio_; }
 
@@ -44,5 +45,12 @@ class DenseLU final : public LinearSolverT<Scalar> {
 
 extern template class DenseLU<std::complex<double>>;
 extern template class DenseLU<ComplexDD>;
+
+// The 1-norm condition number max(1, ||A||_1) ||A^-1||_1 of the column-major matrix a (lu.size() square),
+// factored by `lu` and its inverse's columns solved explicitly (`column`: lu.size() values of workspace);
+// infinity where the factorization fails. The floor at 1 makes a tiny matrix (a 1 x 1 one at a double
+// root, say) read as singular too. The tracker's refinement and synthesis' choice of cognate measure so.
+template <class Scalar>
+double condition_number(DenseLU<Scalar>& lu, const Scalar* a, Scalar* column);
 
 }  // namespace sixbar::homotopy

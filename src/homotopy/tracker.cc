@@ -372,32 +372,14 @@ struct Tracker::Core {
     return true;
   }
 
-  // max_i |H_i(v, t)| and the condition number ||J^-1||_1 max(1, ||J||_1) of J = dH/dx (dense LU, explicit
-  // inverse columns): the usual 1-norm condition number, floored so that a tiny Jacobian (a 1 x 1 one at a
-  // double root, say) reads as singular too.
+  // max_i |H_i(v, t)| and the condition number of J = dH/dx (homotopy::condition_number: the 1-norm one,
+  // floored at ||J||_1 = 1).
   void measure(const S* v, S t, double& residual, double& condition) {
     H.evaluate(v, t, h.data(), hx.data(), nullptr);
     residual = 0;
     for (int i = 0; i < n; ++i) residual = std::max(residual, abs2(h[i]));
     residual = std::sqrt(residual);
-    double norm_a = 0;
-    for (int k = 0; k < n; ++k) {
-      double sum = 0;
-      for (int i = 0; i < n; ++i) sum += std::sqrt(abs2(hx[i + n * k]));
-      norm_a = std::max(norm_a, sum);
-    }
-    condition = std::numeric_limits<double>::infinity();
-    if (!dense.factor(hx.data())) return;
-    double norm_inv = 0;
-    for (int k = 0; k < n; ++k) {
-      std::fill(dx.begin(), dx.end(), S(0.0));
-      dx[k] = S(1.0);
-      dense.solve(dx.data());
-      double sum = 0;
-      for (int i = 0; i < n; ++i) sum += std::sqrt(abs2(dx[i]));
-      norm_inv = std::max(norm_inv, sum);
-    }
-    if (std::isfinite(norm_a * norm_inv)) condition = std::max(1.0, norm_a) * norm_inv;
+    condition = condition_number(dense, hx.data(), dx.data());
   }
 
   double max_abs(const S* v) const {

@@ -1,47 +1,35 @@
 #include "synthesis/cognate_choice.h"
+
 #include <algorithm>
-#include <cmath>
-#include <limits>
 #include <thread>
+
 #include "homotopy/linear_solver.h"
 #include "homotopy/solve.h"
 #include "mechanism/symmetry.h"
+
 namespace sixbar::synthesis {
 namespace {
+
 using homotopy::Complex;
+
 // The workspace of condition numbers of n unknowns; one per thread.
 struct ConditionScratch {
-  explicit ConditionScratch(int size) : n(size), lu(size), h(size), hx(size * size), column(size) {}
+  explicit ConditionScratch(int size) : lu(size), h(size), hx(size * size), column(size) {}
   double measure(const homotopy::Homotopy& homotopy, const Complex* x, Complex t) {
     homotopy.evaluate(x, t, h.data(), hx.data(), nullptr);
-    double norm_a = 0;
-    for (int k = 0; k < n; ++k) {
-      double sum = 0;
-      for (int i = 0; i < n; ++i) sum += std::abs(hx[i + n * k]);
-      norm_a = std::max(norm_a, sum);
-    }
-    if (!lu.factor(hx.data())) return std::numeric_limits<double>::infinity();
-    double norm_inv = 0;
-    for (int k = 0; k < n; ++k) {
-      std::fill(column.begin(), column.end(), Complex(0));
-      column[k] = 1;
-      lu.solve(column.data());
-      double sum = 0;
-      for (int i = 0; i < n; ++i) sum += std::abs(column[i]);
-      norm_inv = std::max(norm_inv, sum);
-    }
-    const double c = std::max(1.0, norm_a) * norm_inv;
-    return std::isfinite(c) ? c : std::numeric_limits<double>::infinity();
+    return homotopy::condition_number(lu, hx.data(), column.data());
   }
-  int n;
   homotopy::DenseLU<Complex> lu;
   std::vector<Complex> h, hx, column;
 };
+
 }  // namespace
+
 double condition_number(const homotopy::Homotopy& h, const Complex* x, Complex t) {
   ConditionScratch scratch(h.num_variables());
   return scratch.measure(h, x, t);
 }
+
 void choose_best_conditioned_cognates(const homotopy::Homotopy& h, Complex t, std::vector<Complex>& points,
                                       const std::vector<std::size_t>& which, int threads) {
   // Three LUs and thirty solves a point: a few hundred points a thread at least.
@@ -67,4 +55,5 @@ void choose_best_conditioned_cognates(const homotopy::Homotopy& h, Complex t, st
   work(0);
   for (auto& thread : pool) thread.join();
 }
+
 }  // namespace sixbar::synthesis

@@ -14,7 +14,7 @@
 
 namespace sixbar::synthesis {
 
-// The condition number max(1, |J|_1) |J^-1|_1 of h's Jacobian at (x, t), as the tracker measures it;
+// The condition number of h's Jacobian at (x, t) (homotopy::condition_number, as the tracker measures it);
 // infinity where the Jacobian is singular.
 double condition_number(const homotopy::Homotopy& h, const homotopy::Complex* x, homotopy::Complex t);
 
