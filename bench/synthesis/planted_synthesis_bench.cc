@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr, "usage: %s SET [--cases N] [--seed S] [--threads T] [--lanes L] [--orbits K] [--node K] "
                          "[--only C] [--max-condition X] [--with-preimage] [--keep-singular] [--check-stall] "
-                         "[--progress] [--route-candidates K]\n",
+                         "[--progress] [--route-candidates K] [--no-lockstep]\n",
                  argv[0]);
     return 2;
   }
@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
   double max_condition = 0;
   std::uint64_t seed = 2024;
   std::size_t orbits = 0;
-  bool with_preimage = false, progress = false, keep_singular = false, check_stall = false;
+  bool with_preimage = false, progress = false, keep_singular = false, check_stall = false, lockstep = true;
   for (int i = 2; i < argc; ++i) {
     auto next = [&] {
       if (i + 1 >= argc) throw std::runtime_error(std::string("missing value after ") + argv[i]);
@@ -138,6 +138,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--keep-singular")) keep_singular = true;
     else if (!std::strcmp(argv[i], "--check-stall")) check_stall = true;
     else if (!std::strcmp(argv[i], "--progress")) progress = true;
+    else if (!std::strcmp(argv[i], "--no-lockstep")) lockstep = false;
     else if (!std::strcmp(argv[i], "--route-candidates")) route_candidates = std::stoi(next());
     else {
       std::fprintf(stderr, "unknown argument %s\n", argv[i]);
@@ -190,6 +191,7 @@ int main(int argc, char** argv) {
     options.seed = static_cast<std::uint64_t>(c + 1);
     options.progress = progress;
     options.route_candidates = route_candidates;
+    options.lockstep_first_stretch = lockstep;
     // The route pilot first, so that the planted preimage is tracked along the route synthesis takes.
     const synthesis::RoutePilot pilot = synthesis::pilot_route(task, generic, options);
     options.seed = pilot.seed;

@@ -19,6 +19,10 @@ class BatchLU {
   int size() const { return n_; }
   // Copies the n x n column-major matrix a into lane `lane`.
   void load(int lane, const std::complex<double>* a);
+  // The matrix the next factor() works on, column-major in lanes (entry (i, j) at [i + n j]), to be
+  // written in place (Homotopy::evaluate_lanes writes its Jacobian here); after factor() it holds the
+  // factors.
+  ComplexLanes<kLanes>* matrix() { return lu_.data(); }
   // Factors the lanes whose bit is set in `lanes` (the others are left as the identity); returns the
   // bits of those that succeeded (DenseLU::factor's test: every pivot nonzero and finite).
   unsigned factor(unsigned lanes);

@@ -4,6 +4,7 @@
 #include <complex>
 #include <memory>
 
+#include "homotopy/complex_lanes.h"
 #include "homotopy/double_double.h"
 #include "homotopy/linear_solver.h"
 
@@ -19,6 +20,14 @@ class Homotopy {
   // Thread-safe for concurrent calls, no allocation.
   virtual void evaluate(const Complex* x, Complex t, Complex* h, Complex* hx, Complex* ht) const = 0;
   virtual void evaluate(const ComplexDD* x, ComplexDD t, ComplexDD* h, ComplexDD* hx, ComplexDD* ht) const = 0;
+
+  // Four points at once, point l at lane l of x (x[k] holds x_k of the four) and of t: h, hx (column-major,
+  // BatchLU's layout) and ht as above, each in lanes, for the lock-step tracker
+  // (homotopy/lockstep_tracker.h). has_lanes() says whether this is cheaper than four evaluate calls,
+  // which the default makes.
+  virtual bool has_lanes() const { return false; }
+  virtual void evaluate_lanes(const ComplexLanes<4>* x, const ComplexLanes<4>& t, ComplexLanes<4>* h,
+                              ComplexLanes<4>* hx, ComplexLanes<4>* ht) const;
 
   // The hook for a structured solve of dH/dx dx = r: each Tracker asks for its own solver once, at
   // construction. The default is dense LU with partial pivoting.

@@ -92,6 +92,18 @@ void ParameterHomotopy::evaluate_impl(const S* x, S t, S* h, S* hx, S* ht) const
   for (std::size_t i = 0; i < n; ++i) ht[i] = ht[i] * dtau;
 }
 
+void ParameterHomotopy::evaluate_lanes(const ComplexLanes<4>* x, const ComplexLanes<4>& t, ComplexLanes<4>* h,
+                                       ComplexLanes<4>* hx, ComplexLanes<4>* ht) const {
+  using Lanes = ComplexLanes<4>;
+  const Lanes one(1.0), g(gamma_);
+  const Lanes inv_den = reciprocal(one + (g - one) * t);
+  const Lanes tau = g * t * inv_den;
+  system_.evaluate_on_line(x, p_target_.data(), dp_.data(), tau, h, hx, ht);
+  if (!ht) return;
+  const Lanes dtau = g * inv_den * inv_den;
+  for (int i = 0; i < n_; ++i) ht[i] = ht[i] * dtau;
+}
+
 void ParameterHomotopy::evaluate(const Complex* x, Complex t, Complex* h, Complex* hx, Complex* ht) const {
   evaluate_impl(x, t, h, hx, ht);
 }

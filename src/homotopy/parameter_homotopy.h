@@ -31,6 +31,10 @@ class ParameterHomotopy : public Homotopy {
   int num_variables() const override { return n_; }
   void evaluate(const Complex* x, Complex t, Complex* h, Complex* hx, Complex* ht) const override;
   void evaluate(const ComplexDD* x, ComplexDD t, ComplexDD* h, ComplexDD* hx, ComplexDD* ht) const override;
+  // p(t) of each lane on the system's line p_target + tau (p_start - p_target) (System::evaluate_on_line).
+  bool has_lanes() const override { return system_.has_line_lanes(); }
+  void evaluate_lanes(const ComplexLanes<4>* x, const ComplexLanes<4>& t, ComplexLanes<4>* h, ComplexLanes<4>* hx,
+                      ComplexLanes<4>* ht) const override;
   std::unique_ptr<LinearSolver> make_linear_solver() const override;
   std::unique_ptr<LinearSolverDD> make_linear_solver_dd() const override;
 

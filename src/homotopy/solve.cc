@@ -16,6 +16,7 @@
 #include <unordered_map>
 
 #include "homotopy/lane_group.h"
+#include "homotopy/lockstep_tracker.h"
 #include "homotopy/parameter_homotopy.h"
 #include "homotopy/scalar.h"
 #include "homotopy/total_degree.h"
@@ -292,11 +293,75 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
       fail();
     }
   };
+  // Four paths a thread in lock-step (SolveOptions::lockstep), with a Tracker for what arrives and what
+  // does not.
+  auto lockstep_worker = [&]() {
+    std::unique_ptr<Tracker> tracker;
+    std::unique_ptr<LockstepTracker> lockstep;
+    try {
+      tracker = std::make_unique<Tracker>(h, options.tracker);
+      lockstep = std::make_unique<LockstepTracker>(h, options.tracker);
+    } catch (...) {
+      return fail();
+    }
+    std::size_t path_of[LockstepTracker::kLanes] = {};
+    std::vector<Complex> x0(n);
+    std::vector<Endpoint> done(1);
+    bool failed = false;
+    LockstepTracker::Callbacks callbacks;
+    callbacks.feed = [&](int lane, Complex* x) {
+      if (failed) return LockstepTracker::Feed::none;
+      const auto claimed = try_claim(1);
+      if (!claimed) return LockstepTracker::Feed::wait;
+      const auto [first, last] = *claimed;
+      if (first == last) return LockstepTracker::Feed::none;
+      try {
+        start(first, x);
+      } catch (...) {
+        fail();
+        failed = true;
+        return LockstepTracker::Feed::none;
+      }
+      path_of[lane] = first;
+      return LockstepTracker::Feed::path;
+    };
+    callbacks.done = [&](int lane, bool arrived, const Complex* x, int steps, int rejected) {
+      if (failed) return;
+      const std::size_t path = path_of[lane];
+      done[0].path = path;
+      try {
+        if (arrived) {
+          done[0].result = tracker->refine(x, 0.0);
+        } else {
+          start(path, x0.data());
+          done[0].result = tracker->track(x0.data(), 1.0, 0.0);
+        }
+      } catch (...) {
+        fail();
+        failed = true;
+        return;
+      }
+      done[0].result.steps += steps;
+      done[0].result.rejected_steps += rejected;
+      deliver(path, done);
+    };
+    callbacks.wait = [&] {
+      std::unique_lock<std::mutex> lock(mutex);
+      slot_free.wait(lock, claimable);
+    };
+    try {
+      lockstep->run(callbacks);
+    } catch (...) {
+      fail();
+    }
+  };
   const bool use_lanes = options.lanes > 1 && [&] {
     const auto solver = h.make_linear_solver();
     return dynamic_cast<const DenseLU<Complex>*>(solver.get()) != nullptr;
   }();
-  auto local_worker = [&] { use_lanes ? lane_worker() : worker(); };
+  const bool use_lockstep =
+      use_lanes && options.lockstep && h.has_lanes() && !options.start_time && LockstepTracker::supports(options.tracker);
+  auto local_worker = [&] { use_lockstep ? lockstep_worker() : use_lanes ? lane_worker() : worker(); };
 
   // One per remote slot: the same paths, tracked there (PathJob of the same homotopy). Each slot's first
   // batch is claimed before any thread starts: four local lanes a thread claimed every path of a short

@@ -23,6 +23,12 @@ struct SolveOptions {
   // 4, or 1 for one path at a time. Endpoints are the same either way. Homotopies with their own linear
   // solver (not dense LU) are tracked one path at a time.
   int lanes = 4;
+  // Paths tracked four at a time in lock-step (homotopy/lockstep_tracker.h) where the homotopy evaluates
+  // in lanes (Homotopy::has_lanes), the tracker options allow it (LockstepTracker::supports) and lanes > 1:
+  // for homotopies whose paths all end at nonsingular points. Arrivals are refined and classified by
+  // Tracker::refine; a path the lock-step tracking stops on the way is tracked again from its start by
+  // Tracker (endgame and double-double pass), its steps added to the lock-step ones.
+  bool lockstep = false;
   // Endpoints a thread may run ahead of the oldest unfinished path (they wait in the reorder buffer for
   // path order); a worker that finds the buffer full waits for that path.
   std::size_t reorder_window = 256;

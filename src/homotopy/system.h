@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "homotopy/complex_lanes.h"
 #include "homotopy/double_double.h"
 
 namespace sixbar::homotopy {
@@ -37,6 +38,16 @@ class System {
                                     Complex* fdp) const;
   virtual void evaluate_directional(const ComplexDD* x, const ComplexDD* p, const ComplexDD* dp, ComplexDD* f,
                                     ComplexDD* jx, ComplexDD* fdp) const;
+
+  // Four points at once on the line p = a + tau d, point l at lane l of tau and of x (x[k] holds x_k of the
+  // four): f[i], jx[i + n*k] = dF_i/dx_k when non-null (BatchLU's layout) and fd[i] = sum_l dF_i/dp_l d[l]
+  // when non-null, each in lanes. For the lock-step tracker (homotopy/lockstep_tracker.h); a system
+  // whose own version is cheaper than four calls of evaluate_directional says so in has_line_lanes().
+  // The default makes those four calls.
+  virtual bool has_line_lanes() const { return false; }
+  virtual void evaluate_on_line(const ComplexLanes<4>* x, const Complex* a, const Complex* d,
+                                const ComplexLanes<4>& tau, ComplexLanes<4>* f, ComplexLanes<4>* jx,
+                                ComplexLanes<4>* fd) const;
 };
 
 }  // namespace sixbar::homotopy

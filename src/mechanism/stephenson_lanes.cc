@@ -52,4 +52,31 @@ void evaluate_stephenson_lanes(const homotopy::ComplexDD* x, const PositionGroup
   evaluate_lanes(x, groups, f, jx, fdp);
 }
 
+void evaluate_stephenson_pairs(const homotopy::ComplexLanes<4>* x, const PairLanes* groups,
+                               homotopy::ComplexLanes<4>* f, homotopy::ComplexLanes<4>* jx,
+                               homotopy::ComplexLanes<4>* fdp) {
+  static_assert(2 * kPairGroups == kPositions);
+  using L = homotopy::ComplexLanes<8>;
+  constexpr int n = 10;
+  L xl[n], dx[n], dp[4];
+  for (int k = 0; k < n; ++k) xl[k] = join_lanes(x[k], x[k]);
+  for (int g = 0; g < kPairGroups; ++g) {
+    const PairLanes& P = groups[g];
+    const L e = stephenson_equation(xl, P.Q, P.S, P.Qb, P.Sb, jx ? dx : nullptr, fdp ? dp : nullptr);
+    const int i = 2 * g;
+    f[i] = low_half(e);
+    f[i + 1] = high_half(e);
+    if (jx)
+      for (int k = 0; k < n; ++k) {
+        jx[i + n * k] = low_half(dx[k]);
+        jx[i + 1 + n * k] = high_half(dx[k]);
+      }
+    if (fdp) {
+      const L v = dp[0] * P.dQ + dp[1] * P.dS + dp[2] * P.dQb + dp[3] * P.dSb;
+      fdp[i] = low_half(v);
+      fdp[i + 1] = high_half(v);
+    }
+  }
+}
+
 }  // namespace sixbar::mechanism

@@ -35,6 +35,28 @@ using PositionGroups = std::tuple<PositionLanesT<homotopy::ComplexLanes<4>>, Pos
 using PositionLanesDD = PositionLanesT<homotopy::ComplexDDLanes>;
 using PositionGroupsDD = std::tuple<PositionLanesDD, PositionLanesDD, PositionLanesDD>;
 
+// Four points at once, for the lock-step tracker (System::evaluate_on_line): group g holds positions 2g
+// and 2g+1 of the four points, position 2g in lanes 0-3 and 2g+1 in lanes 4-7 (point l in lanes l and
+// l+4). Every lane is used, and the two halves of a group's result are rows 2g and 2g+1 of the four points
+// in BatchLU's lanes: nothing is transposed.
+using PairLanes = PositionLanesT<homotopy::ComplexLanes<8>>;
+inline constexpr int kPairGroups = 5;
+// Lanes 0-3 = lo, 4-7 = hi; the halves back.
+inline homotopy::ComplexLanes<8> join_lanes(const homotopy::ComplexLanes<4>& lo, const homotopy::ComplexLanes<4>& hi) {
+  return {__builtin_shufflevector(lo.re, hi.re, 0, 1, 2, 3, 4, 5, 6, 7),
+          __builtin_shufflevector(lo.im, hi.im, 0, 1, 2, 3, 4, 5, 6, 7)};
+}
+// Lanes 0-3 = a, 4-7 = b.
+inline homotopy::ComplexLanes<8> spread_lanes(std::complex<double> a, std::complex<double> b) {
+  return join_lanes(homotopy::ComplexLanes<4>(a), homotopy::ComplexLanes<4>(b));
+}
+inline homotopy::ComplexLanes<4> low_half(const homotopy::ComplexLanes<8>& v) {
+  return {__builtin_shufflevector(v.re, v.re, 0, 1, 2, 3), __builtin_shufflevector(v.im, v.im, 0, 1, 2, 3)};
+}
+inline homotopy::ComplexLanes<4> high_half(const homotopy::ComplexLanes<8>& v) {
+  return {__builtin_shufflevector(v.re, v.re, 4, 5, 6, 7), __builtin_shufflevector(v.im, v.im, 4, 5, 6, 7)};
+}
+
 // f(group, first) for each group in order, `first` the index (0-based) of the group's first position.
 template <class Groups, class F>
 void for_each_group(Groups& groups, F&& f) {
@@ -70,5 +92,10 @@ void evaluate_stephenson_lanes(const std::complex<double>* x, const PositionGrou
                                std::complex<double>* jx, std::complex<double>* fdp);
 void evaluate_stephenson_lanes(const homotopy::ComplexDD* x, const PositionGroupsDD& groups, homotopy::ComplexDD* f,
                                homotopy::ComplexDD* jx, homotopy::ComplexDD* fdp);
+// The same for four points x (x[k]: x_k of the four) in the kPairGroups groups above: f[i], jx[i + 10 k]
+// and fdp[i] in lanes of the four points (those pointers may be null as above).
+void evaluate_stephenson_pairs(const homotopy::ComplexLanes<4>* x, const PairLanes* groups,
+                               homotopy::ComplexLanes<4>* f, homotopy::ComplexLanes<4>* jx,
+                               homotopy::ComplexLanes<4>* fdp);
 
 }  // namespace sixbar::mechanism

@@ -67,6 +67,31 @@ void SynthesisSystem::evaluate_directional(const homotopy::ComplexDD* x, const h
   evaluate_stephenson_lanes(x, groups, f, jx, fdp);
 }
 
+void SynthesisSystem::evaluate_on_line(const homotopy::ComplexLanes<4>* x, const Complex* a, const Complex* d,
+                                       const homotopy::ComplexLanes<4>& tau, homotopy::ComplexLanes<4>* f,
+                                       homotopy::ComplexLanes<4>* jx, homotopy::ComplexLanes<4>* fd) const {
+  using L = homotopy::ComplexLanes<8>;
+  const L T = join_lanes(tau, tau);
+  PairLanes groups[kPairGroups];
+  for (int g = 0; g < kPairGroups; ++g) {
+    const int k = 2 * g;  // p_j = a_j + tau d_j at positions k and k + 1, for the four points
+    auto along = [&](int first) { return spread_lanes(d[first + k], d[first + k + 1]); };
+    auto on_line = [&](int first) { return spread_lanes(a[first + k], a[first + k + 1]) + T * along(first); };
+    PairLanes& P = groups[g];
+    P.Q = on_line(index_Q(1));
+    P.S = on_line(index_S(1));
+    P.Qb = on_line(index_Qb(1));
+    P.Sb = on_line(index_Sb(1));
+    if (fd) {
+      P.dQ = along(index_Q(1));
+      P.dS = along(index_S(1));
+      P.dQb = along(index_Qb(1));
+      P.dSb = along(index_Sb(1));
+    }
+  }
+  evaluate_stephenson_pairs(x, groups, f, jx, fd);
+}
+
 void SynthesisSystem::evaluate(const Complex* x, const Complex* p, Complex* f, Complex* jx, Complex* jp) const {
   evaluate_system(x, p, f, jx, jp);
 }

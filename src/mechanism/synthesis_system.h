@@ -39,6 +39,11 @@ class SynthesisSystem final : public homotopy::System {
   void evaluate_directional(const homotopy::ComplexDD* x, const homotopy::ComplexDD* p,
                             const homotopy::ComplexDD* dp, homotopy::ComplexDD* f, homotopy::ComplexDD* jx,
                             homotopy::ComplexDD* fdp) const override;
+  // Four points on a line of p at once, in PairLanes (mechanism/stephenson_lanes.h).
+  bool has_line_lanes() const override { return true; }
+  void evaluate_on_line(const homotopy::ComplexLanes<4>* x, const Complex* a, const Complex* d,
+                        const homotopy::ComplexLanes<4>& tau, homotopy::ComplexLanes<4>* f,
+                        homotopy::ComplexLanes<4>* jx, homotopy::ComplexLanes<4>* fd) const override;
 };
 
 // Largest |E_j| over j, relative to the scale of the terms (|N Nb| + |Delta|^2), so that 1e-12 means "zero

@@ -125,6 +125,34 @@ void TaskSpaceSystem::evaluate_directional(const Complex* x, const Complex* w, c
   task_space_lanes(w, fdp ? dw : nullptr, groups);
   evaluate_stephenson_lanes(x, groups, f, jx, fdp);
 }
+void TaskSpaceSystem::evaluate_on_line(const homotopy::ComplexLanes<4>* x, const Complex* a, const Complex* d,
+                                       const homotopy::ComplexLanes<4>& tau, homotopy::ComplexLanes<4>* f,
+                                       homotopy::ComplexLanes<4>* jx, homotopy::ComplexLanes<4>* fd) const {
+  using L = homotopy::ComplexLanes<8>;
+  const L T = join_lanes(tau, tau), one(1.0);
+  PairLanes groups[kPairGroups];
+  for (int g = 0; g < kPairGroups; ++g) {
+    // w_j = a_j + tau d_j at positions k and k + 1, for the four points.
+    const int k = 2 * g;
+    auto at = [&](int offset) { return spread_lanes(a[offset + k], a[offset + k + 1]); };
+    auto along = [&](int offset) { return spread_lanes(d[offset + k], d[offset + k + 1]); };
+    PairLanes& P = groups[g];
+    const L dQ = along(0), dS = along(kPositions), deQ = along(kU), deS = along(kU + kPositions);
+    P.Q = at(0) + T * dQ;
+    P.S = at(kPositions) + T * dS;
+    const L invQ = homotopy::reciprocal(P.Q), invS = homotopy::reciprocal(P.S);
+    P.Qb = (one + (at(kU) + T * deQ)) * invQ;
+    P.Sb = (one + (at(kU + kPositions) + T * deS)) * invS;
+    if (fd) {
+      P.dQ = dQ;
+      P.dS = dS;
+      P.dQb = (deQ - P.Qb * dQ) * invQ;
+      P.dSb = (deS - P.Sb * dS) * invS;
+    }
+  }
+  evaluate_stephenson_pairs(x, groups, f, jx, fd);
+}
+
 void TaskSpaceSystem::evaluate_directional(const ComplexDD* x, const ComplexDD* w, const ComplexDD* dw,
                                            ComplexDD* f, ComplexDD* jx, ComplexDD* fdp) const {
   PositionGroupsDD groups;

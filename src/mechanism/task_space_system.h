@@ -47,6 +47,11 @@ class TaskSpaceSystem final : public homotopy::System {
   void evaluate_directional(const homotopy::ComplexDD* x, const homotopy::ComplexDD* w,
                             const homotopy::ComplexDD* dw, homotopy::ComplexDD* f, homotopy::ComplexDD* jx,
                             homotopy::ComplexDD* fdp) const override;
+  // Four points on a line of w at once, in PairLanes (mechanism/stephenson_lanes.h).
+  bool has_line_lanes() const override { return true; }
+  void evaluate_on_line(const homotopy::ComplexLanes<4>* x, const Complex* a, const Complex* d,
+                        const homotopy::ComplexLanes<4>& tau, homotopy::ComplexLanes<4>* f,
+                        homotopy::ComplexLanes<4>* jx, homotopy::ComplexLanes<4>* fd) const override;
 
  private:
   template <class S>

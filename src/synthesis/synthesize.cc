@@ -212,6 +212,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   std::size_t failed = 0, at_infinity = 0, singular = 0;
   const homotopy::ParameterHomotopy first(system, route.first_stretch.from, route.first_stretch.to,
                                           route.first_stretch.gamma);
+  solve.lockstep = options.lockstep_first_stretch;
   homotopy::SolveSummary s1 = homotopy::track_paths(
       first, num_paths,
       [&](std::size_t path, Complex* x) { std::copy(starts[path].begin(), starts[path].end(), x); }, solve,
@@ -224,6 +225,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   double seconds_retracks = 0;
   std::size_t steps_retracks = 0;
   std::size_t double_double_retracks = 0;
+  solve.lockstep = false;
   solve.tracker = options.first_retry_tracker;
   std::vector<homotopy::PathCode> retrack_code(num_paths, homotopy::PathCode::success);
   auto track_again = [&](const std::vector<std::size_t>& paths) {

@@ -104,6 +104,56 @@ TEST(TaskSpaceSystem, LaneEvaluationAgreesWithTheGenericOne) {
   }
 }
 
+// Four points on a line of w at once (the lock-step tracker's evaluation, in PairLanes), in both systems:
+// every lane is the point's own evaluate_directional at w = a + tau_l d, and so is the System default
+// (lane by lane), with and without the Jacobian and the directional derivative.
+template <class Sys>
+void expect_line_lanes_agree(const Sys& system, std::mt19937_64& rng, const std::vector<Complex>& a) {
+  using Lanes = homotopy::ComplexLanes<4>;
+  std::vector<Complex> d(kNumParameters);
+  for (auto& v : d) v = testing::random_complex(rng, 0.3);
+  Lanes tau, x[10];
+  for (int l = 0; l < 4; ++l) {
+    tau.set_lane(l, testing::random_complex(rng));
+    for (auto& v : x) v.set_lane(l, testing::random_complex(rng));
+  }
+  Lanes f[10], fd[10], jx[100], f_default[10], fd_default[10], jx_default[100], f_alone[10];
+  system.evaluate_on_line(x, a.data(), d.data(), tau, f, jx, fd);
+  system.homotopy::System::evaluate_on_line(x, a.data(), d.data(), tau, f_default, jx_default, fd_default);
+  system.evaluate_on_line(x, a.data(), d.data(), tau, f_alone, nullptr, nullptr);
+  for (int l = 0; l < 4; ++l) {
+    std::vector<Complex> p(kNumParameters), xl(10), fl(10), fdl(10), jl(100);
+    for (int k = 0; k < kNumParameters; ++k) p[k] = a[k] + tau.lane(l) * d[k];
+    for (int k = 0; k < 10; ++k) xl[k] = x[k].lane(l);
+    system.evaluate_directional(xl.data(), p.data(), d.data(), fl.data(), jl.data(), fdl.data());
+    auto near = [](Complex got, Complex want) { return std::abs(got - want) <= 1e-12 * (1 + std::abs(want)); };
+    for (int i = 0; i < 10; ++i) {
+      EXPECT_TRUE(near(f[i].lane(l), fl[i])) << "lane " << l << " f " << i;
+      EXPECT_TRUE(near(f_alone[i].lane(l), fl[i])) << "lane " << l << " f " << i;
+      EXPECT_TRUE(near(f_default[i].lane(l), fl[i])) << "lane " << l << " f " << i;
+      EXPECT_TRUE(near(fd[i].lane(l), fdl[i])) << "lane " << l << " fd " << i;
+      EXPECT_TRUE(near(fd_default[i].lane(l), fdl[i])) << "lane " << l << " fd " << i;
+      for (int k = 0; k < 10; ++k) {
+        EXPECT_TRUE(near(jx[i + 10 * k].lane(l), jl[i + 10 * k])) << "lane " << l << " jx " << i << "," << k;
+        EXPECT_TRUE(near(jx_default[i + 10 * k].lane(l), jl[i + 10 * k])) << "lane " << l << " jx " << i << "," << k;
+      }
+    }
+  }
+}
+
+TEST(TaskSpaceSystem, FourPointsOnALineAgreeWithOneAtATime) {
+  std::mt19937_64 rng(45);
+  const TaskSpaceSystem task_space;
+  const SynthesisSystem full;
+  EXPECT_TRUE(task_space.has_line_lanes());
+  EXPECT_TRUE(full.has_line_lanes());
+  for (int trial = 0; trial < 3; ++trial) {
+    const std::vector<Complex> w = random_coordinates(rng, trial == 0 ? 0.0 : 0.1);
+    expect_line_lanes_agree(task_space, rng, w);
+    expect_line_lanes_agree(full, rng, from_task_space_coordinates(w));
+  }
+}
+
 // Double-double goes through lanes of four (homotopy/dd_lanes.h) in both systems: a residual alone (the
 // noisy corrector's), and f with dF/dx and the directional dF/dw (the second pass, the refinement's
 // Newton step). The generic template gives the same to double-double accuracy, every entry (a lane or a

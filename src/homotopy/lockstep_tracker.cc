@@ -1,0 +1,218 @@
+#include "homotopy/lockstep_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace sixbar::homotopy {
+namespace {
+
+using Lanes = ComplexLanes<LockstepTracker::kLanes>;
+using Vector = Lanes::Vector;
+typedef long long Mask __attribute__((vector_size(32)));  // a lane selection: 0 or -1
+static_assert(LockstepTracker::kLanes == 4, "the masks below are written for four lanes");
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+bool has(unsigned lanes, int lane) { return (lanes >> lane) & 1u; }
+Mask mask_of(unsigned lanes) {
+  return Mask{-static_cast<long long>(lanes & 1u), -static_cast<long long>((lanes >> 1) & 1u),
+              -static_cast<long long>((lanes >> 2) & 1u), -static_cast<long long>((lanes >> 3) & 1u)};
+}
+// a where m, else b.
+Lanes select(Mask m, const Lanes& a, const Lanes& b) { return {m ? a.re : b.re, m ? a.im : b.im}; }
+// x + s v for a real s per lane.
+Lanes axpy(const Lanes& x, Vector s, const Lanes& v) { return {x.re + s * v.re, x.im + s * v.im}; }
+Lanes real_lanes(Vector t) { return {t, Vector{}}; }
+
+}  // namespace
+
+bool LockstepTracker::supports(const TrackerOptions& o) {
+  return !std::isfinite(o.stop_norm) && !std::isfinite(o.large_norm) && !std::isfinite(o.divergence_test_norm) &&
+         o.residual_refinement_below == 0;
+}
+
+LockstepTracker::LockstepTracker(const Homotopy& h, const TrackerOptions& options)
+    : h_(h), o_(options), n_(h.num_variables()), lu_(n_) {
+  if (!supports(options)) throw std::invalid_argument("LockstepTracker: tracker options it does not support");
+  for (auto* v : {&x_, &xp_, &k1_, &k2_, &k3_, &k4_, &dx_, &h_val_, &ht_, &ht_corrector_}) v->resize(n_);
+  w2_.assign(n_, Vector{} + 1.0);
+}
+
+Vector LockstepTracker::wnorm(const Lanes* v) const {
+  Vector m{};
+  for (int k = 0; k < n_; ++k) {
+    const Vector a = (v[k].re * v[k].re + v[k].im * v[k].im) / w2_[k];
+    m = a > m ? a : m;
+  }
+  Vector out;
+  for (int l = 0; l < kLanes; ++l) out[l] = std::isfinite(m[l]) ? std::sqrt(m[l]) : kInfinity;
+  return out;
+}
+
+unsigned LockstepTracker::velocity(const Lanes* p, const Lanes& t, Lanes* out, unsigned lanes) {
+  h_.evaluate_lanes(p, t, h_val_.data(), lu_.matrix(), ht_.data());
+  unsigned ok = lu_.factor(lanes);
+  for (int i = 0; i < n_; ++i) out[i] = -ht_[i];
+  lu_.solve(out);
+  for (int l = 0; l < kLanes; ++l)
+    for (int i = 0; i < n_ && has(ok, l); ++i)
+      if (!std::isfinite(out[i].re[l]) || !std::isfinite(out[i].im[l])) ok &= ~(1u << l);
+  return ok;
+}
+
+// Tracker's correct(), lane by lane: the first update's size steers the step and guards against jumps;
+// later updates must contract by 4 (or stall below accept_noise_below: round-off).
+unsigned LockstepTracker::correct(const Lanes& t, unsigned lanes, Vector& first) {
+  h_.evaluate_lanes(xp_.data(), t, h_val_.data(), lu_.matrix(), ht_corrector_.data());
+  unsigned iterating = lu_.factor(lanes), converged = 0;
+  Vector previous{};
+  for (int j = 0; j < o_.max_newton_iterations && iterating; ++j) {
+    if (j > 0) h_.evaluate_lanes(xp_.data(), t, h_val_.data(), nullptr, nullptr);
+    for (int i = 0; i < n_; ++i) dx_[i] = -h_val_[i];
+    lu_.solve(dx_.data());
+    const Vector e = wnorm(dx_.data());
+    const Mask update = mask_of(iterating);
+    for (int i = 0; i < n_; ++i) xp_[i] = select(update, xp_[i] + dx_[i], xp_[i]);
+    for (int l = 0; l < kLanes; ++l) {
+      if (!has(iterating, l)) continue;
+      const unsigned bit = 1u << l;
+      if (!(e[l] < kInfinity)) {
+        iterating &= ~bit;
+        continue;
+      }
+      if (j == 0) {
+        first[l] = e[l];
+        if (e[l] > o_.max_first_correction) {  // too far from the path: a jump is likely
+          iterating &= ~bit;
+          continue;
+        }
+      } else if (e[l] > 0.25 * previous[l]) {
+        if (std::max(e[l], previous[l]) < o_.accept_noise_below) converged |= bit;  // at the noise floor
+        iterating &= ~bit;
+        continue;
+      }
+      if (e[l] < o_.newton_tolerance) {
+        converged |= bit;
+        iterating &= ~bit;
+        continue;
+      }
+      previous[l] = e[l];
+    }
+  }
+  return converged;
+}
+
+void LockstepTracker::run(const Callbacks& cb) {
+  const int n = n_;
+  unsigned active = 0, have_k1 = 0;
+  double s[kLanes] = {}, step[kLanes] = {};
+  int steps[kLanes] = {}, rejected[kLanes] = {};
+  std::vector<Complex> xl(n);
+  const double cap = o_.max_step;  // the segment t = 1 -> 0 has length 1
+  auto take_lane = [&](int l) {
+    for (int i = 0; i < n; ++i) xl[i] = x_[i].lane(l);
+    return xl.data();
+  };
+  auto finish = [&](int l, bool arrived) {
+    active &= ~(1u << l);
+    cb.done(l, arrived, take_lane(l), steps[l], rejected[l]);
+  };
+  for (;;) {
+    bool waiting = false, none = true;
+    for (int l = 0; l < kLanes; ++l) {
+      if (has(active, l)) continue;
+      const Feed f = cb.feed(l, xl.data());
+      if (f == Feed::wait) waiting = true;
+      if (f != Feed::path) continue;
+      none = false;
+      for (int i = 0; i < n; ++i) {
+        x_[i].set_lane(l, xl[i]);
+        w2_[i][l] = std::max(1.0, std::norm(xl[i]));
+      }
+      active |= 1u << l;
+      have_k1 &= ~(1u << l);
+      s[l] = 0;
+      step[l] = o_.initial_step;
+      steps[l] = rejected[l] = 0;
+    }
+    if (!active) {
+      if (!waiting && none) return;
+      if (waiting) cb.wait();
+      continue;
+    }
+    // The first stage at a path's start (later ones come from the corrector's factorization).
+    if (const unsigned need = active & ~have_k1) {
+      Vector t0;
+      for (int l = 0; l < kLanes; ++l) t0[l] = 1.0 - s[l];
+      Lanes* k1 = k2_.data();  // scratch
+      const unsigned ok = velocity(x_.data(), real_lanes(t0), k1, need);
+      const Mask m = mask_of(ok & need);
+      for (int i = 0; i < n; ++i) k1_[i] = select(m, k1[i], k1_[i]);
+      have_k1 |= ok & need;
+      for (int l = 0; l < kLanes; ++l)
+        if (has(need & ~ok, l)) finish(l, false);
+      if (!active) continue;
+    }
+    for (int l = 0; l < kLanes; ++l)
+      if (has(active, l) && steps[l] + rejected[l] >= o_.max_steps) finish(l, false);
+    if (!active) continue;
+    Vector t, dt, t_new;
+    bool last[kLanes];
+    double hs[kLanes];
+    for (int l = 0; l < kLanes; ++l) {
+      hs[l] = std::min(std::min(step[l], cap), 1.0 - s[l]);
+      last[l] = s[l] + hs[l] >= 1.0 - 1e-12;
+      if (last[l]) hs[l] = 1.0 - s[l];
+      t[l] = 1.0 - s[l];
+      dt[l] = -hs[l];
+      t_new[l] = last[l] ? 0.0 : t[l] + dt[l];
+    }
+    // Classical RK4 on dx/dt = -(dH/dx)^{-1} dH/dt, all lanes at once.
+    const Vector half = dt * 0.5, sixth = dt / 6.0;
+    unsigned ok = active;
+    for (int i = 0; i < n; ++i) xp_[i] = axpy(x_[i], half, k1_[i]);
+    ok &= velocity(xp_.data(), real_lanes(t + half), k2_.data(), ok);
+    for (int i = 0; i < n; ++i) xp_[i] = axpy(x_[i], half, k2_[i]);
+    ok &= velocity(xp_.data(), real_lanes(t + half), k3_.data(), ok);
+    for (int i = 0; i < n; ++i) xp_[i] = axpy(x_[i], dt, k3_[i]);
+    ok &= velocity(xp_.data(), real_lanes(t_new), k4_.data(), ok);
+    const Lanes two(2.0);
+    for (int i = 0; i < n; ++i) xp_[i] = axpy(x_[i], sixth, k1_[i] + two * (k2_[i] + k3_[i]) + k4_[i]);
+    Vector first{};
+    const unsigned accepted = ok ? correct(real_lanes(t_new), ok, first) : 0;
+    if (accepted) {
+      // The next first stage from the corrector's factorization at the predicted point (Tracker's reuse).
+      for (int i = 0; i < n; ++i) k2_[i] = -ht_corrector_[i];
+      lu_.solve(k2_.data());
+      const Mask m = mask_of(accepted);
+      for (int i = 0; i < n; ++i) {
+        x_[i] = select(m, xp_[i], x_[i]);
+        k1_[i] = select(m, k2_[i], k1_[i]);
+      }
+    }
+    for (int l = 0; l < kLanes; ++l) {
+      if (!has(active, l)) continue;
+      if (has(accepted, l)) {
+        ++steps[l];
+        s[l] = last[l] ? 1.0 : s[l] + hs[l];
+        for (int i = 0; i < n; ++i) w2_[i][l] = std::max(1.0, x_[i].re[l] * x_[i].re[l] + x_[i].im[l] * x_[i].im[l]);
+        if (last[l]) {
+          finish(l, true);
+          continue;
+        }
+        // RK4's local error is O(h^5): aim the first Newton update at predictor_target.
+        double factor = first[l] > 0 ? 0.9 * std::pow(o_.predictor_target / first[l], 0.2) : 2.0;
+        factor = std::clamp(factor, 0.5, 2.0);
+        step[l] = hs[l] * factor;
+      } else {
+        ++rejected[l];
+        step[l] = hs[l] * 0.5;
+        if (step[l] < o_.min_step) finish(l, false);
+      }
+    }
+  }
+}
+
+}  // namespace sixbar::homotopy
