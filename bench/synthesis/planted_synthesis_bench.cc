@@ -191,7 +191,7 @@ int main(int argc, char** argv) {
     options.seed = static_cast<std::uint64_t>(c + 1);
     options.progress = progress;
     options.route_candidates = route_candidates;
-    options.lockstep_first_stretch = lockstep;
+    options.lockstep = lockstep;
     // The route pilot first, so that the planted preimage is tracked along the route synthesis takes.
     const synthesis::RoutePilot pilot = synthesis::pilot_route(task, generic, options);
     options.seed = pilot.seed;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 namespace sixbar::homotopy {
 namespace {
@@ -28,14 +27,9 @@ Lanes real_lanes(Vector t) { return {t, Vector{}}; }
 
 }  // namespace
 
-bool LockstepTracker::supports(const TrackerOptions& o) {
-  return !std::isfinite(o.stop_norm) && !std::isfinite(o.large_norm) && !std::isfinite(o.divergence_test_norm) &&
-         o.residual_refinement_below == 0;
-}
-
 LockstepTracker::LockstepTracker(const Homotopy& h, const TrackerOptions& options)
-    : h_(h), o_(options), n_(h.num_variables()), lu_(n_) {
-  if (!supports(options)) throw std::invalid_argument("LockstepTracker: tracker options it does not support");
+    : h_(h), o_(options), handoff_norm_(std::min({options.stop_norm, options.large_norm, options.divergence_test_norm})),
+      n_(h.num_variables()), lu_(n_) {
   for (auto* v : {&x_, &xp_, &k1_, &k2_, &k3_, &k4_, &dx_, &h_val_, &ht_, &ht_corrector_}) v->resize(n_);
   w2_.assign(n_, Vector{} + 1.0);
 }
@@ -64,7 +58,8 @@ unsigned LockstepTracker::velocity(const Lanes* p, const Lanes& t, Lanes* out, u
 
 // Tracker's correct(), lane by lane: the first update's size steers the step and guards against jumps;
 // later updates must contract by 4 (or stall below accept_noise_below: round-off).
-unsigned LockstepTracker::correct(const Lanes& t, unsigned lanes, Vector& first) {
+unsigned LockstepTracker::correct(const Lanes& t, unsigned lanes, Vector& first, unsigned& noisy) {
+  noisy = 0;
   h_.evaluate_lanes(xp_.data(), t, h_val_.data(), lu_.matrix(), ht_corrector_.data());
   unsigned iterating = lu_.factor(lanes), converged = 0;
   Vector previous{};
@@ -90,6 +85,7 @@ unsigned LockstepTracker::correct(const Lanes& t, unsigned lanes, Vector& first)
         }
       } else if (e[l] > 0.25 * previous[l]) {
         if (std::max(e[l], previous[l]) < o_.accept_noise_below) converged |= bit;  // at the noise floor
+        else if (o_.residual_refinement_below > 0 && e[l] < o_.residual_refinement_below) noisy |= bit;
         iterating &= ~bit;
         continue;
       }
@@ -117,7 +113,7 @@ void LockstepTracker::run(const Callbacks& cb) {
   };
   auto finish = [&](int l, bool arrived) {
     active &= ~(1u << l);
-    cb.done(l, arrived, take_lane(l), steps[l], rejected[l]);
+    cb.done(l, arrived, take_lane(l), arrived ? 0.0 : 1.0 - s[l], steps[l], rejected[l]);
   };
   for (;;) {
     bool waiting = false, none = true;
@@ -181,7 +177,8 @@ void LockstepTracker::run(const Callbacks& cb) {
     const Lanes two(2.0);
     for (int i = 0; i < n; ++i) xp_[i] = axpy(x_[i], sixth, k1_[i] + two * (k2_[i] + k3_[i]) + k4_[i]);
     Vector first{};
-    const unsigned accepted = ok ? correct(real_lanes(t_new), ok, first) : 0;
+    unsigned noisy = 0;
+    const unsigned accepted = ok ? correct(real_lanes(t_new), ok, first, noisy) : 0;
     if (accepted) {
       // The next first stage from the corrector's factorization at the predicted point (Tracker's reuse).
       for (int i = 0; i < n; ++i) k2_[i] = -ht_corrector_[i];
@@ -202,10 +199,18 @@ void LockstepTracker::run(const Callbacks& cb) {
           finish(l, true);
           continue;
         }
+        double norm = 0;
+        for (int i = 0; i < n; ++i) norm = std::max(norm, w2_[i][l]);
+        if (std::sqrt(norm) > handoff_norm_) {
+          finish(l, false);
+          continue;
+        }
         // RK4's local error is O(h^5): aim the first Newton update at predictor_target.
         double factor = first[l] > 0 ? 0.9 * std::pow(o_.predictor_target / first[l], 0.2) : 2.0;
         factor = std::clamp(factor, 0.5, 2.0);
         step[l] = hs[l] * factor;
+      } else if (has(noisy, l)) {
+        finish(l, false);  // at the last accepted point
       } else {
         ++rejected[l];
         step[l] = hs[l] * 0.5;

@@ -3,13 +3,19 @@
 // once in lanes: the evaluation (Homotopy::evaluate_lanes, its Jacobian written straight into BatchLU's
 // lanes), the factorization and the solves. Each lane follows Tracker's steps (TrackerOptions): an RK4
 // predictor whose first stage reuses the corrector's factorization, a chord corrector, the step from the
-// first update. It tracks the whole segment t = 1 -> 0 and nothing else: no endgame and no tests for
-// infinity, for homotopies whose paths end at nonsingular points (a parameter homotopy between generic
-// parameters: the first stretch of synthesis). The caller refines and classifies what arrives at t = 0
-// (Tracker::refine) and tracks again with Tracker, which has the endgame and the double-double pass, what
-// stops on the way. LaneGroup runs four Trackers on fibers that meet only to factor and solve, and each
-// evaluates alone (two of its lane groups for ten positions); here no lane waits for another and a path
-// costs a quarter of one evaluation of five full groups (docs/benchmarks.md, "Fifteenth session").
+// first update. It does the plain part of a path only, from t = 1 towards t = 0, and hands a path back
+// where Tracker would do more than that:
+// - past the norm where Tracker's tests for infinity begin (the least of stop_norm, large_norm and
+//   divergence_test_norm), after the accepted step that crossed it;
+// - where the corrector meets round-off and Tracker would go on with residuals in double-double
+//   (residual_refinement_below), at the last accepted point;
+// - where a step fails for good (min_step, max_steps, a start that cannot be factored).
+// The caller tracks a path handed back on from where it stopped with Tracker (endgame, double-double), and
+// refines and classifies one that arrived at t = 0 (Tracker::refine). There is no endgame: a path goes
+// straight to t = 0, as Tracker's does at a nonsingular endpoint. LaneGroup runs four Trackers on fibers
+// that meet only to factor and solve, each evaluating alone (two lane groups for ten positions); here no
+// lane waits for another and a path costs a quarter of five full groups (docs/benchmarks.md, "Fifteenth
+// session").
 #include <functional>
 #include <vector>
 
@@ -23,12 +29,7 @@ class LockstepTracker {
  public:
   static constexpr int kLanes = BatchLU::kLanes;
 
-  // Whether `options` ask for nothing this tracker lacks: the tests for infinity off (stop_norm,
-  // large_norm and divergence_test_norm infinite) and no double-double residuals
-  // (residual_refinement_below 0). The endgame options are not used.
-  static bool supports(const TrackerOptions& options);
-
-  // The homotopy must outlive the tracker; options must pass supports() (else std::invalid_argument).
+  // The homotopy must outlive the tracker. The endgame's options are not used.
   LockstepTracker(const Homotopy& h, const TrackerOptions& options);
 
   enum class Feed { path, wait, none };
@@ -36,9 +37,9 @@ class LockstepTracker {
     // A new path for `lane`, its start (at t = 1) written into x: path; no path now: wait; none any more:
     // none.
     std::function<Feed(int lane, Complex* x)> feed;
-    // The path in `lane` ended, at t = 0 with x (arrived) or stopped on the way at x, after `steps`
-    // accepted and `rejected` rejected steps. The lane is fed again afterwards.
-    std::function<void(int lane, bool arrived, const Complex* x, int steps, int rejected)> done;
+    // The path in `lane` ended, at t = 0 with x (arrived) or handed back at (x, t), after `steps` accepted
+    // and `rejected` rejected steps. The lane is fed again afterwards.
+    std::function<void(int lane, bool arrived, const Complex* x, Complex t, int steps, int rejected)> done;
     // Every lane is empty and feed said wait: block until a path may be there.
     std::function<void()> wait;
   };
@@ -51,13 +52,15 @@ class LockstepTracker {
   // The velocity dx/dt = -(dH/dx)^{-1} dH/dt at (p, t) in out, for the lanes in `lanes`; returns those
   // whose factorization succeeded and whose velocity is finite.
   unsigned velocity(const Lanes* p, const Lanes& t, Lanes* out, unsigned lanes);
-  // The chord corrector on xp at t for `lanes`; returns those that converged, their first update in first.
-  unsigned correct(const Lanes& t, unsigned lanes, Vector& first);
+  // The chord corrector on xp at t for `lanes`; returns those that converged, their first update in first,
+  // and in `noisy` those that met round-off where Tracker would go on in double-double.
+  unsigned correct(const Lanes& t, unsigned lanes, Vector& first, unsigned& noisy);
   // max_k |v_k|^2 / w2_k per lane, the square root taken; infinite where not finite.
   Vector wnorm(const Lanes* v) const;
 
   const Homotopy& h_;
   TrackerOptions o_;
+  double handoff_norm_;  // |x|_inf beyond which Tracker's tests for infinity take over
   int n_;
   BatchLU lu_;
   std::vector<Lanes> x_, xp_, k1_, k2_, k3_, k4_, dx_, h_val_, ht_, ht_corrector_;

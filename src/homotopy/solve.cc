@@ -305,7 +305,6 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
       return fail();
     }
     std::size_t path_of[LockstepTracker::kLanes] = {};
-    std::vector<Complex> x0(n);
     std::vector<Endpoint> done(1);
     bool failed = false;
     LockstepTracker::Callbacks callbacks;
@@ -325,17 +324,12 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
       path_of[lane] = first;
       return LockstepTracker::Feed::path;
     };
-    callbacks.done = [&](int lane, bool arrived, const Complex* x, int steps, int rejected) {
+    callbacks.done = [&](int lane, bool arrived, const Complex* x, Complex t, int steps, int rejected) {
       if (failed) return;
       const std::size_t path = path_of[lane];
       done[0].path = path;
       try {
-        if (arrived) {
-          done[0].result = tracker->refine(x, 0.0);
-        } else {
-          start(path, x0.data());
-          done[0].result = tracker->track(x0.data(), 1.0, 0.0);
-        }
+        done[0].result = arrived ? tracker->refine(x, 0.0) : tracker->track(x, t, 0.0);
       } catch (...) {
         fail();
         failed = true;
@@ -359,8 +353,7 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
     const auto solver = h.make_linear_solver();
     return dynamic_cast<const DenseLU<Complex>*>(solver.get()) != nullptr;
   }();
-  const bool use_lockstep =
-      use_lanes && options.lockstep && h.has_lanes() && !options.start_time && LockstepTracker::supports(options.tracker);
+  const bool use_lockstep = use_lanes && options.lockstep && h.has_lanes() && !options.start_time;
   auto local_worker = [&] { use_lockstep ? lockstep_worker() : use_lanes ? lane_worker() : worker(); };
 
   // One per remote slot: the same paths, tracked there (PathJob of the same homotopy). Each slot's first

@@ -24,10 +24,11 @@ struct SolveOptions {
   // solver (not dense LU) are tracked one path at a time.
   int lanes = 4;
   // Paths tracked four at a time in lock-step (homotopy/lockstep_tracker.h) where the homotopy evaluates
-  // in lanes (Homotopy::has_lanes), the tracker options allow it (LockstepTracker::supports) and lanes > 1:
-  // for homotopies whose paths all end at nonsingular points. Arrivals are refined and classified by
-  // Tracker::refine; a path the lock-step tracking stops on the way is tracked again from its start by
-  // Tracker (endgame and double-double pass), its steps added to the lock-step ones.
+  // in lanes (Homotopy::has_lanes), lanes > 1 and start_time is not set. A path that arrives at t = 0 is
+  // refined and classified by Tracker::refine; one handed back on the way (tests for infinity, round-off,
+  // a failed step) is tracked on from there by Tracker, its steps added to the lock-step ones. Tracker's
+  // endgame is not run on arrivals: for homotopies whose endpoints are nonsingular or, if not, are
+  // classified by the refinement alone.
   bool lockstep = false;
   // Endpoints a thread may run ahead of the oldest unfinished path (they wait in the reorder buffer for
   // path order); a worker that finds the buffer full waits for that path.

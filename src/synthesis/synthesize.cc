@@ -212,7 +212,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   std::size_t failed = 0, at_infinity = 0, singular = 0;
   const homotopy::ParameterHomotopy first(system, route.first_stretch.from, route.first_stretch.to,
                                           route.first_stretch.gamma);
-  solve.lockstep = options.lockstep_first_stretch;
+  solve.lockstep = options.lockstep;
   homotopy::SolveSummary s1 = homotopy::track_paths(
       first, num_paths,
       [&](std::size_t path, Complex* x) { std::copy(starts[path].begin(), starts[path].end(), x); }, solve,
@@ -404,6 +404,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   homotopy::SolveSummary s2q;
   if (task_space) {
     solve.tracker = options.task_space_quick_tracker;
+    solve.lockstep = options.lockstep;
     s2q = homotopy::track_paths(
         final_stretch, near_path.size(), start_at(near_path), solve, [&](const homotopy::Endpoint& e) {
           const auto& r = e.result;
@@ -418,6 +419,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   }
   std::vector<std::size_t> careful_paths(careful.size());
   for (std::size_t k = 0; k < careful.size(); ++k) careful_paths[k] = near_path[careful[k]];
+  solve.lockstep = false;
   solve.tracker = final_tracker;
   homotopy::SolveSummary s2 = homotopy::track_paths(
       final_stretch, careful.size(), start_at(careful_paths), solve, [&](const homotopy::Endpoint& e) {

@@ -26,9 +26,9 @@ namespace sixbar::synthesis {
 struct SynthesisOptions {
   int threads = 0;
   int lanes = 4;  // paths side by side on each thread (homotopy::SolveOptions::lanes)
-  // The first stretch four paths at a time in lock-step (homotopy::SolveOptions::lockstep); its retracks
-  // and the final stretch are tracked by Tracker.
-  bool lockstep_first_stretch = true;
+  // The first stretch and, from a task-space set, the quick final pass four paths at a time in lock-step
+  // (homotopy::SolveOptions::lockstep); the other passes are tracked by Tracker alone.
+  bool lockstep = true;
   std::uint64_t seed = 1;  // the gamma of the homotopy (candidate 0 of the route pilot)
   // The route pilot (synthesis/route_pilot.h): this many candidate gammas, each tried on a sample of
   // min(pilot_paths, orbits / pilot_share) paths; 1: the seed's gamma, no pilot. From the task-space set

@@ -31,6 +31,7 @@ double weighted_distance(const std::vector<C>& a, const std::vector<C>& b) {
 struct LaneRun {
   std::vector<int> arrived;
   std::vector<std::vector<C>> x;
+  std::vector<C> t;
   std::vector<int> steps, rejected;
   int waits = 0, feeds_refused = 0;
 };
@@ -42,6 +43,7 @@ LaneRun lockstep_run(const Homotopy& h, const TrackerOptions& options, std::size
   LaneRun run;
   run.arrived.assign(paths, -1);
   run.x.resize(paths);
+  run.t.assign(paths, C(-1.0));
   run.steps.assign(paths, 0);
   run.rejected.assign(paths, 0);
   std::size_t next = 0;
@@ -60,11 +62,12 @@ LaneRun lockstep_run(const Homotopy& h, const TrackerOptions& options, std::size
     ++next;
     return LockstepTracker::Feed::path;
   };
-  cb.done = [&](int lane, bool arrived, const Complex* x, int steps, int rejected) {
+  cb.done = [&](int lane, bool arrived, const Complex* x, Complex t, int steps, int rejected) {
     const std::size_t path = lane_path[lane];
     EXPECT_EQ(run.arrived[path], -1) << "path " << path << " ended twice";
     run.arrived[path] = arrived ? 1 : 0;
     run.x[path].assign(x, x + n);
+    run.t[path] = t;
     run.steps[path] = steps;
     run.rejected[path] = rejected;
   };
@@ -80,7 +83,6 @@ TEST(LockstepTracker, ArrivesWhereTrackerDoesOnEveryPath) {
   const testing::Katsura system(5);
   const TotalDegreeHomotopy h(system, {}, gamma_from_seed(3));
   const TrackerOptions options;
-  ASSERT_TRUE(LockstepTracker::supports(options));
   const std::size_t paths = h.num_paths();
   ASSERT_EQ(paths, 32u);
   const LaneRun run = lockstep_run(h, options, paths, [&](std::size_t p, Complex* x) { h.start_solution(p, x); });
@@ -88,6 +90,7 @@ TEST(LockstepTracker, ArrivesWhereTrackerDoesOnEveryPath) {
   std::vector<std::vector<C>> found;
   for (std::size_t p = 0; p < paths; ++p) {
     ASSERT_EQ(run.arrived[p], 1) << "path " << p;
+    EXPECT_EQ(run.t[p], C(0.0)) << "path " << p;
     EXPECT_GT(run.steps[p], 5) << "path " << p;
     const PathResult refined = tracker.refine(run.x[p].data(), 0.0);
     ASSERT_TRUE(is_success(refined.code)) << "path " << p;
@@ -126,19 +129,56 @@ TEST(LockstepTracker, APathThatCannotBeTrackedStopsInItsOwnLane) {
   }
 }
 
-// The options with a test the tracker lacks are refused.
-TEST(LockstepTracker, RefusesOptionsItCannotHonour) {
-  const testing::Katsura system(3);
-  const TotalDegreeHomotopy h(system, {}, gamma_from_seed(1));
-  TrackerOptions stop;
-  stop.stop_norm = 1e8;
-  TrackerOptions refinement;
-  refinement.residual_refinement_below = 1e-6;
-  TrackerOptions large;
-  large.large_norm = 100;
-  for (const TrackerOptions& o : {stop, refinement, large}) {
-    EXPECT_FALSE(LockstepTracker::supports(o));
-    EXPECT_THROW(LockstepTracker(h, o), std::invalid_argument);
+// Where Tracker's tests for infinity would begin (here large_norm), a path is handed back after the step
+// that crossed it, at a point beyond it and short of t = 0; Tracker, resumed from there, ends it where it
+// ends the whole path.
+TEST(LockstepTracker, HandsBackPathsPastTheNormOfTheTestsForInfinity) {
+  const testing::Katsura system(5);
+  const TotalDegreeHomotopy h(system, {}, gamma_from_seed(3));
+  TrackerOptions options;
+  options.large_norm = 1.5;
+  const std::size_t paths = h.num_paths();
+  const LaneRun run = lockstep_run(h, options, paths, [&](std::size_t p, Complex* x) { h.start_solution(p, x); });
+  Tracker tracker(h, TrackerOptions{});
+  int handed_back = 0;
+  for (std::size_t p = 0; p < paths; ++p) {
+    if (run.arrived[p] == 1) continue;
+    ++handed_back;
+    double norm = 0;
+    for (const C& v : run.x[p]) norm = std::max(norm, std::abs(v));
+    EXPECT_GT(norm, 1.5) << "path " << p;
+    EXPECT_GT(run.t[p].real(), 0.0) << "path " << p;
+    EXPECT_LT(run.t[p].real(), 1.0) << "path " << p;
+    std::vector<C> start(6);
+    h.start_solution(p, start.data());
+    const PathResult whole = tracker.track(start.data());
+    const PathResult resumed = tracker.track(run.x[p].data(), run.t[p], 0.0);
+    ASSERT_TRUE(is_success(whole.code)) << "path " << p;
+    ASSERT_TRUE(is_success(resumed.code)) << "path " << p;
+    EXPECT_LT(weighted_distance(whole.x, resumed.x), 1e-10) << "path " << p;
+  }
+  EXPECT_GT(handed_back, 0);
+  EXPECT_LT(handed_back, static_cast<int>(paths));
+}
+
+// Round-off the chord iteration cannot get below (NoisyQuadratic, 1e13 unit roundoffs): where Tracker
+// would go on with residuals in double-double (residual_refinement_below), the path is handed back at its
+// last accepted point, and Tracker, resumed there, ends it at its root.
+TEST(LockstepTracker, HandsBackPathsThatMeetRoundOff) {
+  const testing::NoisyQuadratic system(1e13);
+  const TotalDegreeHomotopy h(system, {}, gamma_from_seed(2));
+  TrackerOptions options;
+  options.double_double_pass = false;
+  options.residual_refinement_below = 1e-4;
+  const LaneRun run = lockstep_run(h, options, 2, [&](std::size_t p, Complex* x) { h.start_solution(p, x); });
+  Tracker tracker(h, options);
+  for (std::size_t p = 0; p < 2; ++p) {
+    EXPECT_EQ(run.arrived[p], 0) << "path " << p;
+    EXPECT_GT(run.t[p].real(), 0.0) << "path " << p;
+    const PathResult resumed = tracker.track(run.x[p].data(), run.t[p], 0.0);
+    ASSERT_TRUE(is_success(resumed.code)) << "path " << p;
+    const double root = std::abs(resumed.x[0] - 1.1) < 0.5 ? 1.1 : 2.3;
+    EXPECT_LT(std::abs(resumed.x[0] - root), 1e-12) << "path " << p;
   }
 }
 
