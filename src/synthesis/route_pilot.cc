@@ -60,6 +60,7 @@ RoutePilot pilot_route(const mechanism::Parameters& task, const GenericSet& set,
     const homotopy::ParameterHomotopy first(system, route.first_stretch.from, route.first_stretch.to,
                                             route.first_stretch.gamma);
     solve.tracker = options.tracker;
+    solve.lockstep = options.lockstep;
     homotopy::track_paths(
         first, pilot.paths,
         [&](std::size_t i, Complex* x) {
@@ -74,14 +75,16 @@ RoutePilot pilot_route(const mechanism::Parameters& task, const GenericSet& set,
           arrived.push_back(e.path);
         });
     // The final stretch as synthesize tracks it: from the best conditioned cognates, then from a
-    // task-space set the quick pass, then the careful tracker for the paths the quick pass did not end finite.
+    // task-space set the quick pass, then the careful tracker for the paths the quick pass did not end finite
+    // (in lock-step where synthesize tracks so).
     const homotopy::ParameterHomotopy final_stretch(system, route.final_stretch.from, route.final_stretch.to,
                                                     route.final_stretch.gamma);
     if (options.best_conditioned_start) choose_best_conditioned_cognates(final_stretch, 1.0, near, arrived, options.threads);
-    auto track_final = [&](const homotopy::TrackerOptions& tracker, std::vector<std::size_t>& not_finite) {
+    auto track_final = [&](const homotopy::TrackerOptions& tracker, bool lockstep, std::vector<std::size_t>& not_finite) {
       std::vector<std::size_t> paths;
       paths.swap(not_finite);
       solve.tracker = tracker;
+      solve.lockstep = lockstep;
       homotopy::track_paths(
           final_stretch, paths.size(),
           [&](std::size_t i, Complex* x) {
@@ -95,10 +98,10 @@ RoutePilot pilot_route(const mechanism::Parameters& task, const GenericSet& set,
           });
     };
     if (set.task_space) {
-      track_final(options.task_space_quick_tracker, arrived);
-      track_final(options.task_space_final_tracker, arrived);
+      track_final(options.task_space_quick_tracker, options.lockstep, arrived);
+      track_final(options.task_space_final_tracker, false, arrived);
     } else {
-      track_final(options.final_tracker, arrived);
+      track_final(options.final_tracker, false, arrived);
     }
     pilot.steps.push_back(winsorized_sum(path_steps));
     if (pilot.steps.back() < pilot.steps[static_cast<std::size_t>(pilot.candidate)]) pilot.candidate = k;
