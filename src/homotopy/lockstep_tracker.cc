@@ -32,6 +32,14 @@ LockstepTracker::LockstepTracker(const Homotopy& h, const TrackerOptions& option
       n_(h.num_variables()), lu_(n_) {
   for (auto* v : {&x_, &xp_, &k1_, &k2_, &k3_, &k4_, &dx_, &h_val_, &ht_, &ht_corrector_}) v->resize(n_);
   w2_.assign(n_, Vector{} + 1.0);
+  x_dd_.resize(n_);
+  h_dd_.resize(n_);
+}
+
+void LockstepTracker::residual_in_double_double(int lane, Complex t) {
+  for (int i = 0; i < n_; ++i) x_dd_[i] = ComplexDD(xp_[i].lane(lane));
+  h_.evaluate(x_dd_.data(), ComplexDD(t), h_dd_.data(), nullptr, nullptr);
+  for (int i = 0; i < n_; ++i) h_val_[i].set_lane(lane, to_double(h_dd_[i]));
 }
 
 Vector LockstepTracker::wnorm(const Lanes* v) const {
@@ -57,14 +65,19 @@ unsigned LockstepTracker::velocity(const Lanes* p, const Lanes& t, Lanes* out, u
 }
 
 // Tracker's correct(), lane by lane: the first update's size steers the step and guards against jumps;
-// later updates must contract by 4 (or stall below accept_noise_below: round-off).
-unsigned LockstepTracker::correct(const Lanes& t, unsigned lanes, Vector& first, unsigned& noisy) {
-  noisy = 0;
+// later updates must contract by 4, or stall below accept_noise_below (the noise floor), or, once below
+// residual_refinement_below, go on with residuals in double-double (`refined` for this correction, and the
+// lane noisy from then on).
+unsigned LockstepTracker::correct(const Lanes& t, unsigned lanes, Vector& first) {
   h_.evaluate_lanes(xp_.data(), t, h_val_.data(), lu_.matrix(), ht_corrector_.data());
-  unsigned iterating = lu_.factor(lanes), converged = 0;
+  unsigned iterating = lu_.factor(lanes), converged = 0, refined = 0;
+  const bool can_refine = o_.residual_refinement_below > 0;
   Vector previous{};
   for (int j = 0; j < o_.max_newton_iterations && iterating; ++j) {
-    if (j > 0) h_.evaluate_lanes(xp_.data(), t, h_val_.data(), nullptr, nullptr);
+    const unsigned exact = iterating & (noisy_ | refined);  // residuals in double-double
+    if (j > 0 && (iterating & ~exact)) h_.evaluate_lanes(xp_.data(), t, h_val_.data(), nullptr, nullptr);
+    for (int l = 0; l < kLanes; ++l)
+      if (has(exact, l)) residual_in_double_double(l, t.lane(l));
     for (int i = 0; i < n_; ++i) dx_[i] = -h_val_[i];
     lu_.solve(dx_.data());
     const Vector e = wnorm(dx_.data());
@@ -84,9 +97,16 @@ unsigned LockstepTracker::correct(const Lanes& t, unsigned lanes, Vector& first,
           continue;
         }
       } else if (e[l] > 0.25 * previous[l]) {
-        if (std::max(e[l], previous[l]) < o_.accept_noise_below) converged |= bit;  // at the noise floor
-        else if (o_.residual_refinement_below > 0 && e[l] < o_.residual_refinement_below) noisy |= bit;
-        iterating &= ~bit;
+        if (std::max(e[l], previous[l]) < o_.accept_noise_below) {  // at the noise floor
+          converged |= bit;
+          iterating &= ~bit;
+        } else if (can_refine && !((refined | noisy_) & bit) && e[l] < o_.residual_refinement_below) {
+          refined |= bit;  // round-off: one more try with exact residuals
+          noisy_ |= bit;
+          previous[l] = kInfinity;
+        } else {
+          iterating &= ~bit;
+        }
         continue;
       }
       if (e[l] < o_.newton_tolerance) {
@@ -104,7 +124,7 @@ void LockstepTracker::run(const Callbacks& cb) {
   const int n = n_;
   unsigned active = 0, have_k1 = 0;
   double s[kLanes] = {}, step[kLanes] = {};
-  int steps[kLanes] = {}, rejected[kLanes] = {};
+  int steps[kLanes] = {}, rejected[kLanes] = {}, noisy_rejected[kLanes] = {};
   std::vector<Complex> xl(n);
   const double cap = o_.max_step;  // the segment t = 1 -> 0 has length 1
   auto take_lane = [&](int l) {
@@ -131,7 +151,8 @@ void LockstepTracker::run(const Callbacks& cb) {
       have_k1 &= ~(1u << l);
       s[l] = 0;
       step[l] = o_.initial_step;
-      steps[l] = rejected[l] = 0;
+      steps[l] = rejected[l] = noisy_rejected[l] = 0;
+      noisy_ &= ~(1u << l);
     }
     if (!active) {
       if (!waiting && none) return;
@@ -177,8 +198,7 @@ void LockstepTracker::run(const Callbacks& cb) {
     const Lanes two(2.0);
     for (int i = 0; i < n; ++i) xp_[i] = axpy(x_[i], sixth, k1_[i] + two * (k2_[i] + k3_[i]) + k4_[i]);
     Vector first{};
-    unsigned noisy = 0;
-    const unsigned accepted = ok ? correct(real_lanes(t_new), ok, first, noisy) : 0;
+    const unsigned accepted = ok ? correct(real_lanes(t_new), ok, first) : 0;
     if (accepted) {
       // The next first stage from the corrector's factorization at the predicted point (Tracker's reuse).
       for (int i = 0; i < n; ++i) k2_[i] = -ht_corrector_[i];
@@ -209,10 +229,12 @@ void LockstepTracker::run(const Callbacks& cb) {
         double factor = first[l] > 0 ? 0.9 * std::pow(o_.predictor_target / first[l], 0.2) : 2.0;
         factor = std::clamp(factor, 0.5, 2.0);
         step[l] = hs[l] * factor;
-      } else if (has(noisy, l)) {
-        finish(l, false);  // at the last accepted point
       } else {
         ++rejected[l];
+        if (has(noisy_, l) && o_.max_noisy_rejections > 0 && ++noisy_rejected[l] > o_.max_noisy_rejections) {
+          finish(l, false);  // at the last accepted point
+          continue;
+        }
         step[l] = hs[l] * 0.5;
         if (step[l] < o_.min_step) finish(l, false);
       }

@@ -7,9 +7,10 @@
 // where Tracker would do more than that:
 // - past the norm where Tracker's tests for infinity begin (the least of stop_norm, large_norm and
 //   divergence_test_norm), after the accepted step that crossed it;
-// - where the corrector meets round-off and Tracker would go on with residuals in double-double
-//   (residual_refinement_below), at the last accepted point;
-// - where a step fails for good (min_step, max_steps, a start that cannot be factored).
+// - where a step fails for good (min_step, max_steps, max_noisy_rejections, a start that cannot be
+//   factored).
+// Round-off in the corrector is met as Tracker meets it (residual_refinement_below): from then on that
+// lane's residuals are evaluated in double-double, one lane at a time, and the rest stays in lanes.
 // The caller tracks a path handed back on from where it stopped with Tracker (endgame, double-double), and
 // refines and classifies one that arrived at t = 0 (Tracker::refine). There is no endgame: a path goes
 // straight to t = 0, as Tracker's does at a nonsingular endpoint. LaneGroup runs four Trackers on fibers
@@ -52,9 +53,11 @@ class LockstepTracker {
   // The velocity dx/dt = -(dH/dx)^{-1} dH/dt at (p, t) in out, for the lanes in `lanes`; returns those
   // whose factorization succeeded and whose velocity is finite.
   unsigned velocity(const Lanes* p, const Lanes& t, Lanes* out, unsigned lanes);
-  // The chord corrector on xp at t for `lanes`; returns those that converged, their first update in first,
-  // and in `noisy` those that met round-off where Tracker would go on in double-double.
-  unsigned correct(const Lanes& t, unsigned lanes, Vector& first, unsigned& noisy);
+  // The chord corrector on xp at t for `lanes`; returns those that converged, their first update in first.
+  // Lanes that meet round-off join noisy_ (Tracker's correct()).
+  unsigned correct(const Lanes& t, unsigned lanes, Vector& first);
+  // h_val_'s lane `lane` := H(xp_, t) of that lane in double-double, rounded.
+  void residual_in_double_double(int lane, Complex t);
   // max_k |v_k|^2 / w2_k per lane, the square root taken; infinite where not finite.
   Vector wnorm(const Lanes* v) const;
 
@@ -65,6 +68,8 @@ class LockstepTracker {
   BatchLU lu_;
   std::vector<Lanes> x_, xp_, k1_, k2_, k3_, k4_, dx_, h_val_, ht_, ht_corrector_;
   std::vector<Vector> w2_;
+  std::vector<ComplexDD> x_dd_, h_dd_;
+  unsigned noisy_ = 0;  // lanes whose residuals are in double-double (Tracker's `noisy`)
 };
 
 }  // namespace sixbar::homotopy

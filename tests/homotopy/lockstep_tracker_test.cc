@@ -161,25 +161,30 @@ TEST(LockstepTracker, HandsBackPathsPastTheNormOfTheTestsForInfinity) {
   EXPECT_LT(handed_back, static_cast<int>(paths));
 }
 
-// Round-off the chord iteration cannot get below (NoisyQuadratic, 1e13 unit roundoffs): where Tracker
-// would go on with residuals in double-double (residual_refinement_below), the path is handed back at its
-// last accepted point, and Tracker, resumed there, ends it at its root.
-TEST(LockstepTracker, HandsBackPathsThatMeetRoundOff) {
+// Round-off the chord iteration cannot get below in double (NoisyQuadratic, 1e13 unit roundoffs): with
+// residual_refinement_below the lanes go on with residuals in double-double, as Tracker does, and both
+// paths arrive at their roots; without it they are handed back short of t = 0.
+TEST(LockstepTracker, RoundOffIsMetWithResidualsInDoubleDouble) {
   const testing::NoisyQuadratic system(1e13);
   const TotalDegreeHomotopy h(system, {}, gamma_from_seed(2));
-  TrackerOptions options;
-  options.double_double_pass = false;
-  options.residual_refinement_below = 1e-4;
-  const LaneRun run = lockstep_run(h, options, 2, [&](std::size_t p, Complex* x) { h.start_solution(p, x); });
-  Tracker tracker(h, options);
+  TrackerOptions plain;
+  plain.double_double_pass = false;
+  plain.min_step = 1e-9;
+  TrackerOptions refined = plain;
+  refined.residual_refinement_below = 1e-4;
+  auto start = [&](std::size_t p, Complex* x) { h.start_solution(p, x); };
+  const LaneRun without = lockstep_run(h, plain, 2, start), with = lockstep_run(h, refined, 2, start);
+  Tracker tracker(h, refined);
   for (std::size_t p = 0; p < 2; ++p) {
-    EXPECT_EQ(run.arrived[p], 0) << "path " << p;
-    EXPECT_GT(run.t[p].real(), 0.0) << "path " << p;
-    const PathResult resumed = tracker.track(run.x[p].data(), run.t[p], 0.0);
-    ASSERT_TRUE(is_success(resumed.code)) << "path " << p;
-    const double root = std::abs(resumed.x[0] - 1.1) < 0.5 ? 1.1 : 2.3;
-    EXPECT_LT(std::abs(resumed.x[0] - root), 1e-12) << "path " << p;
+    EXPECT_EQ(without.arrived[p], 0) << "path " << p;
+    EXPECT_GT(without.t[p].real(), 0.0) << "path " << p;
+    ASSERT_EQ(with.arrived[p], 1) << "path " << p;
+    const PathResult r = tracker.refine(with.x[p].data(), 0.0);
+    ASSERT_TRUE(is_success(r.code)) << "path " << p;
+    const double root = std::abs(r.x[0] - 1.1) < 0.5 ? 1.1 : 2.3;
+    EXPECT_LT(std::abs(r.x[0] - root), 1e-12) << "path " << p;
   }
+  EXPECT_NE(std::abs(with.x[0][0] - 1.1) < 0.5, std::abs(with.x[1][0] - 1.1) < 0.5);  // both roots
 }
 
 // Katsura with parameters, declaring lane evaluation (the default one, lane by lane) so that track_paths
