@@ -131,9 +131,11 @@ void LockstepTracker::run(const Callbacks& cb) {
     for (int i = 0; i < n; ++i) xl[i] = x_[i].lane(l);
     return xl.data();
   };
-  auto finish = [&](int l, bool arrived) {
+  auto finish = [&](int l, Ending ending, PathCode code = PathCode::success) {
     active &= ~(1u << l);
-    cb.done(l, arrived, take_lane(l), arrived ? 0.0 : 1.0 - s[l], steps[l], rejected[l]);
+    const Stop stop{ending, ending == Ending::arrived ? 0.0 : 1.0 - s[l], code, steps[l], rejected[l], step[l],
+                    has(noisy_, l)};
+    cb.done(l, take_lane(l), stop);
   };
   for (;;) {
     bool waiting = false, none = true;
@@ -169,11 +171,11 @@ void LockstepTracker::run(const Callbacks& cb) {
       for (int i = 0; i < n; ++i) k1_[i] = select(m, k1[i], k1_[i]);
       have_k1 |= ok & need;
       for (int l = 0; l < kLanes; ++l)
-        if (has(need & ~ok, l)) finish(l, false);
+        if (has(need & ~ok, l)) finish(l, Ending::failed, PathCode::newton_failed);
       if (!active) continue;
     }
     for (int l = 0; l < kLanes; ++l)
-      if (has(active, l) && steps[l] + rejected[l] >= o_.max_steps) finish(l, false);
+      if (has(active, l) && steps[l] + rejected[l] >= o_.max_steps) finish(l, Ending::failed, PathCode::too_many_steps);
     if (!active) continue;
     Vector t, dt, t_new;
     bool last[kLanes];
@@ -216,27 +218,24 @@ void LockstepTracker::run(const Callbacks& cb) {
         s[l] = last[l] ? 1.0 : s[l] + hs[l];
         for (int i = 0; i < n; ++i) w2_[i][l] = std::max(1.0, x_[i].re[l] * x_[i].re[l] + x_[i].im[l] * x_[i].im[l]);
         if (last[l]) {
-          finish(l, true);
-          continue;
-        }
-        double norm = 0;
-        for (int i = 0; i < n; ++i) norm = std::max(norm, w2_[i][l]);
-        if (std::sqrt(norm) > handoff_norm_) {
-          finish(l, false);
+          finish(l, Ending::arrived);
           continue;
         }
         // RK4's local error is O(h^5): aim the first Newton update at predictor_target.
         double factor = first[l] > 0 ? 0.9 * std::pow(o_.predictor_target / first[l], 0.2) : 2.0;
         factor = std::clamp(factor, 0.5, 2.0);
         step[l] = hs[l] * factor;
+        double norm = 0;
+        for (int i = 0; i < n; ++i) norm = std::max(norm, w2_[i][l]);
+        if (std::sqrt(norm) > handoff_norm_) finish(l, Ending::handed_back);
       } else {
         ++rejected[l];
         if (has(noisy_, l) && o_.max_noisy_rejections > 0 && ++noisy_rejected[l] > o_.max_noisy_rejections) {
-          finish(l, false);  // at the last accepted point
+          finish(l, Ending::failed, PathCode::step_too_small);  // at the last accepted point
           continue;
         }
         step[l] = hs[l] * 0.5;
-        if (step[l] < o_.min_step) finish(l, false);
+        if (step[l] < o_.min_step) finish(l, Ending::failed, PathCode::step_too_small);
       }
     }
   }

@@ -6,13 +6,14 @@
 // first update. It does the plain part of a path only, from t = 1 towards t = 0, and hands a path back
 // where Tracker would do more than that:
 // - past the norm where Tracker's tests for infinity begin (the least of stop_norm, large_norm and
-//   divergence_test_norm), after the accepted step that crossed it;
-// - where a step fails for good (min_step, max_steps, max_noisy_rejections, a start that cannot be
-//   factored).
+//   divergence_test_norm), after the accepted step that crossed it: handed back, for Tracker::resume to
+//   go on from there;
+// - where its tracking in double fails as Tracker's would (min_step, max_steps, max_noisy_rejections, a
+//   start that cannot be factored): failed, with Tracker's code, for Tracker::after_failure (the
+//   double-double pass).
 // Round-off in the corrector is met as Tracker meets it (residual_refinement_below): from then on that
-// lane's residuals are evaluated in double-double, one lane at a time, and the rest stays in lanes.
-// The caller tracks a path handed back on from where it stopped with Tracker (endgame, double-double), and
-// refines and classifies one that arrived at t = 0 (Tracker::refine). There is no endgame: a path goes
+// lane's residuals are evaluated in double-double, one lane at a time, and the rest stays in lanes. The
+// caller refines and classifies a path that arrived at t = 0 (Tracker::refine). There is no endgame: a path goes
 // straight to t = 0, as Tracker's does at a nonsingular endpoint. LaneGroup runs four Trackers on fibers
 // that meet only to factor and solve, each evaluating alone (two lane groups for ten positions); here no
 // lane waits for another and a path costs a quarter of five full groups (docs/benchmarks.md, "Fifteenth
@@ -34,13 +35,24 @@ class LockstepTracker {
   LockstepTracker(const Homotopy& h, const TrackerOptions& options);
 
   enum class Feed { path, wait, none };
+  enum class Ending { arrived, handed_back, failed };
+  // Where and how a path ended: at t (0 when it arrived), with Tracker's code when it failed, after
+  // `steps` accepted and `rejected` rejected steps; the step it would have taken next (in |t|) and whether
+  // its residuals were in double-double, for Tracker::resume.
+  struct Stop {
+    Ending ending;
+    Complex t;
+    PathCode code;
+    int steps, rejected;
+    double step;
+    bool noisy;
+  };
   struct Callbacks {
     // A new path for `lane`, its start (at t = 1) written into x: path; no path now: wait; none any more:
     // none.
     std::function<Feed(int lane, Complex* x)> feed;
-    // The path in `lane` ended, at t = 0 with x (arrived) or handed back at (x, t), after `steps` accepted
-    // and `rejected` rejected steps. The lane is fed again afterwards.
-    std::function<void(int lane, bool arrived, const Complex* x, Complex t, int steps, int rejected)> done;
+    // The path in `lane` ended at x (see Stop). The lane is fed again afterwards.
+    std::function<void(int lane, const Complex* x, const Stop& stop)> done;
     // Every lane is empty and feed said wait: block until a path may be there.
     std::function<void()> wait;
   };

@@ -305,6 +305,7 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
       return fail();
     }
     std::size_t path_of[LockstepTracker::kLanes] = {};
+    std::vector<Complex> x0(n);
     std::vector<Endpoint> done(1);
     bool failed = false;
     LockstepTracker::Callbacks callbacks;
@@ -324,19 +325,33 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
       path_of[lane] = first;
       return LockstepTracker::Feed::path;
     };
-    callbacks.done = [&](int lane, bool arrived, const Complex* x, Complex t, int steps, int rejected) {
+    callbacks.done = [&](int lane, const Complex* x, const LockstepTracker::Stop& stop) {
       if (failed) return;
+      using Ending = LockstepTracker::Ending;
       const std::size_t path = path_of[lane];
       done[0].path = path;
+      PathResult& r = done[0].result;
       try {
-        done[0].result = arrived ? tracker->refine(x, 0.0) : tracker->track(x, t, 0.0);
+        if (stop.ending == Ending::failed) {
+          start(path, x0.data());
+          r = tracker->after_failure(x, stop.t, stop.code, stop.steps, stop.rejected, x0.data(), 1.0, 0.0);
+        } else {
+          r = stop.ending == Ending::handed_back ? tracker->resume(x, stop.t, 0.0, stop.step, stop.noisy)
+                                                 : tracker->refine(x, 0.0);
+          // An arrival that is not a nonsingular endpoint: the whole path again as Tracker tracks it, whose
+          // endgame may end it elsewhere (singular by the Cauchy endgame, or short of t = 0 for a later pass).
+          if (stop.ending == Ending::arrived && !is_success(r.code)) {
+            start(path, x0.data());
+            r = tracker->track(x0.data(), 1.0, 0.0);
+          }
+          r.steps += stop.steps;
+          r.rejected_steps += stop.rejected;
+        }
       } catch (...) {
         fail();
         failed = true;
         return;
       }
-      done[0].result.steps += steps;
-      done[0].result.rejected_steps += rejected;
       deliver(path, done);
     };
     callbacks.wait = [&] {

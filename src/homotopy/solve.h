@@ -25,10 +25,10 @@ struct SolveOptions {
   int lanes = 4;
   // Paths tracked four at a time in lock-step (homotopy/lockstep_tracker.h) where the homotopy evaluates
   // in lanes (Homotopy::has_lanes), lanes > 1 and start_time is not set. A path that arrives at t = 0 is
-  // refined and classified by Tracker::refine; one handed back on the way (tests for infinity, round-off,
-  // a failed step) is tracked on from there by Tracker, its steps added to the lock-step ones. Tracker's
-  // endgame is not run on arrivals: for homotopies whose endpoints are nonsingular or, if not, are
-  // classified by the refinement alone.
+  // refined there by Tracker::refine, and kept if that finds a nonsingular endpoint; otherwise it is
+  // tracked again from its start by Tracker, endgame included. One handed back on the way (past the norm
+  // of the tests for infinity) is tracked on from there by Tracker::resume; one whose tracking in double failed
+  // goes on to Tracker::after_failure (the double-double pass where the options ask for it). Steps add up.
   bool lockstep = false;
   // Endpoints a thread may run ahead of the oldest unfinished path (they wait in the reorder buffer for
   // path order); a worker that finds the buffer full waits for that path.

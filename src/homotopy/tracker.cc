@@ -392,19 +392,20 @@ struct Tracker::Core {
   // Tracks x from t_start to t_end: to the start of the endgame, then checkpoint by checkpoint. On
   // `finite`, x holds the endpoint at t_end and `cycle` its winding number; otherwise x and t_reached hold
   // the last point reached. `code` is set on `failed`.
-  Outcome run(S t_start, S t_end, PathCode& code) {
+  // first_step > 0 and start_noisy continue a path tracked elsewhere (Tracker::resume).
+  Outcome run(S t_start, S t_end, PathCode& code, double first_step = 0, bool start_noisy = false) {
     steps = rejected = noisy_rejected = 0;
     large_since = -1;
     stall_count = stall_next = 0;
     cycle = 1;
-    noisy = false;
+    noisy = start_noisy;
     t_target = t_end;
     sample_distance = 0;
     std::fill(sample_count.begin(), sample_count.end(), 0);
     update_weights(x.data());
     const S D = t_start - t_end;
     path_length = std::sqrt(abs2(D));
-    step = o.initial_step * path_length;
+    step = first_step > 0 ? first_step : o.initial_step * path_length;
     t_reached = t_start;
     if (path_length == 0) return Outcome::finite;
     double rel = o.endgame_start;
@@ -566,10 +567,32 @@ PathResult Tracker::track(const Complex* x_start, Complex t_start, Complex t_end
   Core<Complex>& c = *core_;
   std::copy(x_start, x_start + n, c.x.begin());
   PathCode code = PathCode::success;
-  Outcome out = c.run(t_start, t_end, code);
-  int steps = c.steps, rejected = c.rejected, cycle = c.cycle;
-  Complex t_reached = c.t_reached;
-  std::vector<Complex> xe(c.x.begin(), c.x.end());
+  const Outcome out = c.run(t_start, t_end, code);
+  return conclude(static_cast<int>(out), code, c.x.data(), c.t_reached, c.steps, c.rejected, c.cycle, x_start,
+                  t_start, t_end);
+}
+
+PathResult Tracker::resume(const Complex* x, Complex t_start, Complex t_end, double step, bool noisy) {
+  const int n = homotopy_.num_variables();
+  Core<Complex>& c = *core_;
+  std::copy(x, x + n, c.x.begin());
+  PathCode code = PathCode::success;
+  const Outcome out = c.run(t_start, t_end, code, step, noisy);
+  return conclude(static_cast<int>(out), code, c.x.data(), c.t_reached, c.steps, c.rejected, c.cycle, x, t_start,
+                  t_end);
+}
+
+PathResult Tracker::after_failure(const Complex* x, Complex t, PathCode code, int steps, int rejected,
+                                  const Complex* x_start, Complex t_start, Complex t_end) {
+  return conclude(static_cast<int>(Outcome::failed), code, x, t, steps, rejected, 1, x_start, t_start, t_end);
+}
+
+PathResult Tracker::conclude(int outcome, PathCode code, const Complex* x, Complex t_reached, int steps,
+                             int rejected, int cycle, const Complex* x_start, Complex t_start, Complex t_end) {
+  const int n = homotopy_.num_variables();
+  Core<Complex>& c = *core_;
+  Outcome out = static_cast<Outcome>(outcome);
+  std::vector<Complex> xe(x, x + n);
   bool used_dd = false;
   if (out == Outcome::failed && options_.double_double_pass) {
     Core<ComplexDD>& d = *core_dd_;

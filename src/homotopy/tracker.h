@@ -132,11 +132,26 @@ class Tracker {
   // singular otherwise).
   PathResult refine(const Complex* x, Complex t);
 
+  // track() from (x, t_start) on, as the continuation of a path tracked elsewhere in double
+  // (homotopy/lockstep_tracker.h): its next step `step` (in |t|) and whether its residuals were already in
+  // double-double (TrackerOptions::residual_refinement_below) carry over; the step counts start afresh.
+  PathResult resume(const Complex* x, Complex t_start, Complex t_end, double step, bool noisy);
+
+  // What track() does once its tracking in double has failed with `code` at (x, t), after `steps`
+  // accepted and `rejected` rejected steps: the double-double pass (from (x, t) with double_double_resume,
+  // else from the start) where double_double_pass is set, then the endpoint's classification. For a
+  // tracking in double done elsewhere (homotopy/lockstep_tracker.h).
+  PathResult after_failure(const Complex* x, Complex t, PathCode code, int steps, int rejected,
+                           const Complex* x_start, Complex t_start, Complex t_end);
+
   const TrackerOptions& options() const { return options_; }
 
  private:
   template <class S>
   struct Core;
+  // track()'s conclusion from the double pass's outcome (tracker.cc's Outcome, as an int).
+  PathResult conclude(int outcome, PathCode code, const Complex* x, Complex t_reached, int steps, int rejected,
+                      int cycle, const Complex* x_start, Complex t_start, Complex t_end);
   const Homotopy& homotopy_;
   TrackerOptions options_;
   std::unique_ptr<Core<Complex>> core_;

@@ -32,6 +32,9 @@ struct LaneRun {
   std::vector<int> arrived;
   std::vector<std::vector<C>> x;
   std::vector<C> t;
+  std::vector<LockstepTracker::Ending> ending;
+  std::vector<double> step;
+  std::vector<PathCode> code;
   std::vector<int> steps, rejected;
   int waits = 0, feeds_refused = 0;
 };
@@ -44,6 +47,9 @@ LaneRun lockstep_run(const Homotopy& h, const TrackerOptions& options, std::size
   run.arrived.assign(paths, -1);
   run.x.resize(paths);
   run.t.assign(paths, C(-1.0));
+  run.ending.assign(paths, LockstepTracker::Ending::failed);
+  run.code.assign(paths, PathCode::success);
+  run.step.assign(paths, 0.0);
   run.steps.assign(paths, 0);
   run.rejected.assign(paths, 0);
   std::size_t next = 0;
@@ -62,10 +68,19 @@ LaneRun lockstep_run(const Homotopy& h, const TrackerOptions& options, std::size
     ++next;
     return LockstepTracker::Feed::path;
   };
-  cb.done = [&](int lane, bool arrived, const Complex* x, Complex t, int steps, int rejected) {
+  cb.done = [&](int lane, const Complex* x, const LockstepTracker::Stop& stop) {
+    const LockstepTracker::Ending ending = stop.ending;
+    const PathCode code = stop.code;
+    const C t = stop.t;
+    const int steps = stop.steps, rejected = stop.rejected;
+    const bool arrived = ending == LockstepTracker::Ending::arrived;
+    EXPECT_EQ(arrived, t == C(0.0));
+    run.step[lane_path[lane]] = stop.step;
     const std::size_t path = lane_path[lane];
     EXPECT_EQ(run.arrived[path], -1) << "path " << path << " ended twice";
     run.arrived[path] = arrived ? 1 : 0;
+    run.ending[path] = ending;
+    run.code[path] = code;
     run.x[path].assign(x, x + n);
     run.t[path] = t;
     run.steps[path] = steps;
@@ -107,8 +122,9 @@ TEST(LockstepTracker, ArrivesWhereTrackerDoesOnEveryPath) {
   EXPECT_EQ(run.waits, 0);  // the other lanes had paths all along
 }
 
-// A path started off every path cannot be corrected: it stops on the way (its steps rejected down to
-// min_step) and is reported as not arrived, while the paths beside it in the other lanes arrive.
+// A path started off every path cannot be corrected: it fails on the way as Tracker's would (its steps
+// rejected down to min_step: step_too_small), while the paths beside it in the other lanes arrive, and
+// Tracker::after_failure takes it on (here, without a double-double pass, to the same code).
 TEST(LockstepTracker, APathThatCannotBeTrackedStopsInItsOwnLane) {
   const testing::Katsura system(4);
   const TotalDegreeHomotopy h(system, {}, gamma_from_seed(5));
@@ -120,8 +136,19 @@ TEST(LockstepTracker, APathThatCannotBeTrackedStopsInItsOwnLane) {
   Tracker tracker(h, options);
   for (std::size_t p = 0; p < paths; ++p) {
     if (p == off) {
-      EXPECT_EQ(run.arrived[p], 0);
+      EXPECT_EQ(run.ending[p], LockstepTracker::Ending::failed);
+      EXPECT_EQ(run.code[p], PathCode::step_too_small);
       EXPECT_GT(run.rejected[p], 10);
+      TrackerOptions double_only = options;
+      double_only.double_double_pass = false;
+      Tracker plain(h, double_only);
+      std::vector<C> start(5);
+      h.start_solution(p, start.data());
+      const PathResult after = plain.after_failure(run.x[p].data(), run.t[p], run.code[p], run.steps[p],
+                                                   run.rejected[p], start.data(), 1.0, 0.0);
+      EXPECT_EQ(after.code, PathCode::step_too_small);
+      EXPECT_EQ(after.steps, run.steps[p]);
+      EXPECT_EQ(after.t, run.t[p]);
       continue;
     }
     ASSERT_EQ(run.arrived[p], 1) << "path " << p;
@@ -130,8 +157,8 @@ TEST(LockstepTracker, APathThatCannotBeTrackedStopsInItsOwnLane) {
 }
 
 // Where Tracker's tests for infinity would begin (here large_norm), a path is handed back after the step
-// that crossed it, at a point beyond it and short of t = 0; Tracker, resumed from there, ends it where it
-// ends the whole path.
+// that crossed it, at a point beyond it and short of t = 0, with the step it would take next; Tracker,
+// resumed from there with that step, ends it where it ends the whole path.
 TEST(LockstepTracker, HandsBackPathsPastTheNormOfTheTestsForInfinity) {
   const testing::Katsura system(5);
   const TotalDegreeHomotopy h(system, {}, gamma_from_seed(3));
@@ -143,6 +170,7 @@ TEST(LockstepTracker, HandsBackPathsPastTheNormOfTheTestsForInfinity) {
   int handed_back = 0;
   for (std::size_t p = 0; p < paths; ++p) {
     if (run.arrived[p] == 1) continue;
+    EXPECT_EQ(run.ending[p], LockstepTracker::Ending::handed_back) << "path " << p;
     ++handed_back;
     double norm = 0;
     for (const C& v : run.x[p]) norm = std::max(norm, std::abs(v));
@@ -152,7 +180,8 @@ TEST(LockstepTracker, HandsBackPathsPastTheNormOfTheTestsForInfinity) {
     std::vector<C> start(6);
     h.start_solution(p, start.data());
     const PathResult whole = tracker.track(start.data());
-    const PathResult resumed = tracker.track(run.x[p].data(), run.t[p], 0.0);
+    EXPECT_GT(run.step[p], 0.0) << "path " << p;
+    const PathResult resumed = tracker.resume(run.x[p].data(), run.t[p], 0.0, run.step[p], false);
     ASSERT_TRUE(is_success(whole.code)) << "path " << p;
     ASSERT_TRUE(is_success(resumed.code)) << "path " << p;
     EXPECT_LT(weighted_distance(whole.x, resumed.x), 1e-10) << "path " << p;
@@ -163,7 +192,7 @@ TEST(LockstepTracker, HandsBackPathsPastTheNormOfTheTestsForInfinity) {
 
 // Round-off the chord iteration cannot get below in double (NoisyQuadratic, 1e13 unit roundoffs): with
 // residual_refinement_below the lanes go on with residuals in double-double, as Tracker does, and both
-// paths arrive at their roots; without it they are handed back short of t = 0.
+// paths arrive at their roots; without it they fail short of t = 0 (step_too_small), as Tracker's do.
 TEST(LockstepTracker, RoundOffIsMetWithResidualsInDoubleDouble) {
   const testing::NoisyQuadratic system(1e13);
   const TotalDegreeHomotopy h(system, {}, gamma_from_seed(2));
@@ -176,7 +205,8 @@ TEST(LockstepTracker, RoundOffIsMetWithResidualsInDoubleDouble) {
   const LaneRun without = lockstep_run(h, plain, 2, start), with = lockstep_run(h, refined, 2, start);
   Tracker tracker(h, refined);
   for (std::size_t p = 0; p < 2; ++p) {
-    EXPECT_EQ(without.arrived[p], 0) << "path " << p;
+    EXPECT_EQ(without.ending[p], LockstepTracker::Ending::failed) << "path " << p;
+    EXPECT_EQ(without.code[p], PathCode::step_too_small) << "path " << p;
     EXPECT_GT(without.t[p].real(), 0.0) << "path " << p;
     ASSERT_EQ(with.arrived[p], 1) << "path " << p;
     const PathResult r = tracker.refine(with.x[p].data(), 0.0);
