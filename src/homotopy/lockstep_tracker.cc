@@ -241,4 +241,17 @@ void LockstepTracker::run(const Callbacks& cb) {
   }
 }
 
+PathResult conclude_lockstep_path(Tracker& tracker, const Complex* x, const LockstepTracker::Stop& stop,
+                                  const Complex* x_start) {
+  using Ending = LockstepTracker::Ending;
+  if (stop.ending == Ending::failed)
+    return tracker.after_failure(x, stop.t, stop.code, stop.steps, stop.rejected, x_start, 1.0, 0.0);
+  PathResult r = stop.ending == Ending::handed_back ? tracker.resume(x, stop.t, 0.0, stop.step, stop.noisy)
+                                                     : tracker.refine(x, 0.0);
+  if (stop.ending == Ending::arrived && !is_success(r.code)) r = tracker.track(x_start, 1.0, 0.0);
+  r.steps += stop.steps;
+  r.rejected_steps += stop.rejected;
+  return r;
+}
+
 }  // namespace sixbar::homotopy

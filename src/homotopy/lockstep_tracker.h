@@ -23,6 +23,7 @@
 
 #include "homotopy/batch_lu.h"
 #include "homotopy/homotopy.h"
+#include "homotopy/path_result.h"
 #include "homotopy/tracker.h"
 
 namespace sixbar::homotopy {
@@ -83,5 +84,13 @@ class LockstepTracker {
   std::vector<ComplexDD> x_dd_, h_dd_;
   unsigned noisy_ = 0;  // lanes whose residuals are in double-double (Tracker's `noisy`)
 };
+
+// The result of a path the lock-step tracker ended at x with `stop`, as track_paths reports it
+// (SolveOptions::lockstep), `tracker` being a Tracker of the same homotopy and options and x_start the
+// path's start at t = 1: an arrival refined by Tracker::refine and, if that finds no nonsingular endpoint,
+// the whole path tracked again by Tracker::track (its endgame may end it elsewhere); a hand-back continued
+// by Tracker::resume; a failure concluded by Tracker::after_failure. The steps add up.
+PathResult conclude_lockstep_path(Tracker& tracker, const Complex* x, const LockstepTracker::Stop& stop,
+                                  const Complex* x_start);
 
 }  // namespace sixbar::homotopy

@@ -450,7 +450,7 @@ void Monodromy::remote_worker(int slot) {
     results.assign(batch.size(), PathResult{});
     bool ok = true;
     try {
-      options_.remote->track(slot, jobs.data(), jobs.size(), options_.tracker, results.data());
+      options_.remote->track(slot, jobs.data(), jobs.size(), options_.tracker, false, results.data());
     } catch (const std::exception&) {
       ok = false;
     }

@@ -27,8 +27,10 @@ class RemoteTracking {
   virtual int slots() const = 0;
   // Tracks `count` jobs remotely with `options` and writes their results to out[0..count). Blocking. Called
   // concurrently from up to slots() threads, each passing its own slot. Throws std::runtime_error when the
-  // remote side is gone.
-  virtual void track(int slot, const PathJob* jobs, std::size_t count, const TrackerOptions& options,
+  // remote side is gone. With `lockstep` the jobs (of one homotopy) are tracked as SolveOptions::lockstep
+  // tracks them here (LockstepTracker, conclude_lockstep_path), so that they end bit for bit as they would
+  // here.
+  virtual void track(int slot, const PathJob* jobs, std::size_t count, const TrackerOptions& options, bool lockstep,
                      PathResult* out) = 0;
 };
 

@@ -327,26 +327,11 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
     };
     callbacks.done = [&](int lane, const Complex* x, const LockstepTracker::Stop& stop) {
       if (failed) return;
-      using Ending = LockstepTracker::Ending;
       const std::size_t path = path_of[lane];
       done[0].path = path;
-      PathResult& r = done[0].result;
       try {
-        if (stop.ending == Ending::failed) {
-          start(path, x0.data());
-          r = tracker->after_failure(x, stop.t, stop.code, stop.steps, stop.rejected, x0.data(), 1.0, 0.0);
-        } else {
-          r = stop.ending == Ending::handed_back ? tracker->resume(x, stop.t, 0.0, stop.step, stop.noisy)
-                                                 : tracker->refine(x, 0.0);
-          // An arrival that is not a nonsingular endpoint: the whole path again as Tracker tracks it, whose
-          // endgame may end it elsewhere (singular by the Cauchy endgame, or short of t = 0 for a later pass).
-          if (stop.ending == Ending::arrived && !is_success(r.code)) {
-            start(path, x0.data());
-            r = tracker->track(x0.data(), 1.0, 0.0);
-          }
-          r.steps += stop.steps;
-          r.rejected_steps += stop.rejected;
-        }
+        start(path, x0.data());
+        done[0].result = conclude_lockstep_path(*tracker, x, stop, x0.data());
       } catch (...) {
         fail();
         failed = true;
@@ -390,7 +375,7 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
           jobs[k] = {parameter_homotopy->p_start().data(), parameter_homotopy->p_target().data(),
                      parameter_homotopy->gamma(), x};
         }
-        options.remote->track(slot, jobs.data(), count, options.tracker, results.data());
+        options.remote->track(slot, jobs.data(), count, options.tracker, use_lockstep, results.data());
       } catch (...) {
         return fail();
       }

@@ -5,7 +5,7 @@
 //
 //   control  rank 0 -> r  kControlTag     serve {threads hint, n, m, system name} | release
 //   hello    r -> rank 0  kHelloTag       {ok, workers, the served system or what is wrong}
-//   batch    rank 0 -> r  kWorkerTag + w  track {options, jobs} | shutdown (worker w of rank r)
+//   batch    rank 0 -> r  kWorkerTag + w  track {options, lockstep, jobs} | shutdown (worker w of rank r)
 //   results  r -> rank 0  kWorkerTag + w  {ok, results} | {error message}
 //
 // Waiting polls with a short sleep instead of OpenMPI's spinning blocking calls: ranks often share cores

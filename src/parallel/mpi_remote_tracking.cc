@@ -62,7 +62,7 @@ void MpiRemoteTracking::shut_down() {
 }
 
 void MpiRemoteTracking::track(int slot, const homotopy::PathJob* jobs, std::size_t count,
-                              const homotopy::TrackerOptions& options, homotopy::PathResult* out) {
+                              const homotopy::TrackerOptions& options, bool lockstep, homotopy::PathResult* out) {
   if (slot < 0 || slot >= slots()) throw std::out_of_range("MPI remote tracking: no slot " + std::to_string(slot));
   const Slot s = slots_[static_cast<std::size_t>(slot)];
   const std::size_t m = static_cast<std::size_t>(m_), n = static_cast<std::size_t>(n_);
@@ -70,6 +70,7 @@ void MpiRemoteTracking::track(int slot, const homotopy::PathJob* jobs, std::size
   w.put(messages::Batch::track);
   w.put(static_cast<std::uint64_t>(count));
   w.put(options);
+  w.put(static_cast<std::uint8_t>(lockstep));
   // Consecutive jobs usually share their parameters (one homotopy, or one monodromy edge): sent once.
   for (std::size_t k = 0; k < count; ++k) {
     const homotopy::PathJob& job = jobs[k];

@@ -28,7 +28,7 @@ class MpiRemoteTracking final : public homotopy::RemoteTracking {
 
   int slots() const override { return static_cast<int>(slots_.size()); }
   void track(int slot, const homotopy::PathJob* jobs, std::size_t count, const homotopy::TrackerOptions& options,
-             homotopy::PathResult* out) override;
+             bool lockstep, homotopy::PathResult* out) override;
 
   int ranks() const { return ranks_; }  // serving ranks
   // Paths tracked by the other ranks so far (all slots).

@@ -7,6 +7,7 @@
 #include <string>
 #include <thread>
 
+#include "homotopy/lockstep_tracker.h"
 #include "homotopy/parameter_homotopy.h"
 #include "homotopy/tracker.h"
 #include "parallel/messages.h"
@@ -17,7 +18,7 @@ namespace {
 
 using homotopy::Complex;
 
-// One worker thread: its own homotopy and tracker, rebuilt only when the tracker options change.
+// One worker thread: its own homotopy and trackers, rebuilt only when the tracker options change.
 class Worker {
  public:
   Worker(const homotopy::System& system, int index)
@@ -50,31 +51,59 @@ class Worker {
     const auto count = in.get<std::uint64_t>();
     std::array<char, sizeof(homotopy::TrackerOptions)> options_bytes;
     in.get_bytes(options_bytes.data(), options_bytes.size());
-    std::vector<homotopy::PathResult> results;
-    results.reserve(count);
+    const bool lockstep = in.get<std::uint8_t>() != 0;
+    if (!tracker_ || options_bytes != tracker_options_) {
+      tracker_.reset();
+      lockstep_.reset();
+      std::memcpy(&options_, options_bytes.data(), sizeof options_);
+      tracker_options_ = options_bytes;
+    }
+    std::vector<homotopy::PathResult> results(count);
+    starts_.resize(count * n_);
     for (std::uint64_t k = 0; k < count; ++k) {
       if (in.get<std::uint8_t>() == 0) {
+        if (lockstep && k > 0) throw std::runtime_error("a lock-step batch of more than one homotopy");
         in.get_complex(p_start_.data(), m_);
         in.get_complex(p_target_.data(), m_);
       } else if (k == 0) {
         throw std::runtime_error("batch starts without parameters");
       }
       const auto gamma = in.get<Complex>();
-      in.get_complex(x_.data(), n_);
+      if (lockstep && k > 0 && gamma != homotopy_->gamma())
+        throw std::runtime_error("a lock-step batch of more than one homotopy");
+      Complex* x = starts_.data() + k * n_;
+      in.get_complex(x, n_);
       if (!homotopy_) {
         homotopy_ = std::make_unique<homotopy::ParameterHomotopy>(system_, p_start_, p_target_, gamma);
-      } else {
+      } else if (!lockstep || k == 0) {
         homotopy_->set_parameters(p_start_.data(), p_target_.data(), gamma);
       }
-      if (!tracker_ || options_bytes != tracker_options_) {
-        homotopy::TrackerOptions options;
-        std::memcpy(&options, options_bytes.data(), sizeof options);
-        tracker_ = std::make_unique<homotopy::Tracker>(*homotopy_, options);
-        tracker_options_ = options_bytes;
-      }
-      results.push_back(tracker_->track(x_.data(), 1.0, 0.0));
+      if (!tracker_) tracker_ = std::make_unique<homotopy::Tracker>(*homotopy_, options_);
+      if (!lockstep) results[k] = tracker_->track(x, 1.0, 0.0);
     }
+    if (lockstep) track_in_lockstep(results);
     return results;
+  }
+
+  // The batch's paths as track_paths tracks them with SolveOptions::lockstep, four at a time.
+  void track_in_lockstep(std::vector<homotopy::PathResult>& results) {
+    using homotopy::LockstepTracker;
+    if (!lockstep_) lockstep_ = std::make_unique<LockstepTracker>(*homotopy_, options_);
+    std::size_t next = 0;
+    std::size_t path_of[LockstepTracker::kLanes] = {};
+    LockstepTracker::Callbacks callbacks;
+    callbacks.feed = [&](int lane, Complex* x) {
+      if (next >= results.size()) return LockstepTracker::Feed::none;
+      std::copy(starts_.data() + next * n_, starts_.data() + (next + 1) * n_, x);
+      path_of[lane] = next++;
+      return LockstepTracker::Feed::path;
+    };
+    callbacks.done = [&](int lane, const Complex* x, const LockstepTracker::Stop& stop) {
+      const std::size_t k = path_of[lane];
+      results[k] = homotopy::conclude_lockstep_path(*tracker_, x, stop, starts_.data() + k * n_);
+    };
+    callbacks.wait = [] {};
+    lockstep_->run(callbacks);
   }
 
   const homotopy::System& system_;
@@ -83,7 +112,10 @@ class Worker {
   std::vector<Complex> p_start_, p_target_, x_;
   std::unique_ptr<homotopy::ParameterHomotopy> homotopy_;
   std::unique_ptr<homotopy::Tracker> tracker_;
+  std::unique_ptr<homotopy::LockstepTracker> lockstep_;
+  homotopy::TrackerOptions options_;
   std::array<char, sizeof(homotopy::TrackerOptions)> tracker_options_{};
+  std::vector<Complex> starts_;
 };
 
 std::string describe(const std::vector<const homotopy::System*>& systems) {

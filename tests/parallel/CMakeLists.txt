@@ -24,6 +24,8 @@ endfunction()
 
 sixbar_mpi_test(MpiRemoteTracking.TrackPathsGivesTheThreadedEndpointsPathByPath
                 MpiRemoteTracking.TrackPathsGivesTheThreadedEndpointsPathByPath)
+sixbar_mpi_test(MpiRemoteTracking.LockstepPathsEndBitwiseAsInTheThreadedRun
+                MpiRemoteTracking.LockstepPathsEndBitwiseAsInTheThreadedRun)
 sixbar_mpi_test(MpiRemoteTracking.RefusesASystemTheOtherRanksDoNotServe
                 MpiRemoteTracking.RefusesASystemTheOtherRanksDoNotServe)
 sixbar_mpi_test(MpiMonodromy.CyclicFiveWithDihedralGroupClosesAtTheThreadedSeventyOrbitsTimesTen

@@ -9,8 +9,13 @@
 #include <gtest/gtest.h>
 
 #include "../homotopy/cyclic_constants.h"
+#include "homotopy/parameter_homotopy.h"
 #include "homotopy/solve.h"
+#include "mechanism/symmetry.h"
+#include "mechanism/synthesis_system.h"
 #include "mpi_test_session.h"
+#include "synthesis/generic_set.h"
+#include "synthesis/start_pair.h"
 
 namespace sixbar::parallel {
 namespace {
@@ -69,6 +74,48 @@ TEST(MpiRemoteTracking, TrackPathsGivesTheThreadedEndpointsPathByPath) {
   EXPECT_EQ(mixed.real, local.real);
   EXPECT_EQ(mixed.double_double, local.double_double);
   EXPECT_EQ(local.nonsingular_finite, 70u);
+  ASSERT_EQ(there.size(), here.size());
+  for (std::size_t k = 0; k < here.size(); ++k) EXPECT_TRUE(same_endpoint(here[k], there[k])) << "path " << k;
+}
+
+// In lock-step (SolveOptions::lockstep, the Stephenson II system evaluating in lanes) the other rank tracks
+// its batches as the local threads do, LockstepTracker and the same conclusion: every endpoint bitwise the
+// threaded run's. 60 paths: the members of a small generic set's orbits, to random parameters.
+TEST(MpiRemoteTracking, LockstepPathsEndBitwiseAsInTheThreadedRun) {
+  SIXBAR_REQUIRE_MPI_RANKS();
+  synthesis::GenericSetOptions generic_options;
+  generic_options.threads = 2;
+  generic_options.seed = 5;
+  generic_options.target_orbits = 10;
+  const synthesis::GenericSet generic = synthesis::compute_generic_set(generic_options);
+  const mechanism::StephensonGroupAction group;
+  std::vector<std::vector<Complex>> starts;
+  std::vector<Complex> orbit(60);
+  for (const auto& x : generic.representative_rows()) {
+    const int members = group.orbit(x.data(), orbit.data()) ? 6 : 1;
+    for (int k = 0; k < members; ++k) starts.emplace_back(orbit.begin() + 10 * k, orbit.begin() + 10 * k + 10);
+  }
+  ASSERT_GE(starts.size(), 50u);
+  std::mt19937_64 rng(13);
+  const std::vector<Complex> p1 = synthesis::random_stephenson_parameters(rng);
+  const mechanism::SynthesisSystem system;
+  ASSERT_TRUE(homotopy::ParameterHomotopy(system, generic.parameters, p1, 1.0).has_lanes());
+  homotopy::SolveOptions threaded;
+  threaded.threads = 2;
+  threaded.lockstep = true;
+  std::vector<Endpoint> here, there;
+  const auto local = homotopy::solve_parameter_homotopy(system, generic.parameters, p1, starts, threaded,
+                                                        [&](const Endpoint& e) { here.push_back(e); });
+  MpiRemoteTracking remote(*testing::session, system);
+  homotopy::SolveOptions distributed = threaded;
+  distributed.threads = 1;
+  distributed.remote = &remote;
+  const auto mixed = homotopy::solve_parameter_homotopy(system, generic.parameters, p1, starts, distributed,
+                                                        [&](const Endpoint& e) { there.push_back(e); });
+  EXPECT_GT(remote.paths_tracked(), 0u) << "no path went to the other rank";
+  EXPECT_EQ(mixed.nonsingular_finite, local.nonsingular_finite);
+  EXPECT_EQ(mixed.steps, local.steps);
+  EXPECT_GE(local.nonsingular_finite, starts.size() - 2);
   ASSERT_EQ(there.size(), here.size());
   for (std::size_t k = 0; k < here.size(); ++k) EXPECT_TRUE(same_endpoint(here[k], there[k])) << "path " << k;
 }
