@@ -325,13 +325,13 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
       path_of[lane] = first;
       return LockstepTracker::Feed::path;
     };
-    callbacks.done = [&](int lane, const Complex* x, const LockstepTracker::Stop& stop) {
+    callbacks.done = [&](int lane, const Complex* x, const LockstepTracker::Stop& ended) {
       if (failed) return;
       const std::size_t path = path_of[lane];
       done[0].path = path;
       try {
         start(path, x0.data());
-        done[0].result = conclude_lockstep_path(*tracker, x, stop, x0.data());
+        done[0].result = conclude_lockstep_path(*tracker, x, ended, x0.data());
       } catch (...) {
         fail();
         failed = true;
