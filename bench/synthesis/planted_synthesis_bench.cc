@@ -232,9 +232,9 @@ int main(int argc, char** argv) {
                 s.duplicate_paths,
                 s.double_double, s.seconds,
                 static_cast<double>(s.paths) / s.seconds, hit ? "found" : "MISSED", hit ? condition : exact.condition);
-    std::printf("     pilot %.1f s (candidate %d), first %.1f s (%.1f steps a path, %zu retracked, %zu still colliding), final %.1f s (%.1f steps a path, %zu careful in %.1f s, %zu retried in %.1f s, "
+    std::printf("     pilot %.1f s (candidate %d), first %.1f s (%.1f steps a path, %zu retracked, %zu through a cognate, %zu still colliding), final %.1f s (%.1f steps a path, %zu careful in %.1f s, %zu retried in %.1f s, "
                 "%zu jump-retracked in %.1f s, %zu rescued by a cognate in %.1f s)\n",
-                s.seconds_pilot, s.route_candidate, s.seconds_first, static_cast<double>(s.steps_first) / static_cast<double>(s.paths), s.first_retracked, s.first_colliding, s.seconds_final,
+                s.seconds_pilot, s.route_candidate, s.seconds_first, static_cast<double>(s.steps_first) / static_cast<double>(s.paths), s.first_retracked, s.first_through_cognates, s.first_colliding, s.seconds_final,
                 static_cast<double>(s.steps_final) / static_cast<double>(s.paths), s.final_careful, s.seconds_final_careful,
                 s.final_retried, s.seconds_final_retries, s.jump_retracked, s.seconds_final_jumps, s.cognate_rescued, s.seconds_final_cognates);
     for (const auto& d : result.duplicates)

@@ -88,6 +88,7 @@ void run_synthesize(const SynthesizeFlags& flags) {
                       {"cognate_rescued", s.cognate_rescued},
                       {"first_retracked", s.first_retracked},
                       {"first_colliding", s.first_colliding},
+                      {"first_through_cognates", s.first_through_cognates},
                       {"seconds", s.seconds},
                       {"route_seed", s.route_seed},
                       {"route_candidate", s.route_candidate},

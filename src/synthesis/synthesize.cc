@@ -261,6 +261,50 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
     summary.first_retracked += tight.size();
     colliding = homotopy::colliding_paths(10, near, arrived, &group, options.duplicate_tolerance);
   }
+  // Paths that failed even so lose an orbit at the middle point (two routes at planted case 0 lost 6 and 12
+  // so, counted singular or at infinity). The group acts along the whole arc, so the other members of the
+  // start's orbit reach members of the same orbit at the middle point, along other paths in x: they are
+  // tracked with tight steps, and the first to arrive, on an orbit no other path reached, stands for it.
+  std::vector<std::size_t> unreached;
+  for (std::size_t path = 0; path < num_paths; ++path)
+    if (!homotopy::is_success(retrack_code[path])) unreached.push_back(path);
+  if (!unreached.empty()) {
+    std::vector<Complex> members;
+    std::vector<std::size_t> member_path;
+    std::vector<Complex> orbit_at_start(60);
+    for (const std::size_t path : unreached) {
+      if (!group.orbit(starts[path].data(), orbit_at_start.data())) continue;
+      for (int k = 1; k < 6; ++k) {
+        members.insert(members.end(), orbit_at_start.begin() + 10 * k, orbit_at_start.begin() + 10 * k + 10);
+        member_path.push_back(path);
+      }
+    }
+    solve.tracker = options.first_tight_tracker;
+    std::vector<std::size_t> claimed;
+    const homotopy::SolveSummary round = homotopy::track_paths(
+        first, member_path.size(),
+        [&](std::size_t i, Complex* x) { std::copy(members.begin() + 10 * i, members.begin() + 10 * i + 10, x); }, solve,
+        [&](const homotopy::Endpoint& e) {
+          const std::size_t path = member_path[e.path];
+          if (arrived[path] || !homotopy::is_success(e.result.code)) return;
+          std::copy(e.result.x.begin(), e.result.x.end(), near.begin() + static_cast<std::ptrdiff_t>(10 * path));
+          arrived[path] = 1;
+          claimed.push_back(path);
+        });
+    seconds_retracks += round.seconds;
+    steps_retracks += round.steps;
+    // A member that arrived on an orbit another path reached found nothing that was lost.
+    colliding = homotopy::colliding_paths(10, near, arrived, &group, options.duplicate_tolerance);
+    for (const std::size_t path : claimed) {
+      if (std::binary_search(colliding.begin(), colliding.end(), path)) {
+        arrived[path] = 0;
+        continue;
+      }
+      retrack_code[path] = homotopy::PathCode::success;
+      ++summary.first_through_cognates;
+    }
+    colliding = homotopy::colliding_paths(10, near, arrived, &group, options.duplicate_tolerance);
+  }
   summary.first_colliding = colliding.size();
   for (const homotopy::PathCode code : retrack_code) {
     if (homotopy::is_success(code)) continue;

@@ -95,6 +95,7 @@ struct SynthesisSummary {
   std::size_t double_double = 0;       // paths retracked in double-double
   std::size_t first_retracked = 0;     // first-stretch paths retracked (failed, or landed on another's point)
   std::size_t first_colliding = 0;     // first-stretch paths that still share an orbit after their retrack
+  std::size_t first_through_cognates = 0;  // first-stretch paths failed for good whose orbit a cognate reached
   std::size_t final_careful = 0;       // final-stretch paths the quick pass left to the careful one
   std::size_t final_retried = 0;       // final-stretch paths retried from where they stopped
   // Paths whose finite nonsingular endpoint another path had reached first (counted in neither

@@ -232,5 +232,68 @@ TEST(CognateRescue, SynthesisFromATaskSpaceSetTracksCognatesPastTheStopNorm) {
   EXPECT_LT(testing::nearest_linkage(result, path.linkage()), 1e-8);
 }
 
+// A first-stretch path that fails for good loses its orbit at the middle point unless another member of
+// its start's orbit gets there. The first stretch's trackers stop every path whose |x| passes a limit (at
+// infinity); an orbit of a small set is stored as a member whose path that stops, where another member's
+// path stays below the limit (both checked by tracking them alone). Synthesis reaches the orbit through the
+// other member and ends as it does from that member itself with the trackers as they are.
+TEST(CognateRescue, AFirstStretchPathThatFailsReachesItsOrbitThroughACognate) {
+  // On one thread, so that the orbits monodromy finds first, and their members, are the same every run.
+  GenericSetOptions generic;
+  generic.threads = 1;
+  generic.seed = 7;
+  generic.target_orbits = 12;
+  TaskSpaceSetOptions derive;
+  derive.threads = 1;
+  const GenericSet set = derive_task_space_set(compute_generic_set(generic), derive);
+  std::mt19937_64 rng(2024);
+  const mechanism::Parameters task = mechanism::task_parameters(mechanism::plant_task(rng).value().tasks);
+  SynthesisOptions options;
+  options.threads = 2;
+  options.seed = kSeed;
+  options.route_candidates = 1;
+  const Route route = synthesis_route(set, task, homotopy::gamma_from_seed(kSeed), options.final_stretch);
+  const TrackingSpace space(set);
+  const homotopy::ParameterHomotopy first(space.system(), route.first_stretch.from, route.first_stretch.to,
+                                          route.first_stretch.gamma);
+  const mechanism::StephensonGroupAction group;
+  std::vector<Complex> members(60), stored, reaching;
+  double limit = 0;
+  for (const auto& x : set.representative_rows()) {
+    if (!group.orbit(x.data(), members.data())) continue;
+    double sizes[6];
+    for (int k = 0; k < 6; ++k) {
+      sizes[k] = 0;
+      for (int i = 0; i < 10; ++i) sizes[k] = std::max(sizes[k], std::abs(members[10 * k + i]));
+    }
+    const int big = static_cast<int>(std::max_element(sizes, sizes + 6) - sizes);
+    homotopy::TrackerOptions limited = options.first_tight_tracker;
+    limited.stop_norm = 0.9 * sizes[big];
+    homotopy::Tracker tracker(first, limited);
+    if (tracker.track(&members[10 * big]).code != homotopy::PathCode::at_infinity) continue;
+    for (int k = 0; k < 6 && reaching.empty(); ++k)
+      if (homotopy::is_success(tracker.track(&members[10 * k]).code))
+        reaching.assign(members.begin() + 10 * k, members.begin() + 10 * k + 10);
+    if (reaching.empty()) continue;
+    stored.assign(members.begin() + 10 * big, members.begin() + 10 * big + 10);
+    limit = limited.stop_norm;
+    break;
+  }
+  ASSERT_FALSE(stored.empty()) << "no orbit of the set has members on both sides of a limit";
+  GenericSet from_reaching = set, from_stored = set;
+  from_reaching.representatives = reaching;
+  from_stored.representatives = stored;
+  const SynthesisResult reference = synthesize(task, from_reaching, options);
+  options.tracker.stop_norm = options.first_retry_tracker.stop_norm = options.first_tight_tracker.stop_norm = limit;
+  const SynthesisResult result = synthesize(task, from_stored, options);
+  EXPECT_EQ(result.summary.paths, 1u);
+  EXPECT_EQ(result.summary.first_through_cognates, 1u);
+  EXPECT_EQ(reference.summary.first_through_cognates, 0u);
+  EXPECT_EQ(result.summary.finite_nonsingular, reference.summary.finite_nonsingular);
+  EXPECT_EQ(result.summary.at_infinity, reference.summary.at_infinity);
+  EXPECT_EQ(result.summary.singular, reference.summary.singular);
+  EXPECT_EQ(result.summary.physical, reference.summary.physical);
+}
+
 }  // namespace
 }  // namespace sixbar::synthesis
