@@ -12,12 +12,12 @@
 //   start that cannot be factored): failed, with Tracker's code, for Tracker::after_failure (the
 //   double-double pass).
 // Round-off in the corrector is met as Tracker meets it (residual_refinement_below): from then on that
-// lane's residuals are evaluated in double-double, one lane at a time, and the rest stays in lanes. The
-// caller refines and classifies a path that arrived at t = 0 (Tracker::refine). There is no endgame: a path goes
-// straight to t = 0, as Tracker's does at a nonsingular endpoint. LaneGroup runs four Trackers on fibers
+// lane's residuals are evaluated in double-double, one lane at a time, and the rest stays in lanes. There
+// is no endgame: a path goes straight to t = 0, as Tracker's does at a nonsingular endpoint, and the caller
+// refines and classifies it there (conclude_lockstep_path, below). LaneGroup runs four Trackers on fibers
 // that meet only to factor and solve, each evaluating alone (two lane groups for ten positions); here no
-// lane waits for another and a path costs a quarter of five full groups (docs/benchmarks.md, "Fifteenth
-// session").
+// lane waits for another, and an evaluation of the Stephenson II system costs a path a quarter of five
+// full groups (docs/benchmarks.md, "Fifteenth session").
 #include <functional>
 #include <vector>
 
