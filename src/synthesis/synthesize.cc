@@ -295,15 +295,17 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
     steps_retracks += round.steps;
     // A member that arrived on an orbit another path reached found nothing that was lost.
     colliding = homotopy::colliding_paths(10, near, arrived, &group, options.duplicate_tolerance);
+    bool reverted = false;
     for (const std::size_t path : claimed) {
       if (std::binary_search(colliding.begin(), colliding.end(), path)) {
         arrived[path] = 0;
+        reverted = true;
         continue;
       }
       retrack_code[path] = homotopy::PathCode::success;
       ++summary.first_through_cognates;
     }
-    colliding = homotopy::colliding_paths(10, near, arrived, &group, options.duplicate_tolerance);
+    if (reverted) colliding = homotopy::colliding_paths(10, near, arrived, &group, options.duplicate_tolerance);
   }
   summary.first_colliding = colliding.size();
   for (const homotopy::PathCode code : retrack_code) {

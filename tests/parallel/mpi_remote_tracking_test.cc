@@ -14,7 +14,6 @@
 #include "mechanism/symmetry.h"
 #include "mechanism/synthesis_system.h"
 #include "mpi_test_session.h"
-#include "synthesis/generic_set.h"
 #include "synthesis/start_pair.h"
 
 namespace sixbar::parallel {
@@ -83,11 +82,7 @@ TEST(MpiRemoteTracking, TrackPathsGivesTheThreadedEndpointsPathByPath) {
 // threaded run's. 60 paths: the members of a small generic set's orbits, to random parameters.
 TEST(MpiRemoteTracking, LockstepPathsEndBitwiseAsInTheThreadedRun) {
   SIXBAR_REQUIRE_MPI_RANKS();
-  synthesis::GenericSetOptions generic_options;
-  generic_options.threads = 2;
-  generic_options.seed = 5;
-  generic_options.target_orbits = 10;
-  const synthesis::GenericSet generic = synthesis::compute_generic_set(generic_options);
+  const synthesis::GenericSet generic = testing::small_generic_set(5, 10);
   const mechanism::StephensonGroupAction group;
   std::vector<std::vector<Complex>> starts;
   std::vector<Complex> orbit(60);

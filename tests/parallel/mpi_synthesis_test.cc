@@ -34,11 +34,7 @@ bool same_bits(const mechanism::Linkage& a, const mechanism::Linkage& b) {
 // linkage's own path, its preimage at the generic parameters along the arc synthesis tracks back.
 TEST(MpiSynthesis, PlantedTaskGivesTheThreadedCountsAndLinkages) {
   SIXBAR_REQUIRE_MPI_RANKS();
-  synthesis::GenericSetOptions generic_options;
-  generic_options.threads = 2;
-  generic_options.seed = 7;
-  generic_options.target_orbits = 10;
-  synthesis::GenericSet generic = synthesis::compute_generic_set(generic_options);
+  synthesis::GenericSet generic = testing::small_generic_set(7, 10);
   ASSERT_GE(generic.orbits(), 10u);
 
   std::mt19937_64 rng(2024);
