@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs the Debian packages sixbar needs to build, test and benchmark (DESIGN.md §5).
+# Installs the Debian packages sixbar needs to build, test and benchmark (docs/dependencies.md).
 # Safe to run again: apt-get skips what is already there.
 set -euo pipefail
 packages=(
@@ -9,6 +9,9 @@ packages=(
   libopenmpi-dev openmpi-bin
   libboost-context-dev
   phcpack
+  libdxflib-dev python3-ezdxf
+  chromium
+  clang libclang-rt-14-dev
 )
 sudo=""
 if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
