@@ -1,4 +1,4 @@
 sixbar_library(io
   SOURCES json_file.cc svg.cc motion_file.cc functions_file.cc solutions_file.cc
-    linkage_file.cc linkage_drawing.cc
+    linkage_file.cc linkage_drawing.cc output_folder.cc
   DEPS nlohmann_json::nlohmann_json sixbar_kinematics sixbar_trajectory)

@@ -2,6 +2,8 @@
 
 #include <fstream>
 
+#include "io/output_folder.h"
+
 #include "io/motion_file.h"
 
 namespace sixbar::io {
@@ -30,10 +32,7 @@ void write_functions_file(const std::filesystem::path& path, const trajectory::J
   }
   nlohmann::ordered_json document;
   document["joints"] = joints;
-  std::ofstream out(path);
-  if (!out) throw InputError(path.string() + ": cannot write file");
-  out << document.dump(2) << '\n';
-  if (!out) throw InputError(path.string() + ": write failed");
+  write_file_atomically(path, [&](std::ostream& out) { out << document.dump(2) << '\n'; });
 }
 
 trajectory::JointFunctions parse_functions(const Json& json, const std::string& origin) {

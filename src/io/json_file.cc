@@ -4,6 +4,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/output_folder.h"
+
 namespace sixbar::io {
 namespace {
 
@@ -77,10 +79,7 @@ Json load_json_file(const std::filesystem::path& path) {
 }
 
 void save_json_file(const std::filesystem::path& path, const Json& value) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path.string() + ": cannot write file");
-  out << value.dump(2) << '\n';
-  if (!out) throw InputError(path.string() + ": write failed");
+  write_file_atomically(path, [&](std::ostream& out) { out << value.dump(2) << '\n'; });
 }
 
 bool has_field(const Json& object, const std::string& name) {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "io/input_error.h"
+#include "io/output_folder.h"
 
 namespace sixbar::io {
 namespace {
@@ -104,10 +105,8 @@ std::string SvgDocument::str() const {
 }
 
 void SvgDocument::save(const std::filesystem::path& path) const {
-  std::ofstream out(path);
-  if (!out) throw InputError(path.string() + ": cannot write file");
-  out << str();
-  if (!out) throw InputError(path.string() + ": write failed");
+  const std::string text = str();
+  write_file_atomically(path, [&](std::ostream& out) { out << text; });
 }
 
 void Chart::draw(SvgDocument& doc, double left, double top, double width, double height) const {
