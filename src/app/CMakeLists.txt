@@ -1,6 +1,7 @@
 # The `sixbar` executable. Each subcommand is one *_command.cc file that registers itself (command.h).
 add_executable(sixbar
   main.cc
+  flag_checks.cc
   command.cc
   fit_command.cc
   solve_system_command.cc

@@ -10,11 +10,13 @@
 #include <string>
 
 #include "app/command.h"
+#include "app/flag_checks.h"
 #include "io/functions_file.h"
 #include "io/input_error.h"
 #include "io/json_file.h"
 #include "io/linkage_drawing.h"
 #include "io/linkage_file.h"
+#include "io/output_folder.h"
 #include "mechanism/function_analysis.h"
 
 namespace sixbar::app {
@@ -70,15 +72,9 @@ void run_analyze(const AnalyzeOptions& o) {
       tasks.psi[j] = list.psi[std::size_t(j)];
     }
   }
+  io::OutputFolder out(out_option);  // checked before the analysis; published when every file is written
   const mechanism::FunctionAnalysis a =
       mechanism::analyze_function_generator(linkage, have_tasks ? &tasks : nullptr, target ? &*target : nullptr);
-
-  const fs::path out_dir(out_option);
-  std::error_code error;
-  fs::create_directories(out_dir, error);
-  if (error || !fs::is_directory(out_dir))
-    throw io::InputError(out_dir.string() + ": cannot create the output folder" +
-                         (error ? ": " + error.message() : std::string()));
 
   io::Json json;
   json["linkage"] = io::linkage_to_json(joints);
@@ -123,8 +119,7 @@ void run_analyze(const AnalyzeOptions& o) {
   io::Json turning = io::Json::array();
   for (const auto& tp : a.turn.turning_points) turning.push_back({{"phi", tp.phi}, {"psi", tp.psi}});
   json["turning_points"] = turning;
-  const fs::path analysis_path = out_dir / "analysis.json";
-  io::save_json_file(analysis_path, json);
+  io::save_json_file(out.file("analysis.json"), json);
 
   // The linkage at phi_draw on the working branch (or its initial configuration when phi_draw is off it).
   mechanism::Linkage shown = linkage;
@@ -141,8 +136,7 @@ void run_analyze(const AnalyzeOptions& o) {
   std::snprintf(title, sizeof title, "Stephenson II function generator at phi = %.1f deg", phi_shown * 180 / std::numbers::pi);
   const io::LinkageSketch sketch{point(mechanism::Linkage::A), point(mechanism::Linkage::B), point(shown.C),
                                  point(shown.D), point(shown.F), point(shown.G), point(shown.H), title};
-  const fs::path linkage_figure = out_dir / "linkage.svg";
-  io::linkage_svg(sketch).save(linkage_figure);
+  io::linkage_svg(sketch).save(out.file("linkage.svg"));
 
   io::InputOutputCurves curves;
   curves.title = "Input-output curve: every branch over a crank turn";
@@ -153,8 +147,10 @@ void run_analyze(const AnalyzeOptions& o) {
   }
   if (have_tasks)
     for (int j = 0; j < mechanism::kTaskPositions; ++j) curves.task_points.push_back({tasks.phi[j], tasks.psi[j]});
-  const fs::path curve_figure = out_dir / "input_output.svg";
-  io::input_output_svg(curves).save(curve_figure);
+  io::input_output_svg(curves).save(out.file("input_output.svg"));
+  out.publish();
+  const fs::path analysis_path = out.path("analysis.json"), linkage_figure = out.path("linkage.svg"),
+                 curve_figure = out.path("input_output.svg");
 
   std::printf("sixbar analyze: %s\n", linkage_option.c_str());
   std::printf("  %zu branches on %d circuits, %zu turning points (sextic solved at %d crank angles)\n",
@@ -181,14 +177,21 @@ const CommandRegistration registration({"analyze", 40, [](CLI::App& app) {
       "analyze", "Analyse a Stephenson II function generator over a full crank turn (branches, defects, drawings)");
   auto o = std::make_shared<AnalyzeOptions>();
   command->add_option("linkage", o->linkage, "LINKAGE.json: {\"C\": [re, im], ..., \"H\": [...]} with A = 0, B = 1")
-      ->required();
-  command->add_option("--tasks", o->tasks, "TASKS.json: {\"phi\": [...], \"psi\": [...]}, 11 entries from (0, 0)");
-  command->add_option("--functions", o->functions, "functions file (sixbar fit) holding the target joint function");
-  command->add_option("--joint", o->joint, "which joint function of --functions is the target: A, B, C or D");
+      ->required()
+      ->check(non_empty());
+  command->add_option("--tasks", o->tasks, "TASKS.json: {\"phi\": [...], \"psi\": [...]}, 11 entries from (0, 0)")
+      ->check(non_empty());
+  command->add_option("--functions", o->functions, "functions file (sixbar fit) holding the target joint function")
+      ->check(non_empty());
+  command->add_option("--joint", o->joint, "which joint function of --functions is the target: A, B, C or D")
+      ->check(non_empty());
   command->add_option("--phi-start", o->phi_start, "the target's crank angle at the linkage's phi = 0 (radians)")
-      ->capture_default_str();
-  command->add_option("--out", o->out, "output folder")->capture_default_str();
-  command->add_option("--phi", o->phi_draw, "crank angle of the linkage drawing (radians)")->capture_default_str();
+      ->capture_default_str()
+      ->check(finite_number());
+  command->add_option("--out", o->out, "output folder")->capture_default_str()->check(non_empty());
+  command->add_option("--phi", o->phi_draw, "crank angle of the linkage drawing (radians)")
+      ->capture_default_str()
+      ->check(finite_number());
   command->callback([o] { run_analyze(*o); });
 }});
 

@@ -8,9 +8,11 @@
 #include <vector>
 
 #include "app/command.h"
+#include "app/flag_checks.h"
 #include "io/functions_file.h"
 #include "io/input_error.h"
 #include "io/motion_file.h"
+#include "io/output_folder.h"
 #include "io/svg.h"
 #include "trajectory/joint_function_fit.h"
 
@@ -124,21 +126,17 @@ void write_joint_functions_figure(const fs::path& path, const trajectory::Motion
 void run_fit(const std::string& motion_option, const std::string& out_option) {
   const fs::path motion_path = motion_option.empty() ? fs::path(data_path("magpie/motion.json")) : fs::path(motion_option);
   const trajectory::Motion motion = io::read_motion_file(motion_path);
+  io::OutputFolder out(out_option);  // checked before the fit; published only when every file is written
   const trajectory::JointFunctionFit fit = trajectory::fit_joint_functions(motion);
   io::throw_if_failed(fit, motion, motion_path.string());
 
-  const fs::path out_dir(out_option);
-  std::error_code error;
-  fs::create_directories(out_dir, error);
-  if (error || !fs::is_directory(out_dir))
-    throw io::InputError(out_dir.string() + ": cannot create the output folder" +
-                         (error ? ": " + error.message() : std::string()));
-  const fs::path functions_path = out_dir / "functions.json", samples_path = out_dir / "samples.csv";
-  const fs::path path_figure = out_dir / "wrist_path.svg", joints_figure = out_dir / "joint_functions.svg";
-  io::write_functions_file(functions_path, fit.functions);
-  write_samples_csv(samples_path, motion, fit);
-  write_wrist_path_figure(path_figure, motion, fit);
-  write_joint_functions_figure(joints_figure, motion, fit);
+  io::write_functions_file(out.file("functions.json"), fit.functions);
+  write_samples_csv(out.file("samples.csv"), motion, fit);
+  write_wrist_path_figure(out.file("wrist_path.svg"), motion, fit);
+  write_joint_functions_figure(out.file("joint_functions.svg"), motion, fit);
+  out.publish();
+  const fs::path functions_path = out.path("functions.json"), samples_path = out.path("samples.csv");
+  const fs::path path_figure = out.path("wrist_path.svg"), joints_figure = out.path("joint_functions.svg");
 
   std::printf("sixbar fit: %s\n", motion_path.string().c_str());
   std::printf("  wrist points %zu, spacing %g, n = %zu discretized points, branch %s\n", motion.wrist.size(),
@@ -171,8 +169,9 @@ const CommandRegistration registration({"fit", 10, [](CLI::App& app) {
   auto* command = app.add_subcommand("fit", "Fit Fourier joint functions to a target motion (paper §4-6, Table 2)");
   auto motion = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>("out/fit");
-  command->add_option("--motion", *motion, "motion file (JSON, docs/motion-file.md); default: the built-in magpie");
-  command->add_option("--out", *out, "output folder")->capture_default_str();
+  command->add_option("--motion", *motion, "motion file (JSON, docs/motion-file.md); default: the built-in magpie")
+      ->check(non_empty());
+  command->add_option("--out", *out, "output folder")->capture_default_str()->check(non_empty());
   command->callback([motion, out] { run_fit(*motion, *out); });
 }});
 

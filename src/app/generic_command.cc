@@ -7,9 +7,11 @@
 
 #include "app/command.h"
 #include "app/duration.h"
+#include "app/flag_checks.h"
 #include "app/mpi_context.h"
 #include "homotopy/solve.h"
 #include "io/input_error.h"
+#include "io/output_folder.h"
 #include "synthesis/generic_set.h"
 #include "synthesis/task_space_set.h"
 
@@ -25,7 +27,7 @@ struct GenericFlags {
   std::uint64_t seed = 1;
   std::size_t target_orbits = 0;
   double checkpoint_seconds = 30;
-  bool resume = false, quiet = false;
+  bool resume = false, quiet = false, force = false;
 };
 
 // The arguments a resumed run needs beyond `--resume`: the output file and checkpoint, where not the default.
@@ -34,6 +36,60 @@ std::string resume_arguments(const GenericFlags& flags) {
   if (!flags.out.empty()) args += " --out " + flags.out;
   if (!flags.checkpoint.empty()) args += " --checkpoint " + flags.checkpoint;
   return args;
+}
+
+// What a file at `path` holds, read before a run that would replace it (issue 26: no silent loss).
+struct ExistingSet {
+  bool present = false;
+  std::string description;  // "a saturated set of 102 orbits", "not a readable set: ..."
+  bool readable = false, saturated = false;
+  std::size_t orbits = 0;
+};
+
+ExistingSet existing_set(const fs::path& path) {
+  ExistingSet e;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return e;
+  e.present = true;
+  try {
+    const synthesis::GenericSet set = synthesis::load_generic_set(path);
+    e.readable = true;
+    e.saturated = set.status == "saturated";
+    e.orbits = set.orbits();
+    e.description = "a " + set.status + " set of " + std::to_string(e.orbits) + " orbits";
+  } catch (const io::InputError& error) {
+    e.description = std::string("a file that is not a readable set (") + error.what() + ")";
+  }
+  return e;
+}
+
+// Before the long work: the outputs can be written, and a fresh run (no --resume) replaces neither a
+// checkpoint it could resume from nor a saturated or unreadable set at --out, unless --force.
+void check_before_run(const GenericFlags& flags, const fs::path& out, const fs::path& checkpoint) {
+  io::check_output_file(out);
+  io::check_output_file(checkpoint);
+  if (flags.force || flags.resume) return;
+  std::error_code ec;
+  if (fs::exists(checkpoint, ec))
+    throw io::InputError(checkpoint.string() + ": a checkpoint of an earlier run is there: continue it with " +
+                         "--resume, or give --force to start over and replace it");
+  const ExistingSet e = existing_set(out);
+  if (e.present && (e.saturated || !e.readable))
+    throw io::InputError(out.string() + ": holds " + e.description +
+                         ": give --force to replace it, or another --out");
+}
+
+// Saves `set` at `out` unless that holds a more complete set (more orbits) and --force is not given; the
+// run's state stays in its checkpoint either way.
+void save_unless_less_complete(const GenericFlags& flags, const fs::path& out, const fs::path& checkpoint,
+                               const synthesis::GenericSet& set) {
+  const ExistingSet e = existing_set(out);
+  const bool less = e.readable && e.orbits > set.orbits();
+  if (less && !flags.force)
+    throw io::InputError(out.string() + ": not replaced: it holds " + e.description + ", more complete than this " +
+                         "run's " + set.status + " set of " + std::to_string(set.orbits()) + " orbits; this run's " +
+                         "state is kept in " + checkpoint.string() + " (continue with --resume) or give --force");
+  synthesis::save_generic_set(out, set);
 }
 
 void print_progress(const homotopy::MonodromyProgress& p) {
@@ -70,10 +126,18 @@ void run_task_space(const GenericFlags& flags) {
     throw io::InputError("--task-space: no complete generic set at " + from.string() +
                          ": compute it first with `sixbar generic` (or pass --from FILE)");
   const synthesis::GenericSet full = synthesis::load_generic_set(from);
+  const fs::path checkpoint =
+      flags.checkpoint.empty() ? fs::path(out.string() + ".checkpoint") : fs::path(flags.checkpoint);
   if (flags.resume && !flags.close)
     throw io::InputError("--task-space --resume: only closing (--close) keeps checkpoints to resume from");
   if (full.task_space && !flags.close)
     throw io::InputError("--task-space: " + from.string() + " is a task-space set already (--close closes it under monodromy)");
+  if (flags.close) check_before_run(flags, out, checkpoint);
+  io::check_output_file(out);
+  // A fresh derivation writes `out` first: it replaces no set there (a closed one would have more orbits).
+  if (const ExistingSet e = existing_set(out); e.present && !flags.resume && !flags.force)
+    throw io::InputError(out.string() + ": holds " + e.description + ": give --force to replace it, or another --out" +
+                         (flags.close ? ", or --resume to go on closing it" : ""));
   if (full.status != "saturated" && !flags.resume)
     std::fprintf(stderr, "sixbar generic: warning: %s is %s (%zu orbits): the task-space set will miss what it misses\n",
                  from.c_str(), full.status.c_str(), full.orbits());
@@ -90,7 +154,7 @@ void run_task_space(const GenericFlags& flags) {
     set = synthesis::derive_task_space_set(full, options);
     if (!flags.quiet) std::fputc('\n', stderr);
     if (flags.close) {  // kept, should the closing be interrupted: `--close --resume` starts from it
-      synthesis::save_generic_set(out, set);
+      save_unless_less_complete(flags, out, checkpoint, set);
       std::fprintf(stderr, "sixbar generic: the derived set (%zu orbits) written to %s\n", set.orbits(), out.c_str());
     }
   }
@@ -99,7 +163,7 @@ void run_task_space(const GenericFlags& flags) {
     synthesis::GenericSetOptions close;
     close.threads = options.threads;
     close.seed = flags.seed;
-    close.checkpoint = flags.checkpoint.empty() ? fs::path(out.string() + ".checkpoint") : fs::path(flags.checkpoint);
+    close.checkpoint = checkpoint;
     close.checkpoint_seconds = flags.checkpoint_seconds;
     close.resume = flags.resume;
     if (flags.resume && !fs::exists(close.checkpoint))
@@ -120,7 +184,7 @@ void run_task_space(const GenericFlags& flags) {
                   "--resume%s`\n",
                   resume_arguments(flags).c_str());
   }
-  synthesis::save_generic_set(out, set);
+  save_unless_less_complete(flags, out, checkpoint, set);
   const auto& st = set.statistics;
   std::printf("status: %s\norbits: %zu\nsolutions: %zu\npaths: %s (at infinity %s, singular %s, failed %s, "
               "duplicate %s)\nseconds: %.1f\nwritten: %s\n",
@@ -146,8 +210,8 @@ void run_generic(const GenericFlags& flags) {
   if (!flags.budget.empty()) options.budget_seconds = parse_duration_seconds(flags.budget, "--budget");
   if (flags.resume && !fs::exists(options.checkpoint))
     throw io::InputError("--resume: no checkpoint at " + options.checkpoint.string());
+  check_before_run(flags, out, options.checkpoint);
   if (!flags.quiet) options.progress = print_progress;
-  if (out.has_parent_path()) fs::create_directories(out.parent_path());
 
   std::fprintf(stderr, "sixbar generic: monodromy on the Stephenson II system, checkpoints in %s\n",
                options.checkpoint.c_str());
@@ -158,7 +222,7 @@ void run_generic(const GenericFlags& flags) {
                  homotopy::resolve_threads(options.threads), remote->slots(), remote->ranks());
   synthesis::GenericSet set = synthesis::compute_generic_set(options);
   if (!flags.quiet) std::fputc('\n', stderr);
-  synthesis::save_generic_set(out, set);
+  save_unless_less_complete(flags, out, options.checkpoint, set);
   std::printf("status: %s\norbits: %zu\nsolutions: %zu\nestimated orbits: %.0f\npaths tracked: %s\npaths failed: %s\n"
               "seconds: %.1f\nwritten: %s\n",
               set.status.c_str(), set.orbits(), set.solutions(), set.estimated_orbits,
@@ -173,27 +237,34 @@ void run_generic(const GenericFlags& flags) {
 const CommandRegistration generic_registration({"generic", 40, [](CLI::App& app) {
   auto flags = std::make_shared<GenericFlags>();
   auto* command = app.add_subcommand("generic", "Compute the generic solution set of the Stephenson II system (monodromy)");
-  command->add_option("--out", flags->out, "Output file (default: the cache, see docs/generic-set.md)");
+  command->add_option("--out", flags->out, "Output file (default: the cache, see docs/generic-set.md)")
+      ->check(non_empty());
   command->add_option("--threads", flags->threads, "Worker threads per rank (0: all cores, under mpirun the rank's share)")
-      ->check(CLI::NonNegativeNumber);
-  command->add_option("--budget", flags->budget, "Wall-time budget, e.g. 90s, 15m, 2h (default: none)");
+      ->check(thread_count());
+  command->add_option("--budget", flags->budget, "Wall-time budget, e.g. 90s, 15m, 2h (default: none)")
+      ->check(non_empty());
   command->add_flag("--resume", flags->resume, "Continue from the checkpoint of an interrupted run");
-  command->add_option("--checkpoint", flags->checkpoint, "Checkpoint file (default: OUT.checkpoint)");
+  command->add_flag("--force", flags->force,
+                    "Start over although a checkpoint is there, and replace a set at --out that is more complete");
+  command->add_option("--checkpoint", flags->checkpoint, "Checkpoint file (default: OUT.checkpoint)")
+      ->check(non_empty());
   command->add_option("--checkpoint-every", flags->checkpoint_seconds, "Seconds between checkpoints")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  command->add_option("--seed", flags->seed, "Random seed of the start pair and the loops");
+      ->check(positive_number());
+  command->add_option("--seed", flags->seed, "Random seed of the start pair and the loops")->check(unsigned_integer());
   command->add_option("--nodes", flags->nodes, "Parameter points of the monodromy graph, the base included")
       ->capture_default_str()
       ->check(CLI::Range(2, 8));
   command->add_option("--edges-per-pair", flags->edges_per_pair, "Gamma arcs joining each pair of graph nodes")
       ->capture_default_str()
       ->check(CLI::Range(1, 8));
-  command->add_option("--target-orbits", flags->target_orbits, "Stop once this many orbits are known");
+  command->add_option("--target-orbits", flags->target_orbits, "Stop once this many orbits are known")
+      ->check(unsigned_integer());
   command->add_flag("--quiet", flags->quiet, "No progress line on stderr");
   command->add_flag("--task-space", flags->task_space,
                     "Derive the task-space set from the complete set (default --out: the cache, see docs/generic-set.md)");
-  command->add_option("--from", flags->from, "With --task-space: the complete set, or a task-space set to close (default: the cache; with --resume, OUT)");
+  command->add_option("--from", flags->from, "With --task-space: the complete set, or a task-space set to close (default: the cache; with --resume, OUT)")
+      ->check(non_empty());
   command->add_flag("--close", flags->close,
                     "With --task-space: then close the set under monodromy within the task space (--from may be a task-space set)");
   command->callback([flags] { run_generic(*flags); });
@@ -203,8 +274,10 @@ const CommandRegistration export_registration({"export", 41, [](CLI::App& app) {
   auto file = std::make_shared<std::string>();
   auto dir = std::make_shared<std::string>();
   auto* command = app.add_subcommand("export", "Export a generic solution set as CSV and Bertini-style text");
-  command->add_option("FILE", *file, "Generic set file (default: the cache)");
-  command->add_option("--csv", *dir, "Output folder for solutions.csv, parameters.csv, finite_solutions")->required();
+  command->add_option("FILE", *file, "Generic set file (default: the cache)")->check(non_empty());
+  command->add_option("--csv", *dir, "Output folder for solutions.csv, parameters.csv, finite_solutions")
+      ->required()
+      ->check(non_empty());
   command->callback([file, dir] {
     fs::path path = file->empty() ? synthesis::default_generic_set_path() : fs::path(*file);
     synthesis::GenericSet set = synthesis::load_generic_set(path);

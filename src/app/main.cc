@@ -2,13 +2,62 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <functional>
 #include <memory>
+#include <new>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "app/command.h"
 #include "app/mpi_context.h"
 #include "io/input_error.h"
+
+namespace {
+
+// "fit, analyze, ..." in the order of `sixbar --help`.
+std::string command_names(const CLI::App& app) {  // const: the const overload of get_subcommands
+  std::string names;
+  for (const CLI::App* sub : app.get_subcommands(std::function<bool(const CLI::App*)>())) names += (names.empty() ? "" : ", ") + sub->get_name();
+  return names;
+}
+
+int bad_input(const std::string& message) {
+  std::fprintf(stderr, "sixbar: error: %s\n", message.c_str());
+  return 2;
+}
+
+// The one error convention (docs/robustness.md): 0 success; 2 bad input or flags, "sixbar: error: FILE:
+// item: what"; 1 an internal fault (a bug, or the machine refused memory or threads); 3 a failed `verify`.
+int run_command_line(CLI::App& app, int argc, char** argv) {
+  // CLI11 calls an unknown first word "A subcommand is required"; name it instead.
+  bool known = false;
+  const CLI::App& top = app;
+  for (const CLI::App* sub : top.get_subcommands(std::function<bool(const CLI::App*)>()))
+    known = known || (argc > 1 && sub->check_name(argv[1]));
+  if (argc > 1 && argv[1][0] != '-' && !known)
+    return bad_input(std::string(argv[1]) + ": unknown command (the commands: " + command_names(app) + ")");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help, --version
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a command that reported its own outcome (verify's failed checks)
+  } catch (const CLI::ParseError& e) {
+    return bad_input(e.what());
+  } catch (const sixbar::io::InputError& e) {
+    return bad_input(e.what());
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "sixbar: internal error: out of memory\n");
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sixbar: internal error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   // Under mpirun, ranks > 0 serve rank 0 (app/mpi_context.h) and never parse the command line.
@@ -36,17 +85,5 @@ int main(int argc, char** argv) {
   auto& commands = sixbar::app::registered_commands();
   std::sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) { return a.order < b.order; });
   for (const auto& command : commands) command.setup(app);
-
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const sixbar::io::InputError& e) {
-    std::fprintf(stderr, "sixbar: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sixbar: internal error: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+  return run_command_line(app, argc, argv);
 }

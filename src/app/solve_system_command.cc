@@ -11,10 +11,12 @@
 #include <CLI/CLI.hpp>
 
 #include "app/command.h"
+#include "app/flag_checks.h"
 #include "homotopy/polynomial_system.h"
 #include "homotopy/solve.h"
 #include "io/input_error.h"
 #include "io/json_file.h"
+#include "io/output_folder.h"
 #include "io/solutions_file.h"
 
 namespace sixbar::app {
@@ -49,7 +51,6 @@ void run_solve_system(const SolveSystemFlags& flags) {
   homotopy::PolynomialSystem system = homotopy::PolynomialSystem::from_file(flags.file);
   const int n = system.num_variables(), m = system.num_parameters();
   for (const auto& note : system.parsed().notes) std::fprintf(stderr, "sixbar: note: %s: %s\n", flags.file.c_str(), note.c_str());
-  if (flags.threads < 0) throw io::InputError("--threads must be 0 (all cores) or positive, not " + std::to_string(flags.threads));
 
   // Target parameters: from --parameters, else the file's defaults.
   std::vector<Complex> target;
@@ -90,14 +91,14 @@ void run_solve_system(const SolveSystemFlags& flags) {
                            ") is too large to track every path");
   }
 
-  const fs::path out = flags.out.empty() ? fs::path("out") / system.name() : fs::path(flags.out);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw io::InputError(out.string() + ": cannot create the directory (" + ec.message() + ")");
-
-  io::SolutionTextWriter finite(out / "finite_solutions", n), nonsingular(out / "nonsingular_solutions", n),
-      real(out / "real_solutions", n), singular(out / "singular_solutions", n);
-  io::SolutionCsvWriter csv(out / "solutions.csv", system.variable_names());
+  // Every file is written into the folder's staging area and published only when all are complete: a
+  // failed or killed run leaves the files of the previous run, not stubs (io/output_folder.h).
+  io::OutputFolder folder(flags.out.empty() ? fs::path("out") / system.name() : fs::path(flags.out));
+  const fs::path& out = folder.folder();
+  io::SolutionTextWriter finite(folder.file("finite_solutions"), n),
+      nonsingular(folder.file("nonsingular_solutions"), n), real(folder.file("real_solutions"), n),
+      singular(folder.file("singular_solutions"), n);
+  io::SolutionCsvWriter csv(folder.file("solutions.csv"), system.variable_names());
   double max_residual = 0;
   auto sink = [&](const homotopy::Endpoint& e) {
     const homotopy::PathResult& r = e.result;
@@ -147,17 +148,17 @@ void run_solve_system(const SolveSystemFlags& flags) {
       {"max_residual", max_residual},
       {"seconds", summary.seconds},
       {"paths_per_second", summary.seconds > 0 ? static_cast<double>(summary.paths) / summary.seconds : 0.0},
-      {"threads", homotopy::resolve_threads(flags.threads)},
+      {"threads", summary.threads},
       {"seed", flags.seed},
   };
   if (!parameter_homotopy) json["degrees"] = system.degrees();
   if (m > 0) json["target_parameters"] = complex_array(target);
-  io::save_json_file(out / "summary.json", json);
+  io::save_json_file(folder.file("summary.json"), json);
+  folder.publish();
 
   if (flags.quiet) return;
   std::printf("%s: %zu paths (%s) in %.3f s on %d threads, %.0f paths/s\n", system.name().c_str(), summary.paths,
-              parameter_homotopy ? "parameter homotopy" : "total degree", summary.seconds,
-              homotopy::resolve_threads(flags.threads),
+              parameter_homotopy ? "parameter homotopy" : "total degree", summary.seconds, summary.threads,
               summary.seconds > 0 ? static_cast<double>(summary.paths) / summary.seconds : 0.0);
   std::printf("  nonsingular finite %zu (real %zu), max residual %.1e\n", summary.nonsingular_finite, summary.real,
               max_residual);
@@ -173,16 +174,22 @@ const CommandRegistration registration{{
       CLI::App* cmd = app.add_subcommand(
           "solve-system",
           "All isolated solutions of a polynomial system in Bertini's input format (docs/solve-system.md)");
-      cmd->add_option("FILE", flags->file, "the system: Bertini input file (INPUT ... END;)")->required();
-      cmd->add_option("--out", flags->out, "output directory (default out/<system name>)");
+      cmd->add_option("FILE", flags->file, "the system: Bertini input file (INPUT ... END;)")
+          ->required()
+          ->check(non_empty());
+      cmd->add_option("--out", flags->out, "output directory (default out/<system name>)")->check(non_empty());
       cmd->add_option("--parameters,--target-parameters", flags->parameters,
-                      "values of the system's parameters, one \"re im\" line each (default: the file's)");
+                      "values of the system's parameters, one \"re im\" line each (default: the file's)")
+          ->check(non_empty());
       cmd->add_option("--start-parameters", flags->start_parameters,
-                      "parameter homotopy: the parameters at which the start solutions hold");
+                      "parameter homotopy: the parameters at which the start solutions hold")
+          ->check(non_empty());
       cmd->add_option("--start-solutions", flags->start_solutions,
-                      "parameter homotopy: start solutions, Bertini-style (count, then \"re im\" per variable)");
-      cmd->add_option("--threads", flags->threads, "worker threads (0 = all cores)");
-      cmd->add_option("--seed", flags->seed, "seed of the random gamma (results are identical for a seed)");
+                      "parameter homotopy: start solutions, Bertini-style (count, then \"re im\" per variable)")
+          ->check(non_empty());
+      cmd->add_option("--threads", flags->threads, "worker threads (0 = all cores)")->check(thread_count());
+      cmd->add_option("--seed", flags->seed, "seed of the random gamma (results are identical for a seed)")
+          ->check(unsigned_integer());
       cmd->add_flag("--progress", flags->progress, "paths done, rate and ETA on stderr");
       cmd->add_flag("--quiet", flags->quiet, "print nothing on success");
       cmd->callback([flags] { run_solve_system(*flags); });

@@ -5,10 +5,12 @@
 #include <string>
 
 #include "app/command.h"
+#include "app/flag_checks.h"
 #include "app/mpi_context.h"
 #include "io/input_error.h"
 #include "io/json_file.h"
 #include "io/linkage_file.h"
+#include "io/output_folder.h"
 #include "mechanism/task_positions.h"
 #include "synthesis/generic_set.h"
 #include "synthesis/synthesize.h"
@@ -56,6 +58,7 @@ void run_synthesize(const SynthesizeFlags& flags) {
                          ": compute it once with `sixbar generic`, then `sixbar generic --task-space` (see "
                          "docs/generic-set.md), or pass --generic FILE");
   synthesis::GenericSet generic = synthesis::load_generic_set(generic_path);
+  io::OutputFolder out(flags.out);  // checked before minutes of tracking; published when all files are written
   if (generic.status != "saturated")
     std::fprintf(stderr, "sixbar synthesize: warning: the generic set is %s (%zu orbits, estimated %.0f): "
                  "solutions outside it will be missed\n", generic.status.c_str(), generic.orbits(), generic.estimated_orbits);
@@ -73,8 +76,7 @@ void run_synthesize(const SynthesizeFlags& flags) {
   options.remote = remote.get();
   synthesis::SynthesisResult result = synthesis::synthesize(mechanism::task_parameters(tasks), generic, options);
 
-  fs::create_directories(flags.out);
-  write_linkages_csv(fs::path(flags.out) / "linkages.csv", result);
+  write_linkages_csv(out.file("linkages.csv"), result);
   const auto& s = result.summary;
   io::Json summary = {{"paths", s.paths},
                       {"finite_nonsingular", s.finite_nonsingular},
@@ -100,7 +102,8 @@ void run_synthesize(const SynthesizeFlags& flags) {
                                        {"orbits", generic.orbits()},
                                        {"status", generic.status},
                                        {"parameter_space", generic.task_space ? "task_space" : "full"}}}};
-  io::save_json_file(fs::path(flags.out) / "summary.json", summary);
+  io::save_json_file(out.file("summary.json"), summary);
+  out.publish();
   std::printf("paths %zu (one per orbit): %zu finite nonsingular solutions, %zu physical, %zu at infinity, "
               "%zu singular, %zu failed, %.1f s\n",
               s.paths, s.finite_nonsingular, s.physical, s.at_infinity, s.singular, s.failed, s.seconds);
@@ -112,18 +115,22 @@ void run_synthesize(const SynthesizeFlags& flags) {
     std::printf("route: seed %llu (no route pilot: %zu paths are too few for a sample)\n", seed, s.paths);
   else
     std::printf("route: seed %llu (no route pilot asked for)\n", seed);
-  std::printf("written: %s/linkages.csv, %s/summary.json\n", flags.out.c_str(), flags.out.c_str());
+  std::printf("written: %s, %s\n", out.path("linkages.csv").c_str(), out.path("summary.json").c_str());
 }
 
 const CommandRegistration registration({"synthesize", 50, [](CLI::App& app) {
   auto flags = std::make_shared<SynthesizeFlags>();
   auto* command = app.add_subcommand("synthesize", "Every Stephenson II linkage through 11 task positions (parameter homotopy)");
-  command->add_option("TASKS", flags->tasks, "TASKS.json: {\"phi\": [...], \"psi\": [...]}, 11 entries from (0, 0)")->required();
-  command->add_option("--generic", flags->generic, "Generic solution set, complete or task-space (default: the cached task-space set, else the cached complete set; docs/generic-set.md)");
-  command->add_option("--out", flags->out, "Output folder")->capture_default_str();
+  command->add_option("TASKS", flags->tasks, "TASKS.json: {\"phi\": [...], \"psi\": [...]}, 11 entries from (0, 0)")
+      ->required()
+      ->check(non_empty());
+  command->add_option("--generic", flags->generic, "Generic solution set, complete or task-space (default: the cached task-space set, else the cached complete set; docs/generic-set.md)")
+      ->check(non_empty());
+  command->add_option("--out", flags->out, "Output folder")->capture_default_str()->check(non_empty());
   command->add_option("--threads", flags->threads, "Worker threads per rank (0: all cores, under mpirun the rank's share)")
-      ->check(CLI::NonNegativeNumber);
-  command->add_option("--seed", flags->seed, "Seed of the homotopy's gamma (the route pilot's first candidate)");
+      ->check(thread_count());
+  command->add_option("--seed", flags->seed, "Seed of the homotopy's gamma (the route pilot's first candidate)")
+      ->check(unsigned_integer());
   command->add_option("--route-candidates", flags->route_candidates,
                       "Gammas the route pilot tries on a sample of the paths, keeping the one of fewest steps (1: the seed's)")
       ->capture_default_str()

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/command.h"
+#include "app/flag_checks.h"
 #include "io/input_error.h"
 #include "synthesis/generic_set.h"
 #include "synthesis/verify_generic_set.h"
@@ -135,16 +136,17 @@ const CommandRegistration registration({"verify", 42, [](CLI::App& app) {
   auto flags = std::make_shared<VerifyFlags>();
   auto* command = app.add_subcommand(
       "verify", "Check a generic solution set: residuals, closure under the group, no duplicates; compare two sets");
-  command->add_option("SET", flags->set, "Generic set file (default: the cache)");
-  command->add_option("--against", flags->against, "Another set at the same parameters: report the orbits not shared");
+  command->add_option("SET", flags->set, "Generic set file (default: the cache)")->check(non_empty());
+  command->add_option("--against", flags->against, "Another set at the same parameters: report the orbits not shared")
+      ->check(non_empty());
   command->add_option("--residual-tolerance", flags->residual_tolerance,
                       "Largest relative residual of a solution (mechanism::relative_residual)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   command->add_option("--duplicate-tolerance", flags->duplicate_tolerance,
                       "Relative distance below which two solutions are the same")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   command->add_flag("--json", flags->json, "Print the report as JSON");
   command->callback([flags] { run_verify(*flags); });
 }});

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -109,6 +110,12 @@ class Lexer {
   std::size_t pos_ = 0;
   int line_ = 1, column_ = 1;
 };
+
+std::string format_exponent(double value) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", value);
+  return buf;
+}
 
 std::string trim(const std::string& s) {
   std::size_t b = s.find_first_not_of(" \t\r\n"), e = s.find_last_not_of(" \t\r\n");
@@ -329,13 +336,36 @@ class Parser {
     }
   }
 
+  // Nesting (parentheses, unary signs, exponents) is bounded: the parser recurses once per level, and
+  // 20000 levels overflowed the stack (issue 26). No real system nests a tenth as deep.
+  static constexpr int kMaxNesting = 1000;
+  struct Nesting {
+    Parser& parser;
+    explicit Nesting(Parser& p) : parser(p) {
+      if (++parser.depth_ > kMaxNesting)
+        parser.fail("the expression nests deeper than " + std::to_string(kMaxNesting) +
+                    " levels (parentheses, unary signs and exponents together)");
+    }
+    ~Nesting() { --parser.depth_; }
+  };
+
+  // A constant folded from numbers must stay finite (1e200^2 overflows a double).
+  int finite_constant(int node, const Token& op) {
+    const ExprNode& n = out_.graph.node(node);
+    if (out_.graph.is_constant(node) &&
+        !(std::isfinite(double(n.value.re)) && std::isfinite(double(n.value.im))))
+      fail_at(op, "the number computed at this '" + op.text + "' overflows a double (it is not finite)");
+    return node;
+  }
+
   int parse_expression() {
     int left = parse_term();
     while (is_symbol('+') || is_symbol('-')) {
       bool plus = is_symbol('+');
+      Token op = tok_;
       advance();
       int right = parse_term();
-      left = plus ? out_.graph.add(left, right) : out_.graph.sub(left, right);
+      left = finite_constant(plus ? out_.graph.add(left, right) : out_.graph.sub(left, right), op);
     }
     return left;
   }
@@ -348,17 +378,18 @@ class Parser {
       advance();
       int right = parse_unary();
       if (times) {
-        left = out_.graph.mul(left, right);
+        left = finite_constant(out_.graph.mul(left, right), op);
       } else {
         int q = out_.graph.div(left, right);
         if (q < 0) fail_at(op, "division by zero");
-        left = q;
+        left = finite_constant(q, op);
       }
     }
     return left;
   }
 
   int parse_unary() {
+    const Nesting nesting(*this);
     if (is_symbol('-')) {
       advance();
       return out_.graph.neg(parse_unary());
@@ -380,11 +411,14 @@ class Parser {
     ExpressionGraph& g = out_.graph;
     const ExprNode& n = g.node(e);
     double value = double(n.value.re);
-    if (!g.is_constant(e) || n.value.im.hi != 0 || value != std::floor(value) || std::abs(value) > 10000)
-      fail_at(exponent_start, "exponents must be integers (up to 10000); found a non-integer exponent");
+    if (!g.is_constant(e)) fail_at(exponent_start, "an exponent must be a number, not an expression in the unknowns");
+    if (n.value.im.hi != 0 || value != std::floor(value))
+      fail_at(exponent_start, "an exponent must be an integer; found a non-integer exponent");
+    if (std::abs(value) > 10000)
+      fail_at(exponent_start, "an exponent may be at most 10000 in magnitude; found " + format_exponent(value));
     int p = g.pow(base, static_cast<int>(value));
     if (p < 0) fail_at(op, "zero to a negative power");
-    return p;
+    return finite_constant(p, op);
   }
 
   int parse_primary() {
@@ -395,6 +429,7 @@ class Parser {
       return g.constant(ComplexDD(parse_number(t)));
     }
     if (is_symbol('(')) {
+      const Nesting nesting(*this);
       advance();
       int e = parse_expression();
       expect_symbol(')', "to close the parenthesis");
@@ -463,6 +498,7 @@ class Parser {
   std::map<std::string, NameInfo> names_;
   std::vector<Token> function_tokens_;
   bool uses_path_variable_ = false;
+  int depth_ = 0;
 };
 
 }  // namespace
@@ -470,6 +506,7 @@ class Parser {
 ParsedSystem parse_bertini(std::string_view text, const std::string& origin, std::uint64_t random_seed) {
   ParsedSystem system = Parser(text, origin, random_seed).run();
   system.name = origin;
+  system.origin = origin;
   return system;
 }
 

@@ -15,7 +15,8 @@
 //   '%' starts a comment that runs to the end of the line.
 // Refused with io::InputError naming file, line and column: syntax errors, undefined or redefined names,
 // hom_variable_group and user homotopies (variable), function calls (sin, exp, ...), non-integer
-// exponents, division by zero, non-finite numbers, a declared function never defined, a non-square system.
+// exponents, division by zero, non-finite numbers and constants (1e200^2), expressions nested deeper than
+// 1000 levels, a declared function never defined, a non-square system.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -30,6 +31,7 @@ namespace sixbar::homotopy {
 
 struct ParsedSystem {
   std::string name;                              // the file's stem, or the origin given
+  std::string origin;                            // the file (or origin) as error messages name it
   std::vector<std::string> variables;            // in declaration order, all groups together
   std::vector<std::vector<int>> variable_groups; // indices into `variables`, one list per group
   std::vector<std::string> parameters;

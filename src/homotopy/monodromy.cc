@@ -16,6 +16,7 @@
 #include "homotopy/parameter_homotopy.h"
 #include "homotopy/remote_tracking.h"
 #include "homotopy/set_file.h"
+#include "homotopy/worker_threads.h"
 #include "io/input_error.h"
 
 namespace sixbar::homotopy {
@@ -648,10 +649,17 @@ MonodromyResult Monodromy::run(const std::vector<Complex>& base, const std::vect
   }
 
   int threads = options_.threads > 0 ? options_.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back([this] { worker(); });
+  // Left by an exception (a failed thread start, an unwritable checkpoint), the pool stops and joins its workers.
+  WorkerThreads pool(threads + (options_.remote ? options_.remote->slots() : 0), [this] {
+    {
+      std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    work_ready_.notify_all();
+  });
+  for (int t = 0; t < threads; ++t) pool.start([this] { worker(); });
   if (options_.remote)
-    for (int slot = 0; slot < options_.remote->slots(); ++slot) pool.emplace_back([this, slot] { remote_worker(slot); });
+    for (int slot = 0; slot < options_.remote->slots(); ++slot) pool.start([this, slot] { remote_worker(slot); });
 
   auto last_progress = Clock::now(), last_checkpoint = Clock::now(), last_probe = Clock::now();
   MonodromyStatus status = MonodromyStatus::saturated;
@@ -719,7 +727,7 @@ MonodromyResult Monodromy::run(const std::vector<Complex>& base, const std::vect
     stop_ = true;
   }
   work_ready_.notify_all();
-  for (auto& t : pool) t.join();
+  pool.join();
   // Results that arrived after the stop still count (they are real tracked paths).
   for (auto& outcome : outcomes_) process(std::move(outcome));
   outcomes_.clear();

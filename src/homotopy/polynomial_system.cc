@@ -1,8 +1,10 @@
 #include "homotopy/polynomial_system.h"
 
+#include <cmath>
 #include <random>
 
 #include "homotopy/expanded_polynomial.h"
+#include "io/input_error.h"
 
 namespace sixbar::homotopy {
 
@@ -35,6 +37,13 @@ PolynomialSystem::PolynomialSystem(ParsedSystem parsed) : parsed_(std::move(pars
   for (int r : roots) polynomial = polynomial && parsed_.graph.structural_degree(r) >= 0;
   std::optional<std::vector<SparsePolynomial>> expanded;
   if (polynomial) expanded = expand_symbolic(parsed_.graph, roots, n, m);
+  // A coefficient that overflows once expanded ((1e200*x)^2) would track to a wrong "0 residual".
+  if (expanded)
+    for (int i = 0; i < n; ++i)
+      for (const auto& [monomial, c] : (*expanded)[i])
+        if (!std::isfinite(double(c.re)) || !std::isfinite(double(c.im)))
+          throw io::InputError(parsed_.origin + ": " + parsed_.functions[i] +
+                               ": a coefficient of its expanded form overflows a double (it is not finite)");
 
   // Degrees: from the expansion (exact, cancellations included); else with generic numbers (fixed seed)
   // substituted for the parameters, the degree of almost every parameter value; else the structural bound.

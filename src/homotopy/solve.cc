@@ -20,6 +20,7 @@
 #include "homotopy/parameter_homotopy.h"
 #include "homotopy/scalar.h"
 #include "homotopy/total_degree.h"
+#include "homotopy/worker_threads.h"
 
 namespace sixbar::homotopy {
 namespace {
@@ -144,6 +145,7 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
 
   SolveSummary summary;
   summary.paths = num_paths;
+  summary.threads = num_threads;
   DistinctSet distinct(n, options.distinct_tolerance, options.seed);
   auto last_print = t0;
 
@@ -393,11 +395,16 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
     std::lock_guard<std::mutex> lock(mutex);
     for (auto& batch : reserved) batch = claim_locked(max_batch);
   }
-  std::vector<std::thread> threads;
-  for (int slot = 0; slot < num_slots; ++slot) threads.emplace_back(proxy, slot, reserved[static_cast<std::size_t>(slot)]);
-  for (int i = 1; i < num_threads; ++i) threads.emplace_back(local_worker);
+  WorkerThreads threads(num_slots + num_threads - 1, [&] {
+    std::lock_guard<std::mutex> guard(mutex);
+    stop = true;
+    slot_free.notify_all();
+  });
+  for (int slot = 0; slot < num_slots; ++slot)
+    threads.start([&proxy, slot, batch = reserved[static_cast<std::size_t>(slot)]] { proxy(slot, batch); });
+  for (int i = 1; i < num_threads; ++i) threads.start(local_worker);
   local_worker();
-  for (auto& t : threads) t.join();
+  threads.join();
   if (error) std::rethrow_exception(error);
   {  // a path finished while another thread was emitting may still wait in the ring
     std::unique_lock<std::mutex> lock(mutex);

@@ -65,6 +65,7 @@ struct SolveSummary {
   std::size_t double_double = 0;       // paths retracked in double-double
   std::size_t steps = 0;               // steps of all paths, accepted and rejected, double-double included
   double seconds = 0;                  // wall time
+  int threads = 0;                     // local worker threads that ran (at most one per path)
 };
 
 // Called in path order, from one thread at a time.

@@ -3,10 +3,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 
 #include "homotopy/set_file.h"
 #include "homotopy/solve.h"
 #include "io/input_error.h"
+#include "io/output_folder.h"
 #include "mechanism/newton.h"
 #include "mechanism/synthesis_system.h"
 #include "mechanism/task_space_system.h"
@@ -203,32 +205,36 @@ std::filesystem::path default_generic_set_path() { return cache_directory() / "s
 std::filesystem::path default_task_space_set_path() { return cache_directory() / "stephenson2-task-space.sxs"; }
 
 void export_generic_set(const GenericSet& set, const std::filesystem::path& dir) {
-  std::filesystem::create_directories(dir);
+  io::OutputFolder out(dir);  // all three files or none (io/output_folder.h)
   std::vector<Complex> all = expand_orbits(set);
-  auto open = [&](const char* name) {
-    std::FILE* f = std::fopen((dir / name).c_str(), "w");
-    if (!f) throw io::InputError((dir / name).string() + ": cannot write file");
-    return f;
+  // Each file is closed and checked: a full disk is an error, not a truncated export.
+  auto write = [&](const char* name, const std::function<void(std::FILE*)>& body) {
+    const std::filesystem::path path = out.file(name);
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    if (!f) throw io::InputError(out.path(name).string() + ": cannot write file");
+    body(f);
+    const bool ok = !std::ferror(f);
+    if (std::fclose(f) != 0 || !ok) throw io::InputError(out.path(name).string() + ": write failed (disk full?)");
   };
-  std::FILE* f = open("solutions.csv");
-  for (int k = 0; k < 10; ++k) std::fprintf(f, "%sre_%s,im_%s", k ? "," : "", kUnknownNames[k], kUnknownNames[k]);
-  std::fputc('\n', f);
-  for (std::size_t i = 0; i < set.solutions(); ++i) write_row(f, &all[10 * i], 10);
-  std::fclose(f);
-
-  f = open("parameters.csv");
-  for (int k = 0; k < 40; ++k) std::fprintf(f, "%sre_%s,im_%s", k ? "," : "", parameter_name(k).c_str(), parameter_name(k).c_str());
-  std::fputc('\n', f);
-  write_row(f, set.parameters.data(), 40);
-  std::fclose(f);
-
-  f = open("finite_solutions");
-  std::fprintf(f, "%zu\n\n", set.solutions());
-  for (std::size_t i = 0; i < set.solutions(); ++i) {
-    for (int k = 0; k < 10; ++k) std::fprintf(f, "%.17e %.17e\n", all[10 * i + k].real(), all[10 * i + k].imag());
+  write("solutions.csv", [&](std::FILE* f) {
+    for (int k = 0; k < 10; ++k) std::fprintf(f, "%sre_%s,im_%s", k ? "," : "", kUnknownNames[k], kUnknownNames[k]);
     std::fputc('\n', f);
-  }
-  std::fclose(f);
+    for (std::size_t i = 0; i < set.solutions(); ++i) write_row(f, &all[10 * i], 10);
+  });
+  write("parameters.csv", [&](std::FILE* f) {
+    for (int k = 0; k < 40; ++k)
+      std::fprintf(f, "%sre_%s,im_%s", k ? "," : "", parameter_name(k).c_str(), parameter_name(k).c_str());
+    std::fputc('\n', f);
+    write_row(f, set.parameters.data(), 40);
+  });
+  write("finite_solutions", [&](std::FILE* f) {
+    std::fprintf(f, "%zu\n\n", set.solutions());
+    for (std::size_t i = 0; i < set.solutions(); ++i) {
+      for (int k = 0; k < 10; ++k) std::fprintf(f, "%.17e %.17e\n", all[10 * i + k].real(), all[10 * i + k].imag());
+      std::fputc('\n', f);
+    }
+  });
+  out.publish();
 }
 
 }  // namespace sixbar::synthesis

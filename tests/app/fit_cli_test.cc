@@ -202,7 +202,7 @@ TEST(FitCli, OutputFolderThatIsAFileIsRefused) {
   std::ofstream(dir / "taken") << "x";
   const CommandRun run = run_sixbar("fit --out '" + (dir / "taken").string() + "'");
   EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_TRUE(contains(run.output, "cannot create the output folder")) << run.output;
+  EXPECT_TRUE(contains(run.output, "taken: cannot write the output folder: it is a file")) << run.output;
 }
 
 }  // namespace

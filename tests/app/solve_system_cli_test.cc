@@ -170,7 +170,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"rational_total_degree", "INPUT\nvariable_group x;\nfunction f;\nf = 1/x - 2;\nEND;\n", "", "",
                 "no total-degree start system"},
         BadCase{"missing_file", kCircleHyperbola, "", "--parameters /nonexistent/params", "cannot open"},
-        BadCase{"bad_threads", "", "", "--threads -3", "--threads must be"}),
+        BadCase{"bad_threads", "", "", "--threads -3", "--threads: '-3' is not a thread count"}),
     [](const auto& case_info) { return std::string(case_info.param.name); });
 
 }  // namespace
