@@ -9,33 +9,32 @@
 namespace sixbar::app {
 
 double parse_duration_seconds(const std::string& text, const std::string& flag) {
+  // NUMBER[s|m|h] repeated ("1h30m", "90s", "2.5m"); a number is digits with an optional fraction and no
+  // sign or exponent, so "5m-4m" and "1e-300s" are refused rather than read as 1 minute and 0 seconds.
+  const std::string examples = " (examples: 90s, 15m, 1h30m)";
   double total = 0;
   std::size_t i = 0;
-  bool any = false;
   while (i < text.size()) {
-    std::size_t used = 0;
-    double value;
-    try {
-      value = std::stod(text.substr(i), &used);
-    } catch (const std::exception&) {
-      throw io::InputError(flag + ": '" + text + "' is not a duration (examples: 90s, 15m, 2h)");
-    }
-    i += used;
+    const std::size_t start = i;
+    while (i < text.size() && (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.')) ++i;
+    const std::string number = text.substr(start, i - start);
+    if (number.empty() || number == "." || number.find('.') != number.rfind('.'))
+      throw io::InputError(flag + ": '" + text + "' is not a duration" + examples);
     double unit = 1;
     if (i < text.size()) {
-      char c = static_cast<char>(std::tolower(static_cast<unsigned char>(text[i])));
-      if (c == 's' || c == 'm' || c == 'h') {
-        unit = c == 'h' ? 3600 : c == 'm' ? 60 : 1;
-        ++i;
-      } else {
-        throw io::InputError(flag + ": unknown unit in '" + text + "' (use s, m or h)");
-      }
+      const char c = static_cast<char>(std::tolower(static_cast<unsigned char>(text[i])));
+      if (c != 's' && c != 'm' && c != 'h')
+        throw io::InputError(flag + ": '" + text + "' is not a duration: unknown unit '" + text.substr(i, 1) +
+                             "' (use s, m or h)" + examples);
+      unit = c == 'h' ? 3600 : c == 'm' ? 60 : 1;
+      ++i;
     }
-    total += value * unit;
-    any = true;
+    total += std::stod(number) * unit;
   }
-  if (!any || !std::isfinite(total) || total <= 0)
-    throw io::InputError(flag + ": '" + text + "' is not a positive duration");
+  if (text.empty() || !std::isfinite(total))
+    throw io::InputError(flag + ": '" + text + "' is not a duration" + examples);
+  if (total < kMinimumDurationSeconds)
+    throw io::InputError(flag + ": '" + text + "' is shorter than the shortest budget, 1s");
   return total;
 }
 

@@ -4,7 +4,11 @@
 
 namespace sixbar::app {
 
-// Throws io::InputError naming the flag when the text is not a positive duration.
+// A budget shorter than this ends before the first path: refused as a mistake ("1e-300s").
+inline constexpr double kMinimumDurationSeconds = 1;
+
+// Throws io::InputError naming the flag when the text is not a duration (unsigned numbers with units
+// s, m, h) of at least kMinimumDurationSeconds.
 double parse_duration_seconds(const std::string& text, const std::string& flag);
 std::string format_duration(double seconds);
 

@@ -85,7 +85,14 @@ void run_solve_system(const SolveSystemFlags& flags) {
     if (!system.is_polynomial())
       throw io::InputError(flags.file + ": an equation divides by an expression in the variables, so there is no " +
                            "total-degree start system; use a parameter homotopy (--start-parameters, --start-solutions)");
-    for (int d : system.degrees()) bezout *= d;
+    for (int i = 0; i < n; ++i) {
+      const int d = system.degrees()[static_cast<std::size_t>(i)];
+      if (d < 1)
+        throw io::InputError(flags.file + ": " + system.parsed().functions[static_cast<std::size_t>(i)] +
+                             ": is a constant (degree " + std::to_string(d) + "): a square system's every " +
+                             "equation needs degree at least 1");
+      bezout *= d;
+    }
     if (bezout > 1e12)
       throw io::InputError(flags.file + ": the total degree (Bezout number " + std::to_string(bezout) +
                            ") is too large to track every path");

@@ -336,9 +336,10 @@ class Parser {
     }
   }
 
-  // Nesting (parentheses, unary signs, exponents) is bounded: the parser recurses once per level, and
-  // 20000 levels overflowed the stack (issue 26). No real system nests a tenth as deep.
-  static constexpr int kMaxNesting = 1000;
+  // Nesting (parentheses, unary signs, exponents: each passes through parse_unary) is bounded: the parser
+  // recurses a few frames per level, and 20000 levels overflowed the stack (issue 26). No real system
+  // nests a tenth as deep.
+  static constexpr int kMaxNesting = 2000;
   struct Nesting {
     Parser& parser;
     explicit Nesting(Parser& p) : parser(p) {
@@ -429,7 +430,6 @@ class Parser {
       return g.constant(ComplexDD(parse_number(t)));
     }
     if (is_symbol('(')) {
-      const Nesting nesting(*this);
       advance();
       int e = parse_expression();
       expect_symbol(')', "to close the parenthesis");
@@ -511,10 +511,13 @@ ParsedSystem parse_bertini(std::string_view text, const std::string& origin, std
 }
 
 ParsedSystem parse_bertini_file(const std::filesystem::path& path, std::uint64_t random_seed) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw io::InputError(path.string() + ": is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw io::InputError(path.string() + ": cannot open the file");
   std::ostringstream buffer;
   buffer << in.rdbuf();
+  if (in.bad()) throw io::InputError(path.string() + ": cannot read the file");
   ParsedSystem system = parse_bertini(buffer.str(), path.string(), random_seed);
   system.name = path.stem().string();
   return system;

@@ -131,6 +131,7 @@ class Monodromy {
   void start_probes();
   void save_checkpoint() const;
   bool load_checkpoint(const std::vector<Complex>& base);
+  bool load_checked_checkpoint(const std::vector<Complex>& base);
   MonodromyProgress progress(std::size_t pending) const;
 
   const System& system_;
@@ -575,7 +576,20 @@ void Monodromy::save_checkpoint() const {
 }
 
 bool Monodromy::load_checkpoint(const std::vector<Complex>& base) {
+  // A checkpoint whose checksum holds but whose header lacks a field or mistypes it (edited, or of another
+  // version) is bad input, named, not an internal json exception.
+  try {
+    return load_checked_checkpoint(base);
+  } catch (const nlohmann::json::exception& e) {
+    throw io::InputError(options_.checkpoint.string() + ": malformed checkpoint header: " + e.what());
+  } catch (const std::out_of_range& e) {
+    throw io::InputError(options_.checkpoint.string() + ": malformed checkpoint: a block is missing");
+  }
+}
+
+bool Monodromy::load_checked_checkpoint(const std::vector<Complex>& base) {
   SetFile file = read_set_file(options_.checkpoint);
+  const std::string where = options_.checkpoint.string() + ": ";
   const auto& h = file.header;
   if (h.value("kind", "") != "monodromy-checkpoint" || h.value("system", "") != system_.name() ||
       h.value("variables", 0) != n_ || h.value("parameters", std::size_t{0}) != m_ ||
@@ -594,9 +608,16 @@ bool Monodromy::load_checkpoint(const std::vector<Complex>& base) {
   make_main_edges(file.complex_blocks.at("edges.gamma"));
   for (int k = 0; k < main_nodes_; ++k) {
     std::string prefix = "node" + std::to_string(k) + ".";
-    nodes_.emplace_back(file.complex_blocks.at(prefix + "parameters"), n_, options_.duplicate_tolerance);
-    Node& node = nodes_.back();
+    const auto& parameters = file.complex_blocks.at(prefix + "parameters");
     const auto& sols = file.complex_blocks.at(prefix + "solutions");
+    if (parameters.size() != m_)
+      throw io::InputError(where + "block '" + prefix + "parameters': expected " + std::to_string(m_) + " values, found " +
+                           std::to_string(parameters.size()));
+    if (sols.size() % static_cast<std::size_t>(n_) != 0)
+      throw io::InputError(where + "block '" + prefix + "solutions': not whole solutions of " + std::to_string(n_) +
+                           " unknowns");
+    nodes_.emplace_back(parameters, n_, options_.duplicate_tolerance);
+    Node& node = nodes_.back();
     std::size_t count = sols.size() / static_cast<std::size_t>(n_);
     node.store.reserve(count);
     for (std::size_t i = 0; i < count; ++i) node.store.insert(sols.data() + i * static_cast<std::size_t>(n_));

@@ -1,5 +1,6 @@
 #include "homotopy/set_file.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -77,11 +78,52 @@ void write_set_file(const std::filesystem::path& path, const SetFile& file) {
   if (ec) throw io::InputError(path.string() + ": cannot replace file: " + ec.message());
 }
 
+namespace {
+
+// One entry of the header's "blocks" list, checked: a unique name, a known type, a count.
+struct BlockEntry {
+  std::string name;
+  bool complex;
+  std::size_t count;
+};
+
+std::vector<BlockEntry> block_entries(const nlohmann::json& header, const std::string& where) {
+  if (!header.is_object()) throw io::InputError(where + "header: expected a JSON object");
+  const auto it = header.find("blocks");
+  if (it == header.end() || !it->is_array()) throw io::InputError(where + "header: missing the list 'blocks'");
+  std::vector<BlockEntry> entries;
+  std::size_t k = 0;
+  for (const nlohmann::json& b : *it) {
+    const std::string item = where + "header: blocks[" + std::to_string(k) + "]: ";
+    const auto name = b.is_object() ? b.find("name") : b.end(), type_it = b.is_object() ? b.find("type") : b.end(),
+               count = b.is_object() ? b.find("count") : b.end();
+    if (name == b.end() || !name->is_string() || type_it == b.end() || !type_it->is_string() || count == b.end() ||
+        !count->is_number_unsigned())
+      throw io::InputError(item + "expected {\"name\": string, \"type\": string, \"count\": unsigned integer}");
+    const std::string type = type_it->get<std::string>();
+    if (type != "complex128" && type != "uint8") throw io::InputError(item + "unknown type '" + type + "'");
+    BlockEntry e{name->get<std::string>(), type == "complex128", count->get<std::size_t>()};
+    for (const auto& other : entries)
+      if (other.name == e.name) throw io::InputError(item + "the block '" + e.name + "' is listed twice");
+    entries.push_back(std::move(e));
+    ++k;
+  }
+  return entries;
+}
+
+}  // namespace
+
 SetFile read_set_file(const std::filesystem::path& path) {
+  const std::string where = path.string() + ": ";
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw io::InputError(where + "is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw io::InputError(path.string() + ": cannot open file");
-  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string where = path.string() + ": ";
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) throw io::InputError(where + "cannot read file: " + ec.message());
+  std::vector<char> bytes(static_cast<std::size_t>(size));
+  if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size())))
+    throw io::InputError(where + "cannot read file");
   if (bytes.size() < 16 + 8 || std::memcmp(bytes.data(), kSetFileMagic, 8) != 0)
     throw io::InputError(where + "not a sixbar solution-set file");
   std::uint32_t version, length;
@@ -104,23 +146,26 @@ SetFile read_set_file(const std::filesystem::path& path) {
   }
   std::size_t offset = 16 + length;
   const std::size_t end = bytes.size() - 8;
-  for (const auto& block : file.header.at("blocks")) {
-    auto name = block.at("name").get<std::string>();
-    auto count = block.at("count").get<std::size_t>();
-    auto type = block.at("type").get<std::string>();
-    std::size_t width = type == "complex128" ? sizeof(std::complex<double>) : 1;
-    if (count > (end - offset) / width) throw io::InputError(where + "block '" + name + "' runs past the end");
-    if (type == "complex128") {
-      auto& data = file.complex_blocks[name];
-      data.resize(count);
-      std::memcpy(data.data(), bytes.data() + offset, count * width);
+  for (const BlockEntry& block : block_entries(file.header, where)) {
+    const std::size_t width = block.complex ? sizeof(std::complex<double>) : 1;
+    if (block.count > (end - offset) / width) throw io::InputError(where + "block '" + block.name + "' runs past the end");
+    if (block.complex) {
+      auto& data = file.complex_blocks[block.name];
+      data.resize(block.count);
+      std::memcpy(data.data(), bytes.data() + offset, block.count * width);
+      // Every number sixbar stores is finite: a NaN or an infinity is corruption, whatever the checksum says.
+      for (std::size_t i = 0; i < data.size(); ++i)
+        if (!std::isfinite(data[i].real()) || !std::isfinite(data[i].imag()))
+          throw io::InputError(where + "block '" + block.name + "': entry " + std::to_string(i) + " is not finite");
     } else {
-      auto& data = file.byte_blocks[name];
+      auto& data = file.byte_blocks[block.name];
       data.assign(bytes.begin() + static_cast<std::ptrdiff_t>(offset),
-                  bytes.begin() + static_cast<std::ptrdiff_t>(offset + count));
+                  bytes.begin() + static_cast<std::ptrdiff_t>(offset + block.count));
     }
-    offset += count * width;
+    offset += block.count * width;
   }
+  if (offset != end)
+    throw io::InputError(where + std::to_string(end - offset) + " bytes after the last block that no block lists");
   file.header.erase("blocks");
   return file;
 }

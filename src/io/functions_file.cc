@@ -1,5 +1,7 @@
 #include "io/functions_file.h"
 
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include "io/output_folder.h"
@@ -35,18 +37,40 @@ void write_functions_file(const std::filesystem::path& path, const trajectory::J
   write_file_atomically(path, [&](std::ostream& out) { out << document.dump(2) << '\n'; });
 }
 
+namespace {
+
+constexpr double kMaxJointAngle = 1e6;  // radians; far beyond any joint, far below overflow
+
+std::string format_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+}  // namespace
+
 trajectory::JointFunctions parse_functions(const Json& json, const std::string& origin) {
+  require_known_fields(json, {"joints"}, origin);
   const Json& joints = require_field(json, "joints", origin);
+  require_known_fields(joints, {"A", "B", "C", "D"}, origin + ": joints");
   trajectory::JointFunctions out;
   for (trajectory::Joint j : trajectory::kJoints) {
     const std::string name(1, trajectory::joint_letter(j));
     const std::string where = origin + ": joints." + name;
     const Json& f = require_field(joints, name, origin + ": joints");
+    require_known_fields(f, {"order", "constant", "cos", "sin"}, where);
     const int order = require_integer(f, "order", where);
     if (order < 0) throw InputError(where + ".order: must be >= 0, found " + std::to_string(order));
     const double constant = require_number(f, "constant", where);
     std::vector<double> a = as_number_array(require_field(f, "cos", where), where + ".cos", order);
     std::vector<double> b = as_number_array(require_field(f, "sin", where), where + ".sin", order);
+    // |f(phi)| <= |constant| + sum |a_m| + |b_m|: bounded so that every value, derivative and error
+    // computed from it stays finite (1e308 coefficients gave "structural error 0" and NaN drawings).
+    double bound = std::abs(constant);
+    for (std::size_t m = 0; m < a.size(); ++m) bound += std::abs(a[m]) + std::abs(b[m]);
+    if (!(bound <= kMaxJointAngle))
+      throw InputError(where + ": |constant| + sum of |cos| and |sin| is " + format_number(bound) +
+                       " rad: a joint function must stay within " + format_number(kMaxJointAngle) + " rad");
     out[j] = trajectory::FourierSeries(constant, std::move(a), std::move(b));
   }
   return out;

@@ -1,6 +1,12 @@
 #include "io/json_file.h"
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <set>
 #include <fstream>
 #include <sstream>
 
@@ -47,11 +53,53 @@ std::string type_name(const Json& value) {
   return value.is_null() ? "null" : std::string(value.type_name());
 }
 
+// Refuses an object with the same key twice, naming the object's path and the key.
+class DuplicateKeyCheck {
+ public:
+  explicit DuplicateKeyCheck(std::string origin) : origin_(std::move(origin)) {}
+  bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
+    switch (event) {
+      case Json::parse_event_t::object_start:
+        objects_.push_back({path(), {}, {}});
+        break;
+      case Json::parse_event_t::object_end:
+        if (!objects_.empty()) objects_.pop_back();
+        break;
+      case Json::parse_event_t::key: {
+        const std::string key = parsed.get<std::string>();
+        if (!objects_.empty() && !objects_.back().keys.insert(key).second)
+          throw InputError(origin_ + ": " + (objects_.back().path.empty() ? "" : objects_.back().path + ": ") +
+                           "the key '" + key + "' appears twice");
+        if (!objects_.empty()) objects_.back().last_key = key;
+        break;
+      }
+      default: break;
+    }
+    return true;
+  }
+
+ private:
+  struct Object {
+    std::string path;
+    std::set<std::string> keys;
+    std::string last_key;
+  };
+  // The path of a new object: the keys of the objects around it ("chain", "joints.A").
+  std::string path() const {
+    std::string p;
+    for (const Object& o : objects_)
+      if (!o.last_key.empty()) p += (p.empty() ? "" : ".") + o.last_key;
+    return p;
+  }
+  std::string origin_;
+  std::vector<Object> objects_;
+};
+
 }  // namespace
 
 Json parse_json_text(const std::string& text, const std::string& origin) {
   try {
-    return Json::parse(text);
+    return Json::parse(text, DuplicateKeyCheck(origin));
   } catch (const Json::parse_error& e) {
     // nlohmann reports the byte just past the offending token.
     std::size_t byte = e.byte > 0 ? e.byte - 1 : 0;
@@ -70,16 +118,39 @@ Json parse_json_text(const std::string& text, const std::string& origin) {
   }
 }
 
-Json load_json_file(const std::filesystem::path& path) {
+std::string read_input_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path.string() + ": is a folder, not a file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open file");
+  if (!in) throw InputError(path.string() + ": cannot open file" + (errno ? std::string(": ") + std::strerror(errno) : ""));
   std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return parse_json_text(buffer.str(), path.string());
+  try {
+    buffer << in.rdbuf();
+  } catch (const std::exception&) {
+    throw InputError(path.string() + ": cannot read file");
+  }
+  if (in.bad()) throw InputError(path.string() + ": cannot read file");
+  return buffer.str();
 }
+
+Json load_json_file(const std::filesystem::path& path) { return parse_json_text(read_input_file(path), path.string()); }
 
 void save_json_file(const std::filesystem::path& path, const Json& value) {
   write_file_atomically(path, [&](std::ostream& out) { out << value.dump(2) << '\n'; });
+}
+
+std::string field_path(const std::string& where, const std::string& name) {
+  return where.find(": ") == std::string::npos ? where + ": " + name : where + "." + name;
+}
+
+void require_known_fields(const Json& object, const std::vector<std::string>& known, const std::string& where) {
+  if (!object.is_object()) return;
+  for (const auto& [key, value] : object.items()) {
+    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    throw InputError(where + ": unknown field '" + key + "' (known: " + list + ")");
+  }
 }
 
 bool has_field(const Json& object, const std::string& name) {
@@ -101,20 +172,25 @@ double as_finite_number(const Json& value, const std::string& where) {
 }
 
 double require_number(const Json& object, const std::string& name, const std::string& where) {
-  return as_finite_number(require_field(object, name, where), where + "." + name);
+  return as_finite_number(require_field(object, name, where), field_path(where, name));
 }
 
 int require_integer(const Json& object, const std::string& name, const std::string& where) {
   const Json& value = require_field(object, name, where);
   if (!value.is_number_integer())
-    throw InputError(where + "." + name + ": expected an integer, found " + type_name(value));
+    throw InputError(field_path(where, name) + ": expected an integer, found " + type_name(value));
+  const bool fits = value.is_number_unsigned()
+                        ? value.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<int>::max())
+                        : value.get<std::int64_t>() >= std::numeric_limits<int>::min() &&
+                              value.get<std::int64_t>() <= std::numeric_limits<int>::max();
+  if (!fits) throw InputError(field_path(where, name) + ": the integer " + value.dump() + " is too large");
   return value.get<int>();
 }
 
 std::string require_string(const Json& object, const std::string& name, const std::string& where) {
   const Json& value = require_field(object, name, where);
   if (!value.is_string())
-    throw InputError(where + "." + name + ": expected a string, found " + type_name(value));
+    throw InputError(field_path(where, name) + ": expected a string, found " + type_name(value));
   return value.get<std::string>();
 }
 

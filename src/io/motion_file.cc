@@ -50,7 +50,7 @@ std::string reach_text(const kinematics::TrrChain& chain) {
 
 double positive_length(const Json& chain, const std::string& name, const std::string& where) {
   const double value = require_number(chain, name, where);
-  if (!(value > 0)) throw InputError(where + "." + name + ": must be positive, found " + num(value));
+  if (!(value > 0)) throw InputError(field_path(where, name) + ": must be positive, found " + num(value));
   return value;
 }
 
@@ -77,7 +77,7 @@ int read_order(const Json& orders, const char* joint, int fallback, const std::s
   if (!has_field(orders, joint)) return fallback;
   const int order = require_integer(orders, joint, where);
   if (order < 0 || order > 100)
-    throw InputError(where + "." + joint + ": must be between 0 and 100, found " + std::to_string(order));
+    throw InputError(field_path(where, joint) + ": must be between 0 and 100, found " + std::to_string(order));
   return order;
 }
 
@@ -138,6 +138,7 @@ Motion parse_motion(const Json& json, const std::string& origin) {
   Motion m;
   const std::string chain_where = origin + ": chain";
   const Json& chain = require_field(json, "chain", origin);
+  require_known_fields(chain, {"type", "l1", "l2", "l3"}, chain_where);
   const std::string type = require_string(chain, "type", chain_where);
   if (type != "TRR") throw InputError(chain_where + ".type: only \"TRR\" is supported, found \"" + type + "\"");
   m.chain.l1 = positive_length(chain, "l1", chain_where);
@@ -171,6 +172,7 @@ Motion parse_motion(const Json& json, const std::string& origin) {
     const Json& orders = json["orders"];
     const std::string where = origin + ": orders";
     if (!orders.is_object()) throw InputError(where + ": expected an object {\"A\": 4, \"B\": 4, \"C\": 2, \"D\": 6}");
+    require_known_fields(orders, {"A", "B", "C", "D"}, where);
     m.orders.A = read_order(orders, "A", m.orders.A, where);
     m.orders.B = read_order(orders, "B", m.orders.B, where);
     m.orders.C = read_order(orders, "C", m.orders.C, where);
@@ -178,8 +180,13 @@ Motion parse_motion(const Json& json, const std::string& origin) {
   }
   const std::string angle_where = origin + ": wrist_angle";
   const Json& wrist_angle = require_field(json, "wrist_angle", origin);
+  require_known_fields(wrist_angle, {"phi", "psi_D"}, angle_where);
   m.wrist_angle.phi = as_number_array(require_field(wrist_angle, "phi", angle_where), angle_where + ".phi");
   m.wrist_angle.psi_D = as_number_array(require_field(wrist_angle, "psi_D", angle_where), angle_where + ".psi_D");
+  for (std::size_t k = 0; k < m.wrist_angle.psi_D.size(); ++k)
+    if (!(std::abs(m.wrist_angle.psi_D[k]) <= 1e6))
+      throw InputError(angle_where + ".psi_D[" + std::to_string(k) + "]: " + num(m.wrist_angle.psi_D[k]) +
+                       " rad is not a joint angle (at most 1e6 in magnitude)");
 
   check_wrist_points(m, origin);
   check_wrist_angle(m, angle_where);
@@ -224,6 +231,17 @@ void throw_if_failed(const trajectory::JointFunctionFit& fit, const Motion& m, c
   using trajectory::StageStatus;
   switch (fit.status) {
     case StageStatus::kSuccess:
+      // A backstop for overflow (psi_D = 1e300 gave an RMS of inf): every fitted number must be finite.
+      for (trajectory::Joint j : trajectory::kJoints) {
+        const trajectory::FourierSeries& f = fit.functions[j];
+        bool finite = std::isfinite(fit.rms_residual[static_cast<std::size_t>(j)]) && std::isfinite(f.constant());
+        for (double c : f.a()) finite = finite && std::isfinite(c);
+        for (double c : f.b()) finite = finite && std::isfinite(c);
+        if (!finite)
+          throw InputError(origin + ": " + (j == trajectory::Joint::D ? "wrist_angle.psi_D" : "wrist") +
+                           ": the fit of psi_" + trajectory::joint_letter(j) +
+                           " overflows a double: the values are too large");
+      }
       return;
     case StageStatus::kPolygonFailed:
       switch (fit.polygon_status) {

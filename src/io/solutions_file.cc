@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "io/json_file.h"
+
 namespace sixbar::io {
 namespace {
 
@@ -24,8 +26,7 @@ struct NumberToken {
 };
 
 std::vector<NumberToken> read_tokens(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string() + ": cannot open the file");
+  std::istringstream in(read_input_file(path));  // names a folder or an unreadable file
   std::vector<NumberToken> tokens;
   std::string line;
   int number = 0;
@@ -50,10 +51,12 @@ double to_number(const std::filesystem::path& path, const NumberToken& t) {
   return v;
 }
 
+// A count: a non-negative decimal integer that fits a long (strtol saturates on overflow).
 bool is_count(const NumberToken& t, long& value) {
   char* end = nullptr;
+  errno = 0;
   value = std::strtol(t.text.c_str(), &end, 10);
-  return end == t.text.c_str() + t.text.size() && value >= 0;
+  return end == t.text.c_str() + t.text.size() && !t.text.empty() && value >= 0 && errno != ERANGE;
 }
 
 }  // namespace
@@ -97,6 +100,10 @@ std::vector<std::vector<Complex>> read_solutions_text(const std::filesystem::pat
     throw InputError(path.string() + ": line " + std::to_string(tokens[0].line) + ": expected the number of " +
                      "solutions, found '" + tokens[0].text + "'");
   const std::size_t per_solution = 2 * static_cast<std::size_t>(num_variables);
+  if (static_cast<std::size_t>(count) > tokens.size())  // also keeps count * per_solution from overflowing
+    throw InputError(path.string() + ": the file announces " + std::to_string(count) + " solutions of " +
+                     std::to_string(num_variables) + " variables but holds only " + std::to_string(tokens.size() - 1) +
+                     " numbers");
   const std::size_t expected = 1 + static_cast<std::size_t>(count) * per_solution;
   if (tokens.size() < expected) {
     std::size_t complete = (tokens.size() - 1) / per_solution;
@@ -123,7 +130,12 @@ std::vector<Complex> read_parameters_text(const std::filesystem::path& path, int
   const std::size_t pairs = 2 * static_cast<std::size_t>(num_parameters);
   long count = 0;
   std::size_t first = 0;
-  if (tokens.size() == pairs + 1 && is_count(tokens[0], count)) first = 1;  // a count line
+  if (tokens.size() == pairs + 1 && is_count(tokens[0], count)) {  // a count line, which must be right
+    if (count != num_parameters)
+      throw InputError(path.string() + ": line " + std::to_string(tokens[0].line) + ": the count line says " +
+                       std::to_string(count) + " parameters, the system has " + std::to_string(num_parameters));
+    first = 1;
+  }
   if (tokens.size() - first != pairs)
     throw InputError(path.string() + ": expected " + std::to_string(num_parameters) + " parameter values as " +
                      "\"re im\" pairs (" + std::to_string(pairs) + " numbers, optionally after a count line), found " +

@@ -1,5 +1,7 @@
 #include "synthesis/generic_set.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -110,29 +112,73 @@ void save_generic_set(const std::filesystem::path& path, const GenericSet& set) 
   homotopy::write_set_file(path, file);
 }
 
+namespace {
+
+// The header's field `name`, of the JSON type `is` checks, or an InputError naming it.
+const nlohmann::json& header_field(const nlohmann::json& h, const char* name, bool (nlohmann::json::*is)() const,
+                                   const char* expected, const std::string& where) {
+  const auto it = h.find(name);
+  if (it == h.end()) throw io::InputError(where + "header: missing field '" + name + "'");
+  if (!((*it).*is)()) throw io::InputError(where + "header: " + name + ": expected " + expected + ", found " + it->dump());
+  return *it;
+}
+
+void require_header_count(const nlohmann::json& h, const char* name, std::size_t expected, const std::string& where) {
+  const auto& v = header_field(h, name, &nlohmann::json::is_number_unsigned, "an unsigned integer", where);
+  if (v.get<std::size_t>() != expected)
+    throw io::InputError(where + "header: " + name + ": expected " + std::to_string(expected) + ", found " + v.dump());
+}
+
+}  // namespace
+
 GenericSet load_generic_set(const std::filesystem::path& path) {
-  homotopy::SetFile file = homotopy::read_set_file(path);
+  homotopy::SetFile file = homotopy::read_set_file(path);  // checks the checksum, the blocks, finiteness
   const auto& h = file.header;
   const std::string where = path.string() + ": ";
-  if (h.value("kind", "") != kKind) throw io::InputError(where + "not a generic solution set (kind '" + h.value("kind", "") + "')");
-  if (h.value("system", "") != mechanism::SynthesisSystem().name())
-    throw io::InputError(where + "solution set of another system ('" + h.value("system", "") + "')");
+  const std::string kind = header_field(h, "kind", &nlohmann::json::is_string, "a string", where).get<std::string>();
+  if (kind != kKind) throw io::InputError(where + "not a generic solution set (kind '" + kind + "')");
+  const std::string system =
+      header_field(h, "system", &nlohmann::json::is_string, "a string", where).get<std::string>();
+  if (system != mechanism::SynthesisSystem().name())
+    throw io::InputError(where + "solution set of another system ('" + system + "')");
+  require_header_count(h, "variables", 10, where);
+  require_header_count(h, "parameters", 40, where);
+  require_header_count(h, "group_order", 6, where);
   GenericSet set;
   auto p = file.complex_blocks.find("parameters");
   auto r = file.complex_blocks.find("representatives");
-  if (p == file.complex_blocks.end() || r == file.complex_blocks.end() || p->second.size() != 40 ||
-      r->second.size() % 10 != 0 || r->second.size() / 10 != h.value("orbits", std::size_t{0}))
-    throw io::InputError(where + "inconsistent blocks (expected 40 parameters and orbits x 10 unknowns)");
+  if (p == file.complex_blocks.end() || r == file.complex_blocks.end())
+    throw io::InputError(where + "missing the block 'parameters' or 'representatives'");
+  if (p->second.size() != 40)
+    throw io::InputError(where + "block 'parameters': expected 40 values, found " + std::to_string(p->second.size()));
+  if (r->second.size() % 10 != 0)
+    throw io::InputError(where + "block 'representatives': " + std::to_string(r->second.size()) +
+                         " values are not whole orbits of 10 unknowns");
+  const std::size_t orbits = r->second.size() / 10;
+  require_header_count(h, "orbits", orbits, where);
+  require_header_count(h, "solutions", 6 * orbits, where);
   set.parameters = p->second;
   set.representatives = r->second;
-  const std::string space = h.value("parameter_space", "full");
-  if (space != "full" && space != "task_space") throw io::InputError(where + "unknown parameter_space '" + space + "'");
+  const std::string space = h.contains("parameter_space")
+                                ? header_field(h, "parameter_space", &nlohmann::json::is_string, "a string", where)
+                                      .get<std::string>()
+                                : "full";
+  if (space != "full" && space != "task_space") throw io::InputError(where + "header: unknown parameter_space '" + space + "'");
   set.task_space = space == "task_space";
   if (set.task_space && !mechanism::on_task_space(set.parameters))
     throw io::InputError(where + "parameter_space is task_space, but Qb_j Q_j = Sb_j S_j = 1 does not hold");
-  set.status = h.value("status", "");
-  set.estimated_orbits = h.value("estimated_orbits", 0.0);
-  set.statistics = h.value("statistics", nlohmann::json::object());
+  set.status = header_field(h, "status", &nlohmann::json::is_string, "a string", where).get<std::string>();
+  static const char* kStatuses[] = {"saturated", "target_reached", "budget_exhausted", "no_start"};
+  if (std::find(std::begin(kStatuses), std::end(kStatuses), set.status) == std::end(kStatuses))
+    throw io::InputError(where + "header: status: unknown status '" + set.status + "'");
+  if (h.contains("estimated_orbits")) {
+    set.estimated_orbits =
+        header_field(h, "estimated_orbits", &nlohmann::json::is_number, "a number", where).get<double>();
+    if (!(set.estimated_orbits >= 0) || !std::isfinite(set.estimated_orbits))
+      throw io::InputError(where + "header: estimated_orbits: not a finite number >= 0");
+  }
+  if (h.contains("statistics"))
+    set.statistics = header_field(h, "statistics", &nlohmann::json::is_object, "an object", where);
   return set;
 }
 

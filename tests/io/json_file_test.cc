@@ -27,8 +27,10 @@ TEST(JsonFile, MissingFieldIsNamed) {
 
 TEST(JsonFile, MistypedFieldIsNamed) {
   Json j = Json::parse(R"({"l1": "long"})");
-  std::string msg = error_of([&] { require_number(j, "l1", "chain"); });
-  EXPECT_EQ(msg, "chain.l1: expected a number, found string");
+  std::string msg = error_of([&] { require_number(j, "l1", "m.json: chain"); });
+  EXPECT_EQ(msg, "m.json: chain.l1: expected a number, found string");
+  // At the top of a file the item follows the file name after ": ", never glued to it (issue 26).
+  EXPECT_EQ(error_of([&] { require_number(j, "l1", "tasks.json"); }), "tasks.json: l1: expected a number, found string");
 }
 
 TEST(JsonFile, NumberArrayChecksSizeAndEntries) {
@@ -40,6 +42,33 @@ TEST(JsonFile, NumberArrayChecksSizeAndEntries) {
 
 TEST(JsonFile, UnreadableFileIsAnError) {
   EXPECT_NE(error_of([] { load_json_file("/nonexistent/motion.json"); }).find("cannot open"), std::string::npos);
+}
+
+TEST(JsonFile, DuplicateKeysAreRefusedWithTheirObject) {
+  EXPECT_EQ(error_of([] { parse_json_text(R"({"phi": [0], "phi": [1]})", "t.json"); }),
+            "t.json: the key 'phi' appears twice");
+  EXPECT_EQ(error_of([] { parse_json_text(R"({"chain": {"l1": 1, "l2": 2, "l1": 3}})", "m.json"); }),
+            "m.json: chain: the key 'l1' appears twice");
+  // The same key in two different objects is no duplicate.
+  EXPECT_EQ(parse_json_text(R"({"a": {"x": 1}, "b": {"x": 2}, "c": [{"x": 3}, {"x": 4}]})", "ok.json")["c"][1]["x"], 4);
+}
+
+TEST(JsonFile, UnknownFieldsAreNamedWithTheKnownOnes) {
+  const Json j = Json::parse(R"({"type": "TRR", "extra": 1})");
+  EXPECT_EQ(error_of([&] { require_known_fields(j, {"type", "l1"}, "m.json: chain"); }),
+            "m.json: chain: unknown field 'extra' (known: type, l1)");
+}
+
+TEST(JsonFile, IntegersThatDoNotFitAnIntAreRefusedNotWrapped) {
+  const Json j = Json::parse(R"({"D": 1000000000000, "E": -3000000000})");
+  EXPECT_EQ(error_of([&] { require_integer(j, "D", "m.json: orders"); }),
+            "m.json: orders.D: the integer 1000000000000 is too large");
+  EXPECT_NE(error_of([&] { require_integer(j, "E", "m.json: orders"); }), "");
+}
+
+TEST(JsonFile, AFolderGivenAsAnInputIsNamed) {
+  const auto dir = std::filesystem::temp_directory_path();
+  EXPECT_EQ(error_of([&] { load_json_file(dir); }), dir.string() + ": is a folder, not a file");
 }
 
 }  // namespace
