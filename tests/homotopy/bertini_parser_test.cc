@@ -138,5 +138,49 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"variable_group x;", "expected CONFIG or INPUT", "line 1, column 1"},
         BadInput{"INPUT\nvariable_group x;\nfunction f;\nf = 1.2.3*x;\nEND;", "malformed number", "line 4, column 5"}));
 
+// Each nesting level (parenthesis, unary sign, exponent) costs stack frames: bounded, reported with the
+// place, and the bound is the same for the three (issue 26: 20,000 parentheses overflowed the stack).
+TEST(BertiniParser, NestingIsBoundedAndReported) {
+  auto nested = [](const std::string& open, const std::string& close, int depth) {
+    std::string text = "INPUT\nvariable_group x;\nfunction f;\nf = ";
+    for (int i = 0; i < depth; ++i) text += open;
+    text += "x";
+    for (int i = 0; i < depth; ++i) text += close;
+    return text + " - 1;\nEND;\n";
+  };
+  // The expression itself is the first level: 1999 parentheses inside it make 2000.
+  EXPECT_EQ(error_of(nested("(", ")", 1999)), "");
+  EXPECT_NE(error_of(nested("(", ")", 2000)).find("bad.input: line 4, column 2005: "), std::string::npos);
+  EXPECT_NE(error_of(nested("(", ")", 20000)).find("nests deeper than 2000 levels"), std::string::npos);
+  EXPECT_NE(error_of(nested("-", "", 200000)).find("nests deeper"), std::string::npos);
+  EXPECT_NE(error_of(nested("", "^1", 50000)).find("nests deeper"), std::string::npos);
+  // Deep parentheses within the bound evaluate like none: ((x)) - 1 at x = 3 is 2.
+  EXPECT_NEAR(std::abs(value_at(nested("(", ")", 1999), {3.0}) - Complex(2.0)), 0, 1e-15);
+}
+
+TEST(BertiniParser, OverflowingConstantsAndCoefficientsAreRefused) {
+  EXPECT_EQ(error_of("INPUT\nvariable_group x;\nfunction f;\nf = 1e200^2*x - 1;\nEND;\n"),
+            "bad.input: line 4, column 10: the number computed at this '^' overflows a double (it is not finite)");
+  EXPECT_NE(error_of("INPUT\nvariable_group x;\nfunction f;\nf = 1e300*1e300*x;\nEND;\n").find("'*' overflows"),
+            std::string::npos);
+  // 1e200^1 and 1e-200 * 1e-200 (underflow to 0) are finite and accepted.
+  EXPECT_EQ(error_of("INPUT\nvariable_group x;\nfunction f;\nf = 1e200^1*x - 1e-200*1e-200;\nEND;\n"), "");
+  try {
+    PolynomialSystem(parse_bertini("INPUT\nvariable_group x;\nfunction f;\nf = (1e200*x)^2 - 1;\nEND;\n", "e.input"));
+    ADD_FAILURE() << "(1e200 x)^2 was accepted";
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "e.input: f: a coefficient of its expanded form overflows a double (it is not finite)");
+  }
+}
+
+TEST(BertiniParser, ExponentMessagesSayWhatIsWrong) {
+  auto with = [](const std::string& power) {
+    return error_of("INPUT\nvariable_group x;\nfunction f;\nf = x^" + power + ";\nEND;\n");
+  };
+  EXPECT_NE(with("100000").find("at most 10000 in magnitude; found 100000"), std::string::npos);
+  EXPECT_NE(with("1.5").find("must be an integer"), std::string::npos);
+  EXPECT_NE(with("x").find("must be a number, not an expression"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace sixbar::homotopy
