@@ -8,6 +8,7 @@ endif()
 option(SIXBAR_NATIVE "Tune for this machine's CPU (-march=native)" ON)
 option(SIXBAR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SIXBAR_BUILD_BENCH "Build the benchmarks under bench/" ON)
+option(SIXBAR_BUILD_FUZZ "Build the libFuzzer targets under fuzz/ (clang; fuzz/run.sh)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SixbarTarget)
@@ -39,4 +40,8 @@ endif()
 
 if(SIXBAR_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(SIXBAR_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

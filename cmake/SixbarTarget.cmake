@@ -4,12 +4,13 @@ function(sixbar_configure_target target)
   set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF)
   target_compile_options(${target} PRIVATE
     -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
-    -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference
+    -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # Complex products and quotients inline, without the C99 Annex G inf/NaN recovery (a branch and a
     # library call per product otherwise): the numerics keep |z| far below 1e154 and treat non-finite
-    # values as failures themselves. Measured 1.8x on katsura-10 (docs/homotopy.md).
-    -fcx-limited-range)
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # values as failures themselves. Measured 1.8x on katsura-10 (docs/homotopy.md). GCC only: clang 14
+    # has no such flag (the clang builds are the fuzz and sanitizer builds, docs/robustness.md).
+    target_compile_options(${target} PRIVATE -fcx-limited-range)
     # GCC notes that passing the lanes' vector types by value would change the ABI between code built with
     # and without AVX (AVX-512): every translation unit here is built with the same flags.
     target_compile_options(${target} PRIVATE -Wno-psabi)

@@ -12,6 +12,7 @@
 
 #include "app/command.h"
 #include "app/flag_checks.h"
+#include "homotopy/bertini_parser.h"
 #include "homotopy/polynomial_system.h"
 #include "homotopy/solve.h"
 #include "io/input_error.h"
@@ -24,6 +25,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using homotopy::Complex;
+
+// The largest system solve-system sets up: 100 variables take about 1.5 s and 280 MB before the first
+// path, 200 take 32 s and 3.7 GB (docs/solve-system.md, "Sizes").
+constexpr std::size_t kMaxVariables = 100;
 
 struct SolveSystemFlags {
   std::string file;
@@ -48,7 +53,14 @@ io::Json complex_array(const std::vector<Complex>& v) {
 }
 
 void run_solve_system(const SolveSystemFlags& flags) {
-  homotopy::PolynomialSystem system = homotopy::PolynomialSystem::from_file(flags.file);
+  homotopy::ParsedSystem parsed = homotopy::parse_bertini_file(flags.file);
+  // Checked before the system is compiled: setting up the Jacobian's programs grows as n^3 to n^4 in time
+  // and memory (docs/solve-system.md, "Sizes").
+  if (parsed.variables.size() > kMaxVariables)
+    throw io::InputError(flags.file + ": variable_group: " + std::to_string(parsed.variables.size()) +
+                         " variables, more than the " + std::to_string(kMaxVariables) +
+                         " solve-system is for (docs/solve-system.md, \"Sizes\")");
+  homotopy::PolynomialSystem system(std::move(parsed));
   const int n = system.num_variables(), m = system.num_parameters();
   for (const auto& note : system.parsed().notes) std::fprintf(stderr, "sixbar: note: %s: %s\n", flags.file.c_str(), note.c_str());
 

@@ -124,6 +124,11 @@ SetFile read_set_file(const std::filesystem::path& path) {
   std::vector<char> bytes(static_cast<std::size_t>(size));
   if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size())))
     throw io::InputError(where + "cannot read file");
+  return parse_set_file(bytes, path.string());
+}
+
+SetFile parse_set_file(const std::vector<char>& bytes, const std::string& origin) {
+  const std::string where = origin + ": ";
   if (bytes.size() < 16 + 8 || std::memcmp(bytes.data(), kSetFileMagic, 8) != 0)
     throw io::InputError(where + "not a sixbar solution-set file");
   std::uint32_t version, length;

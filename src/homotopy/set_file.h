@@ -30,6 +30,8 @@ void write_set_file(const std::filesystem::path& path, const SetFile& file);
 // Reads and verifies a file written by write_set_file. Throws io::InputError naming the file when it is
 // missing, not a sixbar set file, of an unknown version, truncated, or when its checksum does not match.
 SetFile read_set_file(const std::filesystem::path& path);
+// The same checks on the bytes of a file; `origin` names it in messages (the fuzz target's entry).
+SetFile parse_set_file(const std::vector<char>& bytes, const std::string& origin);
 
 // 64-bit FNV-1a, continuing from `state`.
 std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t state = 14695981039346656037ull);

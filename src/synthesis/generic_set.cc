@@ -132,9 +132,12 @@ void require_header_count(const nlohmann::json& h, const char* name, std::size_t
 }  // namespace
 
 GenericSet load_generic_set(const std::filesystem::path& path) {
-  homotopy::SetFile file = homotopy::read_set_file(path);  // checks the checksum, the blocks, finiteness
+  return generic_set_from_file(homotopy::read_set_file(path), path.string());  // checksum, blocks, finiteness
+}
+
+GenericSet generic_set_from_file(const homotopy::SetFile& file, const std::string& origin) {
   const auto& h = file.header;
-  const std::string where = path.string() + ": ";
+  const std::string where = origin + ": ";
   const std::string kind = header_field(h, "kind", &nlohmann::json::is_string, "a string", where).get<std::string>();
   if (kind != kKind) throw io::InputError(where + "not a generic solution set (kind '" + kind + "')");
   const std::string system =

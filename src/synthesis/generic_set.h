@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "homotopy/monodromy.h"
+#include "homotopy/set_file.h"
 #include "mechanism/symmetry.h"
 #include "mechanism/synthesis_system.h"
 
@@ -81,6 +82,8 @@ homotopy::MonodromyOptions monodromy_options(const GenericSetOptions& options);
 // Atomic write / verified read; read throws io::InputError naming the file and what is wrong with it.
 void save_generic_set(const std::filesystem::path& path, const GenericSet& set);
 GenericSet load_generic_set(const std::filesystem::path& path);
+// The checks of load_generic_set on a set file already read; `origin` names it in messages.
+GenericSet generic_set_from_file(const homotopy::SetFile& file, const std::string& origin);
 
 // The orbit of a representative at the set's parameters, as sixbar stores and exports it: the group
 // images (mechanism::StephensonGroupAction order), those whose relative residual exceeds 1e-10 refined by
