@@ -14,24 +14,26 @@ targets=("$@")
 build=build-fuzz
 flags="-g -O1 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_CXX_FLAGS="$flags" -DSIXBAR_BUILD_FUZZ=ON -DSIXBAR_BUILD_TESTS=OFF -DSIXBAR_BUILD_BENCH=OFF \
   ${CMAKE_CXX_COMPILER_LAUNCHER:+-DCMAKE_CXX_COMPILER_LAUNCHER=$CMAKE_CXX_COMPILER_LAUNCHER} >/dev/null
-cmake --build "$build" --target sixbar $(printf 'fuzz_%s ' "${targets[@]}")
+cmake --build "$build" --target $(printf 'fuzz_%s ' "${targets[@]}")
 
-# Seed corpora: the shipped examples, and a small set and checkpoint made by the fuzz build's sixbar
-# (without their 8-byte checksums, which the targets append).
+# Seed corpora: the shipped examples, and a small set and checkpoint made by the regular build's sixbar
+# (without their 8-byte checksums, which the targets append; $SIXBAR names another binary).
 corpus="$build/corpus"
 mkdir -p "$corpus"/{bertini,motion,linkage,tasks,functions,set_file,checkpoint}
 cp examples/systems/*.input "$corpus/bertini/"
 cp data/magpie/motion.json "$corpus/motion/"
 cp examples/linkage.json "$corpus/linkage/"
 cp examples/tasks.json "$corpus/tasks/"
+sixbar="${SIXBAR:-build/sixbar}"
+[ -x "$sixbar" ] || { echo "fuzz/run.sh: no $sixbar: build it first (the README's commands) or set SIXBAR" >&2; exit 2; }
 seeds="$build/seeds"
 rm -rf "$seeds"
-"$build/sixbar" fit --out "$seeds/fit" >/dev/null
+"$sixbar" fit --out "$seeds/fit" >/dev/null
 cp "$seeds/fit/functions.json" "$corpus/functions/"
-"$build/sixbar" generic --out "$seeds/set.sxs" --threads 1 --seed 3 --target-orbits 2 --quiet >/dev/null
+"$sixbar" generic --out "$seeds/set.sxs" --threads 1 --seed 3 --target-orbits 2 --quiet >/dev/null
 head -c -8 "$seeds/set.sxs" > "$corpus/set_file/set.sxs"
 head -c -8 "$seeds/set.sxs.checkpoint" > "$corpus/set_file/set.checkpoint"
 head -c -8 "$seeds/set.sxs.checkpoint" > "$corpus/checkpoint/set.checkpoint"

@@ -6,6 +6,7 @@
 #include <memory>
 #include <new>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -15,11 +16,9 @@
 
 namespace {
 
-// "fit, analyze, ..." in the order of `sixbar --help`.
-std::string command_names(const CLI::App& app) {  // const: the const overload of get_subcommands
-  std::string names;
-  for (const CLI::App* sub : app.get_subcommands(std::function<bool(const CLI::App*)>())) names += (names.empty() ? "" : ", ") + sub->get_name();
-  return names;
+// The subcommands in the order of `sixbar --help` (the const overload of get_subcommands lists them all).
+std::vector<const CLI::App*> subcommands(const CLI::App& app) {
+  return app.get_subcommands(std::function<bool(const CLI::App*)>());
 }
 
 int bad_input(const std::string& message) {
@@ -31,12 +30,15 @@ int bad_input(const std::string& message) {
 // item: what"; 1 an internal fault (a bug, or the machine refused memory or threads); 3 a failed `verify`.
 int run_command_line(CLI::App& app, int argc, char** argv) {
   // CLI11 calls an unknown first word "A subcommand is required"; name it instead.
-  bool known = false;
-  const CLI::App& top = app;
-  for (const CLI::App* sub : top.get_subcommands(std::function<bool(const CLI::App*)>()))
-    known = known || (argc > 1 && sub->check_name(argv[1]));
-  if (argc > 1 && argv[1][0] != '-' && !known)
-    return bad_input(std::string(argv[1]) + ": unknown command (the commands: " + command_names(app) + ")");
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : subcommands(app)) {
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+      known = known || sub->check_name(argv[1]);
+    }
+    if (!known) return bad_input(std::string(argv[1]) + ": unknown command (the commands: " + names + ")");
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -129,6 +129,14 @@ TEST(HostileCli, BertiniParserBoundsNestingAndRefusesOverflow) {
   expect_bad_input(solve("constant", "INPUT\nvariable_group x, y;\nfunction f1, f2;\nf1 = 0*x + 1;\nf2 = y;\nEND;\n"),
                    "constant.input: f1: is a constant (degree 0)");
   expect_bad_input(run_sixbar("solve-system " + shell_quoted(dir)), dir.string() + ": is a folder, not a file");
+  // Sizes solve-system is not for are refused before the system is compiled (docs/solve-system.md).
+  std::string big = "INPUT\nvariable_group x0";
+  for (int i = 1; i < 101; ++i) big += ", x" + std::to_string(i);
+  big += ";\nfunction f0";
+  for (int i = 1; i < 101; ++i) big += ", f" + std::to_string(i);
+  big += ";\n";
+  for (int i = 0; i < 101; ++i) big += "f" + std::to_string(i) + " = x" + std::to_string(i) + " - 1;\n";
+  expect_bad_input(solve("big", big + "END;\n"), "big.input: variable_group: 101 variables, more than the 100");
   // The count line of a parameter file is checked, not ignored.
   const fs::path with_parameter =
       write_file(dir / "p.input", "INPUT\nvariable_group x;\nparameter p;\nfunction f1;\nf1 = x^2 - p;\nEND;\n");
@@ -168,6 +176,31 @@ TEST(HostileCli, SolveSystemOutputsHoldOneRunOrNone) {
   const nlohmann::json s = nlohmann::json::parse(summary);
   EXPECT_LE(s["threads"].get<int>(), 2);
   EXPECT_GE(s["threads"].get<int>(), 1);
+}
+
+// Under a tight memory limit a thread or an allocation fails: an internal error (exit 1) that says so,
+// never std::terminate's abort, and the output folder holds no partial file.
+TEST(HostileCli, AMachineThatRefusesThreadsOrMemoryGivesAnErrorNotAnAbort) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves more address space than the limits allow";
+#endif
+  const fs::path dir = scratch("ulimit");
+  const fs::path system = fs::path(SIXBAR_SOURCE_DIR) / "examples" / "systems" / "katsura-5.input";
+  int refused = 0;
+  for (int kb : {12000, 16000, 20000, 25000, 30000, 40000}) {
+    const fs::path out = dir / std::to_string(kb);
+    const CommandRun run = run_sixbar("solve-system " + shell_quoted(system) + " --out " + shell_quoted(out) +
+                                          " --threads " + std::to_string(std::min(2u, std::thread::hardware_concurrency())),
+                                      "ulimit -v " + std::to_string(kb) + "; ");
+    EXPECT_TRUE(run.exit_code == 0 || run.exit_code == 1) << kb << " KB: " << run.output;
+    EXPECT_FALSE(contains(run.output, "terminate called")) << run.output;
+    if (run.exit_code == 1) {
+      ++refused;
+      EXPECT_TRUE(contains(run.output, "sixbar: internal error: ")) << run.output;
+      if (fs::exists(out)) EXPECT_TRUE(entries(out).empty()) << kb << " KB left " << entries(out).size() << " files";
+    }
+  }
+  EXPECT_GT(refused, 0) << "no limit was tight enough to test anything";
 }
 
 TEST(HostileCli, FitAndAnalyzeCheckTheirFolderFirstAndLeaveNoPartialFile) {
