@@ -86,8 +86,12 @@ void BatchLU::solve(Lanes* b) const {
     for (int l = 0; l < kLanes; ++l) {
       const int p = pivot_[l][k];
       if (p == k) continue;
-      std::swap(b[k].re[l], b[p].re[l]);
-      std::swap(b[k].im[l], b[p].im[l]);
+      // By value: clang binds no reference to a vector-extension element (the fuzz build, docs/robustness.md).
+      const double re = b[k].re[l], im = b[k].im[l];
+      b[k].re[l] = b[p].re[l];
+      b[k].im[l] = b[p].im[l];
+      b[p].re[l] = re;
+      b[p].im[l] = im;
     }
   for (int k = 0; k < n; ++k) {  // L y = P b, unit lower triangle
     const Lanes bk = b[k];
