@@ -52,7 +52,7 @@ void write_set_file(const std::filesystem::path& path, const SetFile& file) {
   std::string text = header.dump();
 
   std::filesystem::path tmp = path;
-  tmp += ".tmp";
+  tmp += ".tmp-" + std::to_string(static_cast<long long>(::getpid()));  // two runs never share one
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) throw io::InputError(path.string() + ": cannot write file");
   ChecksumWriter out(f);
@@ -75,7 +75,11 @@ void write_set_file(const std::filesystem::path& path, const SetFile& file) {
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw io::InputError(path.string() + ": cannot replace file: " + ec.message());
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);  // no temporary left behind (issue 26)
+    throw io::InputError(path.string() + ": cannot replace file: " + ec.message());
+  }
 }
 
 namespace {

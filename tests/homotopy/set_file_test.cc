@@ -1,6 +1,8 @@
 #include "homotopy/set_file.h"
 
+#include <cstring>
 #include <fstream>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -24,7 +26,8 @@ TEST(SetFile, RoundTripsHeaderAndBlocks) {
   EXPECT_EQ(back.header, file.header);
   EXPECT_EQ(back.complex_blocks, file.complex_blocks);
   EXPECT_EQ(back.byte_blocks, file.byte_blocks);
-  EXPECT_FALSE(std::filesystem::exists(path.string() + ".tmp"));
+  for (const auto& entry : std::filesystem::directory_iterator(path.parent_path()))  // no temporary left
+    EXPECT_NE(entry.path().string().rfind(path.string() + ".tmp", 0), 0u) << entry.path();
   std::filesystem::remove(path);
 }
 
@@ -54,6 +57,48 @@ TEST(SetFile, CorruptionAndTruncationAreDetected) {
     EXPECT_NE(std::string(e.what()).find("not a sixbar solution-set file"), std::string::npos);
   }
   std::filesystem::remove(path);
+}
+
+// A file with a valid checksum whose header is `header` and whose blocks are `payload` (bytes).
+std::vector<char> with_checksum(const std::string& header, const std::string& payload) {
+  std::string bytes(kSetFileMagic, 8);
+  const std::uint32_t version = kSetFileVersion, length = static_cast<std::uint32_t>(header.size());
+  bytes.append(reinterpret_cast<const char*>(&version), 4).append(reinterpret_cast<const char*>(&length), 4);
+  bytes += header + payload;
+  const std::uint64_t sum = fnv1a(bytes.data(), bytes.size());
+  bytes.append(reinterpret_cast<const char*>(&sum), 8);
+  return {bytes.begin(), bytes.end()};
+}
+
+std::string error_of(const std::vector<char>& bytes) {
+  try {
+    parse_set_file(bytes, "f.sxs");
+  } catch (const io::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The checksum says the bytes are as written; these say what was written is a set file (issue 26).
+TEST(SetFile, TheBlockListAndTheNumbersAreCheckedBehindAValidChecksum) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::string one(16, '\0');
+  std::memcpy(one.data(), &nan, 8);
+  EXPECT_EQ(error_of(with_checksum(R"({"blocks":[{"name":"a","type":"complex128","count":1}]})", one)),
+            "f.sxs: block 'a': entry 0 is not finite");
+  EXPECT_EQ(error_of(with_checksum(R"({"kind":"x"})", "")), "f.sxs: header: missing the list 'blocks'");
+  EXPECT_EQ(error_of(with_checksum(R"([1, 2])", "")), "f.sxs: header: expected a JSON object");
+  EXPECT_EQ(error_of(with_checksum(R"({"blocks":[{"name":"a","type":"float","count":0}]})", "")),
+            "f.sxs: header: blocks[0]: unknown type 'float'");
+  EXPECT_EQ(error_of(with_checksum(R"({"blocks":[{"name":"a","type":"uint8","count":-1}]})", "")),
+            "f.sxs: header: blocks[0]: expected {\"name\": string, \"type\": string, \"count\": unsigned integer}");
+  EXPECT_EQ(error_of(with_checksum(R"({"blocks":[{"name":"a","type":"uint8","count":1},{"name":"a","type":"uint8","count":1}]})", "xy")),
+            "f.sxs: header: blocks[1]: the block 'a' is listed twice");
+  EXPECT_EQ(error_of(with_checksum(R"({"blocks":[{"name":"a","type":"uint8","count":1}]})", "xyz")),
+            "f.sxs: 2 bytes after the last block that no block lists");
+  EXPECT_EQ(error_of(with_checksum(R"({"blocks":[{"name":"a","type":"uint8","count":9}]})", "xyz")),
+            "f.sxs: block 'a' runs past the end");
+  EXPECT_EQ(error_of(with_checksum(R"({"blocks":[{"name":"a","type":"uint8","count":3}]})", "xyz")), "");
 }
 
 }  // namespace
