@@ -6,13 +6,24 @@
 
 namespace sixbar::io {
 
+Json fourier_series_to_json(const trajectory::FourierSeries& f) {
+  return Json{{"order", f.order()}, {"constant", f.constant()}, {"cos", f.a()}, {"sin", f.b()}};
+}
+
+trajectory::FourierSeries parse_fourier_series(const Json& f, const std::string& where) {
+  if (!f.is_object()) throw InputError(where + ": expected an object {\"order\", \"constant\", \"cos\", \"sin\"}");
+  const int order = require_integer(f, "order", where);
+  if (order < 0) throw InputError(where + ".order: must be >= 0, found " + std::to_string(order));
+  const double constant = require_number(f, "constant", where);
+  std::vector<double> a = as_number_array(require_field(f, "cos", where), where + ".cos", order);
+  std::vector<double> b = as_number_array(require_field(f, "sin", where), where + ".sin", order);
+  return trajectory::FourierSeries(constant, std::move(a), std::move(b));
+}
+
 Json functions_to_json(const trajectory::JointFunctions& functions) {
   Json joints = Json::object();
-  for (trajectory::Joint j : trajectory::kJoints) {
-    const trajectory::FourierSeries& f = functions[j];
-    joints[std::string(1, trajectory::joint_letter(j))] =
-        Json{{"order", f.order()}, {"constant", f.constant()}, {"cos", f.a()}, {"sin", f.b()}};
-  }
+  for (trajectory::Joint j : trajectory::kJoints)
+    joints[std::string(1, trajectory::joint_letter(j))] = fourier_series_to_json(functions[j]);
   return Json{{"joints", joints}};
 }
 
@@ -42,13 +53,7 @@ trajectory::JointFunctions parse_functions(const Json& json, const std::string& 
   for (trajectory::Joint j : trajectory::kJoints) {
     const std::string name(1, trajectory::joint_letter(j));
     const std::string where = origin + ": joints." + name;
-    const Json& f = require_field(joints, name, origin + ": joints");
-    const int order = require_integer(f, "order", where);
-    if (order < 0) throw InputError(where + ".order: must be >= 0, found " + std::to_string(order));
-    const double constant = require_number(f, "constant", where);
-    std::vector<double> a = as_number_array(require_field(f, "cos", where), where + ".cos", order);
-    std::vector<double> b = as_number_array(require_field(f, "sin", where), where + ".sin", order);
-    out[j] = trajectory::FourierSeries(constant, std::move(a), std::move(b));
+    out[j] = parse_fourier_series(require_field(joints, name, origin + ": joints"), where);
   }
   return out;
 }

@@ -10,6 +10,10 @@
 
 namespace sixbar::io {
 
+// One joint's series, {"order", "constant", "cos", "sin"}; `where` names it in errors.
+Json fourier_series_to_json(const trajectory::FourierSeries& f);
+trajectory::FourierSeries parse_fourier_series(const Json& json, const std::string& where);
+
 Json functions_to_json(const trajectory::JointFunctions& functions);
 void write_functions_file(const std::filesystem::path& path, const trajectory::JointFunctions& functions);
 

@@ -101,6 +101,16 @@ SvgDocument input_output_svg(const InputOutputCurves& curves, double width, doub
   chart.x_label = "crank angle phi (deg)";
   chart.y_label = "output angle psi (deg)";
   const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
+  if (!curves.target.empty()) {
+    ChartSeries target;
+    target.label = "target function";
+    target.stroke = Stroke{"#9a9a9a", 3.5, ""};
+    for (const Point2& p : curves.target) {
+      target.x.push_back(p.x * deg);
+      target.y.push_back(p.y * deg);
+    }
+    chart.add(target);
+  }
   int index = 0;
   for (const auto& branch : curves.branches) {
     ChartSeries piece;

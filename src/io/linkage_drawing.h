@@ -25,6 +25,7 @@ struct InputOutputCurves {
   // polyline broken where it wraps.
   std::vector<std::vector<Point2>> branches;
   std::vector<Point2> task_points;  // (phi_j, psi_j), radians
+  std::vector<Point2> target;       // the target function (phi, psi) over the turn, drawn gray; may be empty
   std::string title;
 };
 

@@ -1,0 +1,16 @@
+#pragma once
+// Drawings of the best design candidates: the linkage in its initial configuration (paper Fig. 7) and
+// every branch of psi(phi) over the target function and the task points (paper Fig. 4).
+#include <filesystem>
+#include <vector>
+
+#include "candidates/evaluation.h"
+
+namespace sixbar::app {
+
+// Writes best_N_linkage.svg and best_N_psi.svg for the first `count` ranked candidates; returns the paths.
+std::vector<std::filesystem::path> draw_best_candidates(const std::filesystem::path& dir,
+                                                        const candidates::Evaluation& evaluation,
+                                                        const candidates::TaskSpec& spec, int count);
+
+}  // namespace sixbar::app

@@ -1,0 +1,7 @@
+# Tests of src/candidates, one file per header.
+sixbar_test(candidates_test
+  SOURCES
+    task_selection_test.cc
+    candidate_set_test.cc
+    evaluation_test.cc
+  DEPS sixbar_candidates)
