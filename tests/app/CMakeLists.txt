@@ -19,3 +19,7 @@ sixbar_test(verify_cli_test
   SOURCES verify_cli_test.cc
   DEPS sixbar_synthesis nlohmann_json::nlohmann_json)
 add_dependencies(verify_cli_test sixbar)
+sixbar_test(candidates_cli_test
+  SOURCES candidates_cli_test.cc
+  DEPS sixbar_io sixbar_candidates nlohmann_json::nlohmann_json)
+add_dependencies(candidates_cli_test sixbar)
