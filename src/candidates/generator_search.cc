@@ -1,0 +1,115 @@
+#include "candidates/generator_search.h"
+
+#include <chrono>
+#include <cstdio>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+
+#include "mechanism/task_positions.h"
+
+namespace sixbar::candidates {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+bool meets(const CandidateMetrics& m, const SearchOptions& o) {
+  return tier_of(m, o.evaluation.ranking) == Tier::usable && m.structural_error <= o.tolerance;
+}
+
+void add_trial(SearchResult& result, TaskSetTrial trial, const Evaluation& e) {
+  const std::size_t index = result.trials.size();
+  const std::size_t first = result.pool.size();
+  for (std::size_t i = 0; i < e.set.candidates.size(); ++i) result.pool.push_back({e.set.candidates[i], e.metrics[i], index});
+  if (!e.ranked.empty()) trial.best = first + e.ranked.front();
+  result.trials.push_back(std::move(trial));
+}
+
+void log_line(const SearchOptions& o, const char* format, auto... args) {
+  if (!o.log) return;
+  char line[400];
+  std::snprintf(line, sizeof line, format, args...);
+  o.log(line);
+}
+
+}  // namespace
+
+std::string SearchOptions::validate() const {
+  if (sets < 1 || sets > 1000) return "--sets must lie in [1, 1000]";
+  if (!(budget_seconds > 0 && budget_seconds < 1e7)) return "--budget must be positive and below 1e7 s";
+  if (!(tolerance > 0 && tolerance < std::numbers::pi)) return "--tolerance must lie in (0, pi) rad";
+  if (threads < 0) return "--threads must be 0 (all cores) or more";
+  if (const std::string why = evaluation.validate(); !why.empty()) return why;
+  return refinement.validate();
+}
+
+TaskSelection search_selection(int index, std::uint64_t seed) {
+  TaskSelection s;
+  s.spacing = index % 2 == 0 ? Spacing::equal : Spacing::arclength;
+  if (index >= 2) {
+    std::mt19937_64 rng(seed * 1000003ULL + static_cast<std::uint64_t>(index));
+    s.phi_start = std::uniform_real_distribution<double>(0, 2 * std::numbers::pi)(rng);
+  }
+  return s;
+}
+
+Synthesizer generic_set_synthesizer(const synthesis::GenericSet& generic, const synthesis::SynthesisOptions& options) {
+  return [&generic, options](const mechanism::TaskPositions& tasks) {
+    return synthesis::synthesize(mechanism::task_parameters(tasks), generic, options);
+  };
+}
+
+SearchResult search_generator(trajectory::Joint joint, const trajectory::FourierSeries& f, const Synthesizer& synthesize,
+                              const SearchOptions& options) {
+  if (const std::string why = options.validate(); !why.empty()) throw std::invalid_argument(why);
+  const auto start = Clock::now();
+  SearchResult result;
+  EvaluationOptions evaluation = options.evaluation;
+  evaluation.batch.threads = options.threads;
+  for (int i = 0; i < options.sets; ++i) {
+    if (i > 0 && since(start) > options.budget_seconds) break;
+    TaskSetTrial trial;
+    trial.selection = search_selection(i, options.seed);
+    trial.spec = choose_task_positions(joint, f, trial.selection);
+    log_line(options, "set %d of %d: %s spacing from phi_start %.4f", i + 1, options.sets,
+             spacing_name(trial.selection.spacing), trial.selection.phi_start);
+    const synthesis::SynthesisResult synthesized = synthesize(trial.spec.tasks);
+    std::vector<mechanism::Linkage> physical;
+    for (const auto& s : synthesized.linkages) physical.push_back(s.linkage);
+    Evaluation e = evaluate_candidates(physical, trial.spec, evaluation);
+    e.table4.synthesis_seconds = synthesized.summary.seconds;
+    trial.table4 = e.table4;
+    trial.synthesis = synthesized.summary;
+    const bool hit = !e.ranked.empty() && meets(e.best_metrics(), options);
+    log_line(options, "set %d: %zu linkages, %zu candidates, best k = %d, structural error %.4g rad (%.1f s)", i + 1,
+             physical.size(), e.set.candidates.size(), e.ranked.empty() ? 0 : e.best_metrics().k,
+             e.ranked.empty() ? std::numbers::pi : e.best_metrics().structural_error, since(start));
+    add_trial(result, std::move(trial), e);
+    if (hit) break;
+  }
+  std::vector<CandidateMetrics> metrics;
+  for (const auto& p : result.pool) metrics.push_back(p.metrics);
+  result.ranked = rank_candidates(metrics, options.evaluation.ranking);
+  if (!result.ranked.empty()) {
+    const PooledCandidate& best = result.pool[result.ranked.front()];
+    ChosenGenerator chosen{joint, best.candidate.linkage, result.trials[best.trial].spec, best.metrics, std::nullopt, false};
+    if (options.refine && best.metrics.crank_fully_rotates) {
+      const RefinementResult r = refine_generator(chosen.linkage, chosen.spec, options.refinement);
+      log_line(options, "refinement: structural error %.4g -> %.4g rad (%d of %d moves kept)", r.before.structural_error,
+               r.after.structural_error, r.moves_kept, r.moves_tried);
+      chosen.before_refinement = r.before;
+      chosen.linkage = r.linkage;
+      chosen.spec = r.spec;
+      chosen.metrics = r.after;
+    }
+    chosen.meets_target = meets(chosen.metrics, options);
+    result.chosen = chosen;
+  }
+  result.seconds = since(start);
+  return result;
+}
+
+}  // namespace sixbar::candidates

@@ -1,0 +1,76 @@
+#pragma once
+// From a joint function to a chosen generator (docs/candidates.md, "The sweep"): task-position sets with
+// seeded phases and spacings, each synthesized from the generic set and its candidates analysed, pooled,
+// until a candidate meets the target or the budget ends; then the best refined by continuation.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "candidates/evaluation.h"
+#include "candidates/refinement.h"
+#include "synthesis/generic_set.h"
+#include "synthesis/synthesize.h"
+
+namespace sixbar::candidates {
+
+struct SearchOptions {
+  int sets = 6;                   // task-position sets at most
+  double budget_seconds = 900;    // no new set is started past this (wall clock)
+  std::uint64_t seed = 1;         // the phases of the sets after the first two
+  double tolerance = 0.02;        // radians: a usable generator with this structural error meets the target
+  int threads = 0;
+  bool refine = true;
+  EvaluationOptions evaluation;
+  RefinementOptions refinement;
+  // Called when a set starts (index, sets) and with each stage's line of progress text.
+  std::function<void(const std::string&)> log;
+  std::string validate() const;
+};
+
+// The set tried at `index`: equal spacing from phi_start = 0, arclength from 0, then alternating spacings
+// from seeded phases in [0, 2 pi).
+TaskSelection search_selection(int index, std::uint64_t seed);
+
+struct TaskSetTrial {
+  TaskSelection selection;
+  TaskSpec spec;
+  Table4 table4;
+  std::optional<std::size_t> best;  // index into SearchResult::pool
+  synthesis::SynthesisSummary synthesis;
+};
+
+struct PooledCandidate {
+  Candidate candidate;
+  CandidateMetrics metrics;
+  std::size_t trial = 0;  // the task-position set it came from
+};
+
+struct ChosenGenerator {
+  trajectory::Joint joint = trajectory::Joint::A;
+  mechanism::Linkage linkage;
+  TaskSpec spec;            // phi_start, psi_start, target and the task positions it was made for
+  CandidateMetrics metrics;
+  std::optional<CandidateMetrics> before_refinement;
+  bool meets_target = false;
+};
+
+struct SearchResult {
+  std::vector<TaskSetTrial> trials;
+  std::vector<PooledCandidate> pool;
+  std::vector<std::size_t> ranked;  // indices into pool
+  std::optional<ChosenGenerator> chosen;  // empty when no candidate at all was found
+  double seconds = 0;
+};
+
+// The synthesis of one task-position set; a function so that tests can plant answers without a generic set.
+using Synthesizer = std::function<synthesis::SynthesisResult(const mechanism::TaskPositions&)>;
+
+SearchResult search_generator(trajectory::Joint joint, const trajectory::FourierSeries& f, const Synthesizer& synthesize,
+                              const SearchOptions& options);
+
+// The synthesizer from a generic (or task-space) set with the given options.
+Synthesizer generic_set_synthesizer(const synthesis::GenericSet& generic, const synthesis::SynthesisOptions& options);
+
+}  // namespace sixbar::candidates
