@@ -32,10 +32,10 @@ io::InputOutputCurves curves_of(const mechanism::FunctionAnalysis& a, const cand
 
 }  // namespace
 
-std::vector<std::filesystem::path> draw_best_candidates(const std::filesystem::path& dir,
+std::vector<std::string> draw_best_candidates(io::OutputFolder& out,
                                                         const candidates::Evaluation& evaluation,
                                                         const candidates::TaskSpec& spec, int count) {
-  std::vector<std::filesystem::path> written;
+  std::vector<std::string> written;
   const mechanism::TargetFunction target{[&spec](double phi) { return spec.target.value(phi); }, spec.phi_start};
   for (int r = 0; r < count && static_cast<std::size_t>(r) < evaluation.ranked.size(); ++r) {
     const std::size_t i = evaluation.ranked[static_cast<std::size_t>(r)];
@@ -48,13 +48,12 @@ std::vector<std::filesystem::path> draw_best_candidates(const std::filesystem::p
     const auto& L = c.linkage;
     const io::LinkageSketch sketch{point(mechanism::Linkage::A), point(mechanism::Linkage::B), point(L.C), point(L.D),
                                    point(L.F), point(L.G), point(L.H), title};
-    const auto linkage_path = dir / ("best_" + std::to_string(r + 1) + "_linkage.svg");
-    io::linkage_svg(sketch).save(linkage_path);
+    const std::string name = "best_" + std::to_string(r + 1);
+    io::linkage_svg(sketch).save(out.file(name + "_linkage.svg"));
     const auto a = mechanism::analyze_function_generator(L, &spec.tasks, &target);
-    const auto psi_path = dir / ("best_" + std::to_string(r + 1) + "_psi.svg");
-    io::input_output_svg(curves_of(a, spec, title)).save(psi_path);
-    written.push_back(linkage_path);
-    written.push_back(psi_path);
+    io::input_output_svg(curves_of(a, spec, title)).save(out.file(name + "_psi.svg"));
+    written.push_back(name + "_linkage.svg");
+    written.push_back(name + "_psi.svg");
   }
   return written;
 }

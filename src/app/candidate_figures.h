@@ -5,11 +5,12 @@
 #include <vector>
 
 #include "candidates/evaluation.h"
+#include "io/output_folder.h"
 
 namespace sixbar::app {
 
-// Writes best_N_linkage.svg and best_N_psi.svg for the first `count` ranked candidates; returns the paths.
-std::vector<std::filesystem::path> draw_best_candidates(const std::filesystem::path& dir,
+// Stages best_N_linkage.svg and best_N_psi.svg for the first `count` ranked candidates; returns the names.
+std::vector<std::string> draw_best_candidates(io::OutputFolder& out,
                                                         const candidates::Evaluation& evaluation,
                                                         const candidates::TaskSpec& spec, int count);
 

@@ -13,6 +13,7 @@
 #include "io/input_error.h"
 #include "io/json_file.h"
 #include "io/linkages_csv.h"
+#include "io/output_folder.h"
 #include "io/task_spec_file.h"
 #include "app/candidate_figures.h"
 
@@ -69,10 +70,7 @@ void print_summary(const candidates::Evaluation& e, const candidates::RankingOpt
 void run_candidates(const CandidatesFlags& flags) {
   const candidates::TaskSpec spec = io::load_task_spec_file(flags.tasks);
   const SynthesisFolder folder = read_synthesis_folder(flags.synthesis, spec, flags.tasks);
-  const fs::path out(flags.out);
-  std::error_code error;
-  fs::create_directories(out, error);
-  if (error || !fs::is_directory(out)) throw io::InputError(out.string() + ": cannot create the output folder");
+  io::OutputFolder out(flags.out);
 
   candidates::EvaluationOptions options;
   options.batch.threads = flags.threads;
@@ -81,9 +79,10 @@ void run_candidates(const CandidatesFlags& flags) {
   candidates::Evaluation e = candidates::evaluate_candidates(folder.linkages, spec, options);
   e.table4.synthesis_seconds = folder.seconds;
 
-  io::write_candidates_csv(out / "candidates.csv", e.set, e.metrics, e.ranked, options.ranking);
-  io::save_table4_file(out / "table4.json", e.table4);
-  const std::vector<fs::path> figures = draw_best_candidates(out, e, spec, flags.draw);
+  io::write_candidates_csv(out.file("candidates.csv"), e.set, e.metrics, e.ranked, options.ranking);
+  io::save_table4_file(out.file("table4.json"), e.table4);
+  const std::vector<std::string> figures = draw_best_candidates(out, e, spec, flags.draw);
+  out.publish();
   print_summary(e, options.ranking);
   std::printf("written: %s/candidates.csv, %s/table4.json and %zu drawings\n", flags.out.c_str(), flags.out.c_str(),
               figures.size());

@@ -9,6 +9,7 @@
 #include "candidates/task_selection.h"
 #include "io/functions_file.h"
 #include "io/input_error.h"
+#include "io/output_folder.h"
 #include "io/task_spec_file.h"
 
 namespace sixbar::app {
@@ -44,6 +45,7 @@ void run_tasks(const TasksFlags& flags) {
   const trajectory::Joint joint = io::parse_joint(flags.joint, "--joint");
   const candidates::TaskSelection selection = selection_from(flags);
   const trajectory::JointFunctions functions = io::read_functions_file(flags.functions);
+  io::check_output_file(flags.out);
   const candidates::TaskSpec spec = candidates::choose_task_positions(joint, functions[joint], selection);
   io::save_task_spec_file(flags.out, spec);
   std::printf("joint %c, %s spacing from phi_start %.6f (psi_start %.6f):\n", trajectory::joint_letter(joint),

@@ -42,8 +42,7 @@ std::string SearchOptions::validate() const {
   if (!(budget_seconds > 0 && budget_seconds < 1e7)) return "--budget must be positive and below 1e7 s";
   if (!(tolerance > 0 && tolerance < std::numbers::pi)) return "--tolerance must lie in (0, pi) rad";
   if (threads < 0) return "--threads must be 0 (all cores) or more";
-  if (const std::string why = evaluation.validate(); !why.empty()) return why;
-  return refinement.validate();
+  return evaluation.validate();
 }
 
 TaskSelection search_selection(int index, std::uint64_t seed) {
@@ -95,16 +94,7 @@ SearchResult search_generator(trajectory::Joint joint, const trajectory::Fourier
   result.ranked = rank_candidates(metrics, options.evaluation.ranking);
   if (!result.ranked.empty()) {
     const PooledCandidate& best = result.pool[result.ranked.front()];
-    ChosenGenerator chosen{joint, best.candidate.linkage, result.trials[best.trial].spec, best.metrics, std::nullopt, false};
-    if (options.refine && best.metrics.crank_fully_rotates) {
-      const RefinementResult r = refine_generator(chosen.linkage, chosen.spec, options.refinement);
-      log_line(options, "refinement: structural error %.4g -> %.4g rad (%d of %d moves kept)", r.before.structural_error,
-               r.after.structural_error, r.moves_kept, r.moves_tried);
-      chosen.before_refinement = r.before;
-      chosen.linkage = r.linkage;
-      chosen.spec = r.spec;
-      chosen.metrics = r.after;
-    }
+    ChosenGenerator chosen{joint, best.candidate.linkage, result.trials[best.trial].spec, best.metrics, false};
     chosen.meets_target = meets(chosen.metrics, options);
     result.chosen = chosen;
   }

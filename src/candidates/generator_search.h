@@ -1,7 +1,7 @@
 #pragma once
 // From a joint function to a chosen generator (docs/candidates.md, "The sweep"): task-position sets with
 // seeded phases and spacings, each synthesized from the generic set and its candidates analysed, pooled,
-// until a candidate meets the target or the budget ends; then the best refined by continuation.
+// until a candidate meets the target or the budget ends.
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "candidates/evaluation.h"
-#include "candidates/refinement.h"
 #include "synthesis/generic_set.h"
 #include "synthesis/synthesize.h"
 
@@ -21,9 +20,7 @@ struct SearchOptions {
   std::uint64_t seed = 1;         // the phases of the sets after the first two
   double tolerance = 0.02;        // radians: a usable generator with this structural error meets the target
   int threads = 0;
-  bool refine = true;
   EvaluationOptions evaluation;
-  RefinementOptions refinement;
   // Called when a set starts (index, sets) and with each stage's line of progress text.
   std::function<void(const std::string&)> log;
   std::string validate() const;
@@ -52,7 +49,6 @@ struct ChosenGenerator {
   mechanism::Linkage linkage;
   TaskSpec spec;            // phi_start, psi_start, target and the task positions it was made for
   CandidateMetrics metrics;
-  std::optional<CandidateMetrics> before_refinement;
   bool meets_target = false;
 };
 

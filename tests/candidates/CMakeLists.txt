@@ -4,4 +4,5 @@ sixbar_test(candidates_test
     task_selection_test.cc
     candidate_set_test.cc
     evaluation_test.cc
+    generator_search_test.cc
   DEPS sixbar_candidates)

@@ -1,0 +1,59 @@
+#include "candidates/generator_search.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "candidates_test_support.h"
+#include "mechanism/synthesis_system.h"
+
+namespace sixbar::candidates {
+namespace {
+
+// A synthesizer that knows one answer: the planted linkage, returned when the task positions asked for are
+// its own (to the fit's accuracy), among linkages of no task at all.
+Synthesizer planted_synthesizer(const testing::PlantedDesign& d) {
+  return [d](const mechanism::TaskPositions& tasks) {
+    synthesis::SynthesisResult r;
+    double off = 0;
+    for (int j = 0; j < mechanism::kTaskPositions; ++j)
+      off = std::max({off, std::abs(tasks.phi[j] - d.spec.tasks.phi[j]), std::abs(tasks.psi[j] - d.spec.tasks.psi[j])});
+    if (off < 1e-8) r.linkages.push_back({d.linkage});
+    std::mt19937_64 rng(3);
+    for (int i = 0; i < 4; ++i) r.linkages.push_back({mechanism::random_linkage(rng)});
+    return r;
+  };
+}
+
+TEST(GeneratorSearch, APlantedFunctionGivesAGeneratorAtRoundOff) {
+  const auto d = testing::planted_design(2026);
+  SearchOptions o;
+  o.sets = 3;
+  o.tolerance = 1e-6;
+  o.threads = 2;
+  const SearchResult r = search_generator(trajectory::Joint::B, d.spec.target, planted_synthesizer(d), o);
+  ASSERT_TRUE(r.chosen.has_value());
+  EXPECT_TRUE(r.chosen->meets_target);
+  EXPECT_EQ(r.trials.size(), 1u);  // the first set met the target: the sweep stopped
+  EXPECT_EQ(r.chosen->metrics.k, 11);
+  EXPECT_LT(r.chosen->metrics.structural_error, 1e-8);
+  EXPECT_EQ(r.chosen->joint, trajectory::Joint::B);
+  EXPECT_LT(mechanism::relative_residual(r.chosen->linkage.unknowns(), mechanism::task_parameters(r.chosen->spec.tasks)), 1e-10);
+}
+
+TEST(GeneratorSearch, SetsAreSeededAndReproducible) {
+  EXPECT_EQ(search_selection(0, 1).spacing, Spacing::equal);
+  EXPECT_EQ(search_selection(1, 1).spacing, Spacing::arclength);
+  EXPECT_EQ(search_selection(0, 9).phi_start, 0.0);
+  EXPECT_EQ(search_selection(5, 4).phi_start, search_selection(5, 4).phi_start);
+  EXPECT_NE(search_selection(5, 4).phi_start, search_selection(5, 5).phi_start);
+  SearchOptions o;
+  o.budget_seconds = -1;
+  EXPECT_NE(o.validate(), "");
+  o.budget_seconds = 10;
+  o.tolerance = 0;
+  EXPECT_NE(o.validate().find("tolerance"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sixbar::candidates
