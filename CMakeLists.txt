@@ -27,6 +27,7 @@ add_subdirectory(src/homotopy)
 add_subdirectory(src/validation)
 add_subdirectory(src/mechanism)
 add_subdirectory(src/synthesis)
+add_subdirectory(src/device)
 add_subdirectory(src/parallel)
 add_subdirectory(src/app)
 
