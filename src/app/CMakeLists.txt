@@ -10,9 +10,11 @@ add_executable(sixbar
   analyze_command.cc
   verify_command.cc
   mpi_context.cc
+  device_command.cc
+  simulate_command.cc
 )
 target_include_directories(sixbar PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(sixbar PRIVATE CLI11::CLI11 sixbar_io sixbar_trajectory sixbar_kinematics sixbar_homotopy sixbar_synthesis sixbar_mechanism sixbar_parallel)
+target_link_libraries(sixbar PRIVATE CLI11::CLI11 sixbar_io sixbar_trajectory sixbar_kinematics sixbar_homotopy sixbar_synthesis sixbar_mechanism sixbar_parallel sixbar_device sixbar_device_io)
 target_compile_definitions(sixbar PRIVATE
   SIXBAR_VERSION="${PROJECT_VERSION}" SIXBAR_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 sixbar_configure_target(sixbar)

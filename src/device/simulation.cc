@@ -109,6 +109,12 @@ double joint_angle(const GeneratorUnit& unit, double psi) {
   return unit.psi_start + unit.transmission.sign * unit.transmission.ratio * psi;
 }
 
+mechanism::PlacedLinkage generator_pose(const GeneratorUnit& unit, const GeneratorSample& sample) {
+  const mechanism::Configuration& c = sample.configuration;
+  const mechanism::Linkage m = mechanism::moved(unit.linkage, std::polar(1.0, sample.phi), c.R, c.S);  // eq. 27-28
+  return mechanism::place(m, unit.world());
+}
+
 double distance_to_closed_path(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& path) {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < path.size(); ++k) {

@@ -93,6 +93,9 @@ SimulationResult simulate(const Device& device, const SimulationTarget& target, 
 // The joint angle of a unit for the output rotation psi: psi_start + sign ratio psi (the transmission).
 double joint_angle(const GeneratorUnit& unit, double psi);
 
+// The joints of a generator in a simulated configuration, placed in its layer (motion's units), for drawings.
+mechanism::PlacedLinkage generator_pose(const GeneratorUnit& unit, const GeneratorSample& sample);
+
 // The distance from p to the closed polygon through the points.
 double distance_to_closed_path(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& path);
 

@@ -19,3 +19,7 @@ sixbar_test(verify_cli_test
   SOURCES verify_cli_test.cc
   DEPS sixbar_synthesis nlohmann_json::nlohmann_json)
 add_dependencies(verify_cli_test sixbar)
+sixbar_test(device_cli_test
+  SOURCES device_cli_test.cc
+  DEPS sixbar_device_io sixbar_device nlohmann_json::nlohmann_json)
+add_dependencies(device_cli_test sixbar)

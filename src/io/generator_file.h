@@ -1,0 +1,50 @@
+#pragma once
+// The generator file (JSON, docs/generator-file.md): one chosen Stephenson II function generator for one
+// joint of the chain, with its target function, task positions and analysis. What `sixbar generator`
+// writes and `sixbar device` reads. Reading refuses unknown keys, missing keys and non-finite numbers,
+// naming the file and the key; geometric degeneracy is checked by the mechanism library.
+#include <filesystem>
+#include <string>
+
+#include "io/json_file.h"
+#include "io/linkage_file.h"
+#include "trajectory/fourier_series.h"
+#include "trajectory/joint_functions.h"
+
+namespace sixbar::io {
+
+inline constexpr const char* kGeneratorFormat = "sixbar-generator/1";
+
+struct GeneratorDefects {
+  bool circuit = false, branch = false, order = false;
+  int unreached = 0;
+};
+
+struct GeneratorFile {
+  trajectory::Joint joint = trajectory::Joint::A;
+  LinkageJoints linkage;  // A = 0, B = 1, initial configuration = task position 0
+  double phi_start = 0, psi_start = 0;
+  trajectory::FourierSeries target;
+  TaskList tasks;
+  bool crank_fully_rotates = false;
+  int k = 0;
+  GeneratorDefects defects;
+  double structural_error = 0, structural_error_at_tasks = 0;
+  double transmission_min = 0, transmission_max = 0;  // radians
+  double link_length_ratio = 0;
+};
+
+GeneratorFile parse_generator(const Json& json, const std::string& origin);
+GeneratorFile read_generator_file(const std::filesystem::path& path);
+
+Json generator_to_json(const GeneratorFile& generator);
+void write_generator_file(const std::filesystem::path& path, const GeneratorFile& generator);
+
+// The schema of one joint of functions.json, {"order", "constant", "cos", "sin"}, for files that embed one.
+trajectory::FourierSeries parse_fourier_series(const Json& json, const std::string& where);
+Json fourier_series_to_json(const trajectory::FourierSeries& f);
+
+// Throws InputError("WHERE: unknown field 'KEY'") for a key of `object` not in `known`.
+void refuse_unknown_keys(const Json& object, std::initializer_list<const char*> known, const std::string& where);
+
+}  // namespace sixbar::io
