@@ -14,6 +14,9 @@ Json fourier_series_to_json(const trajectory::FourierSeries& f) {
 
 trajectory::FourierSeries parse_fourier_series(const Json& f, const std::string& where) {
   if (!f.is_object()) throw InputError(where + ": expected an object {\"order\", \"constant\", \"cos\", \"sin\"}");
+  for (const auto& [key, value] : f.items())
+    if (key != "order" && key != "constant" && key != "cos" && key != "sin")
+      throw InputError(where + ": unknown field '" + key + "'");
   const int order = require_integer(f, "order", where);
   if (order < 0) throw InputError(where + ".order: must be >= 0, found " + std::to_string(order));
   const double constant = require_number(f, "constant", where);
