@@ -14,6 +14,7 @@ add_executable(sixbar
   tasks_command.cc
   candidates_command.cc
   candidate_figures.cc
+  generator_command.cc
   device_command.cc
   simulate_command.cc
 )
