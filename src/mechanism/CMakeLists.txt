@@ -8,6 +8,8 @@ sixbar_library(mechanism
     task_positions.cc
     position_analysis.cc
     crank_turn.cc
+    sextic_family.cc
+    real_configuration.cc
     function_analysis.cc
     newton.cc
     planting.cc

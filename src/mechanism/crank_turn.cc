@@ -7,6 +7,10 @@
 #include <numbers>
 #include <numeric>
 
+#include "mechanism/real_configuration.h"
+#include "mechanism/sextic_family.h"
+#include "mechanism/stephenson_equations.h"
+
 namespace sixbar::mechanism {
 
 namespace {
@@ -15,20 +19,24 @@ constexpr double kTwoPi = 2 * std::numbers::pi;
 constexpr int kSlots = 6;
 
 using Slots = std::array<Configuration, kSlots>;
+using Roots = std::array<Complex, kSlots>;
+
+bool finite(Complex z) { return std::isfinite(z.real()) && std::isfinite(z.imag()); }
 
 // Distance on the Riemann sphere, so that roots near S = 0 or at infinity (a degree drop) match sanely.
+// (sqrt of norm rather than std::abs: hypot's care for overflow costs a third of the trace.)
 double chordal(Complex z, Complex w) {
-  const bool zi = !std::isfinite(std::abs(z)), wi = !std::isfinite(std::abs(w));
+  const bool zi = !finite(z), wi = !finite(w);
   if (zi && wi) return 0;
   if (zi) return 1 / std::sqrt(1 + std::norm(w));
   if (wi) return 1 / std::sqrt(1 + std::norm(z));
-  return std::abs(z - w) / std::sqrt((1 + std::norm(z)) * (1 + std::norm(w)));
+  return std::sqrt(std::norm(z - w) / ((1 + std::norm(z)) * (1 + std::norm(w))));
 }
 
 // Configurations are compared on S and R together, so that two branches that cross in psi (the same S,
 // different coupler angles) pass through each other instead of swapping.
 double configuration_distance(const Configuration& a, const Configuration& b) {
-  const double dr = std::isfinite(std::abs(a.R)) && std::isfinite(std::abs(b.R)) ? chordal(a.R, b.R) : 0.0;
+  const double dr = finite(a.R) && finite(b.R) ? chordal(a.R, b.R) : 0.0;
   return chordal(a.S, b.S) + dr;
 }
 
@@ -52,16 +60,30 @@ std::array<int, kSlots> best_matching(const Slots& from, const Slots& to, double
   for (int i = 0; i < kSlots; ++i)
     for (int k = 0; k < kSlots; ++k) cost[i][k] = configuration_distance(from[i], to[k]);
   std::array<int, kSlots> perm, best;
+  // Where every row's nearest column is a different one, that assignment is optimal (the sum of the row
+  // minima bounds every permutation's cost from below): no search.
+  std::array<bool, kSlots> column_used{};
+  bool distinct = true;
+  for (int i = 0; i < kSlots && distinct; ++i) {
+    int k_min = 0;
+    for (int k = 1; k < kSlots; ++k)
+      if (cost[i][k] < cost[i][k_min]) k_min = k;
+    distinct = !column_used[k_min];
+    column_used[k_min] = true;
+    best[i] = k_min;
+  }
   std::iota(perm.begin(), perm.end(), 0);
-  double best_cost = std::numeric_limits<double>::infinity();
-  do {
-    double c = 0;
-    for (int i = 0; i < kSlots && c < best_cost; ++i) c += cost[i][perm[i]];
-    if (c < best_cost) {
-      best_cost = c;
-      best = perm;
-    }
-  } while (std::next_permutation(perm.begin(), perm.end()));
+  double best_cost = distinct ? -1.0 : std::numeric_limits<double>::infinity();
+  if (!distinct) {
+    do {
+      double c = 0;
+      for (int i = 0; i < kSlots && c < best_cost; ++i) c += cost[i][perm[i]];
+      if (c < best_cost) {
+        best_cost = c;
+        best = perm;
+      }
+    } while (std::next_permutation(perm.begin(), perm.end()));
+  }
   // Only moves that involve a real configuration matter: two complex roots trading places changes nothing.
   double worst = 0;
   for (int i = 0; i < kSlots; ++i)
@@ -111,39 +133,212 @@ double wrap_angle(double angle) {
   return a;
 }
 
-CrankTurn trace_crank_turn(const Linkage& linkage, const CrankTurnOptions& options) {
-  const PositionOptions& po = options.positions;
-  std::vector<double> phis{0.0};
-  std::vector<Slots> slots{solve_slots(linkage, 0.0, po)};
+namespace {
+
+// The samples of a crank turn: slot i at phis[k] continues slot i at phis[k - 1].
+struct Trace {
+  std::vector<double> phis;
+  std::vector<Slots> slots;
   std::array<int, kSlots> wrap{};  // slot i at phi = 2 pi is slot wrap[i] at phi = 0
+  bool complete = true;
+  int solves = 0;
+};
+
+// The reference solver: companion eigenvalues at every crank angle, in no particular order.
+struct ReferenceSolver {
+  const Linkage& linkage;
+  const PositionOptions& options;
+  Slots start(double phi) { return solve_slots(linkage, phi, options); }
+  Slots solve(double phi, const Roots& /*start*/, bool* in_order) {
+    *in_order = false;
+    return solve_slots(linkage, phi, options);
+  }
+};
+
+// The tracked solver (CrankTurnMethod::tracked): roots continued from a nearby crank angle, in its order.
+class TrackedSolver {
+ public:
+  TrackedSolver(const Linkage& linkage, const CrankTurnOptions& options)
+      : linkage_(linkage), family_(linkage), options_(options) {}
+
+  Slots start(double phi) {
+    bool in_order = false;
+    return solve(phi, Roots{}, &in_order);
+  }
+
+  // Aberth's iteration from `start` keeps its order (*in_order); eigenvalues otherwise.
+  Slots solve(double phi, const Roots& start, bool* in_order) {
+    const Sextic p = family_.at(phi);
+    Roots z = start;
+    bool all_finite = true;
+    for (int i = 0; i < kSlots; ++i) all_finite = all_finite && finite(z[i]) && z[i] != Complex(0.0);
+    double largest = 0;
+    for (const Complex& c : p.c) largest = std::max(largest, std::norm(c));
+    const double floor = options_.positions.leading_tolerance * options_.positions.leading_tolerance * largest;
+    *in_order = all_finite && std::norm(p.c[6]) > floor && std::norm(p.c[0]) > floor &&
+                aberth_roots(p, z, 24, 1e-12);  // real roots are then refined on the loop equations
+    if (!*in_order) {
+      z.fill(Complex(std::numeric_limits<double>::infinity(), 0));
+      sextic_roots(p, z, options_.positions);
+    }
+    return classify(phi, z);
+  }
+
+ private:
+  // Roots far from |S| = 1 are complex. The others, nearest to the circle first, are refined on the loop
+  // equations from each pairing of the two dyads' coupler rotations, best first; a root is real when one
+  // converges close to it to a configuration no earlier root took (two roots at a crossing share psi and
+  // take the two coupler angles).
+  Slots classify(double phi, const std::array<Complex, kSlots>& z) const {
+    const Complex Q = std::polar(1.0, phi);
+    Slots s;
+    std::array<int, kSlots> order{};
+    std::array<double, kSlots> off{};
+    int candidates = 0;
+    for (int i = 0; i < kSlots; ++i) {
+      s[i] = Configuration{};
+      s[i].S = z[i];
+      if (!finite(z[i])) {
+        s[i].S = Complex(std::numeric_limits<double>::infinity(), 0);
+        continue;
+      }
+      off[i] = std::abs(std::sqrt(std::norm(z[i])) - 1.0);
+      if (off[i] <= options_.candidate_tolerance) order[candidates++] = i;
+      else s[i] = complex_configuration(Q, z[i]);
+    }
+    for (int c = 1; c < candidates; ++c)  // insertion sort by distance from the circle
+      for (int k = c; k > 0 && off[order[k]] < off[order[k - 1]]; --k) std::swap(order[k], order[k - 1]);
+    std::array<Complex, kSlots> taken_S{}, taken_R{};
+    int taken = 0;
+    for (int c = 0; c < candidates; ++c) {
+      const int i = order[c];
+      const Complex S0 = z[i] / (1.0 + off[i] * (std::norm(z[i]) > 1 ? 1.0 : -1.0));  // onto the circle
+      const double reach = 4 * off[i] + 1e-4;  // how far the refinement may move psi
+      const auto r = dyad_rotations(linkage_, Q, S0);
+      // The four pairings (one rotation of each dyad), nearest pair first.
+      std::array<std::pair<double, Complex>, 4> pairings;
+      for (int u = 0; u < 2; ++u)
+        for (int v = 0; v < 2; ++v) {
+          const Complex mean = r[u] + r[2 + v];
+          pairings[2 * u + v] = {std::norm(r[u] - r[2 + v]), mean / std::sqrt(std::norm(mean))};
+        }
+      for (int m = 1; m < 4; ++m)
+        for (int k = m; k > 0 && pairings[k].first < pairings[k - 1].first; --k) std::swap(pairings[k], pairings[k - 1]);
+      bool real = false;
+      for (const auto& pairing : pairings) {
+        if (!std::isfinite(pairing.first) || !finite(pairing.second)) continue;
+        const RealConfigurationResult q = refine_real_configuration(linkage_, Q, S0, pairing.second);
+        if (!q.converged || std::norm(q.S - S0) > reach * reach) continue;
+        bool duplicate = false;
+        for (int t = 0; t < taken; ++t)
+          duplicate = duplicate || std::norm(q.S - taken_S[t]) + std::norm(q.R - taken_R[t]) < 1e-16;
+        if (duplicate) continue;
+        taken_S[taken] = q.S;
+        taken_R[taken++] = q.R;
+        s[i] = real_configuration(linkage_, Q, q.S, q.R);
+        real = true;
+        break;
+      }
+      if (!real) s[i] = complex_configuration(Q, z[i]);
+    }
+    return s;
+  }
+
+  // A complex configuration: R = N / Delta (eq. 38) for the matching; T and U are not needed.
+  Configuration complex_configuration(Complex Q, Complex S) const {
+    const auto e = equation_parts(x_.data(), Q, S, std::conj(Q), 1.0 / S);
+    Configuration c;
+    c.S = S;
+    c.R = e.N / e.Delta;
+    return c;
+  }
+
+  const Linkage& linkage_;
+  const Unknowns x_ = linkage_.unknowns();
+  SexticFamily family_;
+  const CrankTurnOptions& options_;
+};
+
+// Starting roots at phi on the line through the roots of two samples (slot by slot; b's where a root is
+// infinite): the continued roots then start O(h^2) rather than O(h) from the new ones.
+Roots predict(const Slots& a, double phi_a, const Slots& b, double phi_b, double phi) {
+  Roots z;
+  const double w = phi_b != phi_a ? (phi - phi_b) / (phi_b - phi_a) : 0.0;
+  for (int i = 0; i < kSlots; ++i) {
+    z[i] = b[i].S;
+    if (finite(a[i].S) && finite(b[i].S)) z[i] += w * (b[i].S - a[i].S);
+  }
+  return z;
+}
+
+// The largest move of a root involving a real configuration when `next` continues `from` slot by slot.
+double identity_move(const Slots& from, const Slots& next) {
+  double worst = 0;
+  for (int i = 0; i < kSlots; ++i)
+    if (from[i].is_real || next[i].is_real) worst = std::max(worst, configuration_distance(from[i], next[i]));
+  return worst;
+}
+
+// The adaptive grid over [0, 2 pi] (docs/mechanism.md): a step is halved while some root involving a real
+// configuration moves more than match_ratio of the smallest distance between roots. Where the solver kept
+// the order and that test passes, the order is the least-distance assignment (every root is nearer its own
+// continuation than any other), so the 720 permutations are searched only where it fails.
+template <class Solver>
+Trace sample_turn(Solver& solver, const CrankTurnOptions& options) {
+  Trace t;
+  t.phis.reserve(std::size_t(2 * options.steps));
+  t.slots.reserve(std::size_t(2 * options.steps));
+  t.phis.push_back(0.0);
+  t.slots.push_back(solver.start(0.0));
+  t.solves = 1;
   const double base = kTwoPi / options.steps;
   double h = base;
-  int solves = 1;
-  while (phis.back() < kTwoPi) {
-    const double phi = phis.back();
+  double from_separation = min_separation(t.slots.back());
+  while (t.phis.back() < kTwoPi) {
+    if (t.solves >= options.max_solves) {
+      t.complete = false;
+      break;
+    }
+    const double phi = t.phis.back();
     const bool last = phi + h >= kTwoPi - 1e-14;
     const double next_phi = last ? kTwoPi : phi + h;
-    Slots next = last ? slots.front() : solve_slots(linkage, next_phi, po);
-    if (!last) ++solves;
-    double move = 0;
-    const auto perm = best_matching(slots.back(), next, &move);
-    const double separation = std::min(min_separation(slots.back()), min_separation(next));
-    if (move > options.match_ratio * separation && h > options.min_step) {
+    bool in_order = false;
+    const Slots& from = t.slots.back();
+    const std::size_t n = t.slots.size();
+    const Roots start = n >= 2 ? predict(t.slots[n - 2], t.phis[n - 2], from, phi, next_phi)
+                               : predict(from, phi, from, phi, next_phi);
+    Slots next = last ? t.slots.front() : solver.solve(next_phi, start, &in_order);
+    if (!last) ++t.solves;
+    const double next_separation = min_separation(next);
+    const double separation = std::min(from_separation, next_separation);
+    const bool refine = h > options.min_step;
+    std::array<int, kSlots> perm;
+    std::iota(perm.begin(), perm.end(), 0);
+    double move = in_order ? identity_move(from, next) : 0.0;
+    if (!in_order || move > options.match_ratio * separation) perm = best_matching(from, next, &move);
+    if (move > options.match_ratio * separation && refine) {
       h = std::max(h / 2, options.min_step);
       continue;
     }
     Slots ordered;
     for (int i = 0; i < kSlots; ++i) ordered[i] = next[perm[i]];
-    if (last) wrap = perm;
-    phis.push_back(next_phi);
-    slots.push_back(ordered);
+    if (last) t.wrap = perm;
+    t.phis.push_back(next_phi);
+    t.slots.push_back(ordered);
+    from_separation = next_separation;
     h = std::min(2 * h, base);
   }
-  const int L = int(phis.size()) - 1;
+  return t;
+}
 
-  // Turning points: intervals where the real flags change, located by bisection on the real count.
-  CrankTurn turn;
-  std::vector<TurningRecord> records;
+// Turning points: intervals where the real flags change, located by bisection on the real count.
+template <class Solver>
+void locate_turning_points(Solver& solver, const CrankTurnOptions& options, Trace& t, CrankTurn& turn,
+                           std::vector<TurningRecord>& records) {
+  const int L = int(t.phis.size()) - 1;
+  const auto& phis = t.phis;
+  const auto& slots = t.slots;
+  bool in_order = false;
   for (int k = 0; k < L; ++k) {
     std::vector<int> dying, born;
     for (int i = 0; i < kSlots; ++i) {
@@ -167,25 +362,26 @@ CrankTurn trace_crank_turn(const Linkage& linkage, const CrankTurnOptions& optio
         group->erase(group->begin() + std::ptrdiff_t(ba));
         double lo = phis[k], hi = phis[k + 1];
         const int count_lo = real_count(slots[k]);
-        while (hi - lo > options.turning_tolerance) {
+        // Past the cap the interval itself stands for the turning point.
+        while (hi - lo > options.turning_tolerance && t.solves < options.max_solves) {
           const double mid = 0.5 * (lo + hi);
-          ++solves;
-          if (solve_positions(linkage, mid, po).real_count() == count_lo) lo = mid; else hi = mid;
+          ++t.solves;
+          const Roots start = predict(slots[k], phis[k], slots[k + 1], phis[k + 1], mid);
+          if (real_count(solver.solve(mid, start, &in_order)) == count_lo) lo = mid; else hi = mid;
         }
         const double phi_star = real_left ? lo : hi;
         TurningPoint tp;
         tp.phi = std::fmod(phi_star, kTwoPi);
-        tp.psi = std::arg(real_side[a].S + real_side[b].S);  // the midpoint of the meeting roots
-        // Refine with the sextic at the real side of the bisection interval.
-        const Positions at = solve_positions(linkage, phi_star, po);
-        ++solves;
+        // psi: the midpoint of the meeting roots, from the positions at the real side of the interval.
+        const Slots at = solver.solve(phi_star, predict(slots[k], phis[k], slots[k + 1], phis[k + 1], phi_star),
+                                      &in_order);
+        ++t.solves;
         double da = 1e300, db = 1e300;
         Complex sa = real_side[a].S, sb = real_side[b].S;
-        for (int r = 0; r < at.count; ++r) {
-          if (!at.configurations[r].is_real) continue;
-          const Complex s = at.configurations[r].S;
-          if (std::abs(s - real_side[a].S) < da) da = std::abs(s - real_side[a].S), sa = s;
-          if (std::abs(s - real_side[b].S) < db) db = std::abs(s - real_side[b].S), sb = s;
+        for (const Configuration& c : at) {
+          if (!c.is_real) continue;
+          if (std::abs(c.S - real_side[a].S) < da) da = std::abs(c.S - real_side[a].S), sa = c.S;
+          if (std::abs(c.S - real_side[b].S) < db) db = std::abs(c.S - real_side[b].S), sb = c.S;
         }
         tp.psi = std::arg(sa + sb);
         turn.turning_points.push_back(tp);
@@ -193,6 +389,41 @@ CrankTurn trace_crank_turn(const Linkage& linkage, const CrankTurnOptions& optio
       }
     }
   }
+}
+
+CrankTurn assemble_turn(const Linkage& linkage, const Trace& t, CrankTurn turn,
+                        const std::vector<TurningRecord>& records);
+
+}  // namespace
+
+CrankTurn trace_crank_turn(const Linkage& linkage, const CrankTurnOptions& options) {
+  CrankTurn turn;
+  std::vector<TurningRecord> records;
+  Trace t;
+  if (options.method == CrankTurnMethod::reference) {
+    ReferenceSolver solver{linkage, options.positions};
+    t = sample_turn(solver, options);
+    locate_turning_points(solver, options, t, turn, records);
+  } else {
+    TrackedSolver solver(linkage, options);
+    t = sample_turn(solver, options);
+    locate_turning_points(solver, options, t, turn, records);
+  }
+  turn.status = t.complete ? TraceStatus::complete : TraceStatus::cut_at_max_solves;
+  turn.traced_to = t.phis.back();
+  turn.samples = t.solves;
+  return assemble_turn(linkage, t, std::move(turn), records);
+}
+
+namespace {
+
+// Segments (runs of real samples in one slot) chained into branches, and branches joined into circuits.
+CrankTurn assemble_turn(const Linkage& linkage, const Trace& trace, CrankTurn turn,
+                        const std::vector<TurningRecord>& records) {
+  const auto& phis = trace.phis;
+  const auto& slots = trace.slots;
+  const auto& wrap = trace.wrap;
+  const int L = int(phis.size()) - 1;
   auto record_for = [&](int interval, int slot) {
     for (std::size_t r = 0; r < records.size(); ++r)
       if (records[r].interval == interval && (records[r].slot_a == slot || records[r].slot_b == slot))
@@ -221,7 +452,7 @@ CrankTurn trace_crank_turn(const Linkage& linkage, const CrankTurnOptions& optio
     }
   }
   for (auto& s : segments) {
-    if (s.k1 != L) continue;
+    if (s.k1 != L || !trace.complete) continue;
     for (std::size_t t = 0; t < segments.size(); ++t)
       if (segments[t].slot == wrap[s.slot] && segments[t].k0 == 0) {
         s.next = int(t);
@@ -286,6 +517,12 @@ CrankTurn trace_crank_turn(const Linkage& linkage, const CrankTurnOptions& optio
     if (!used[s] && !segments[s].has_prev) build(int(s), false);
   for (std::size_t s = 0; s < segments.size(); ++s)
     if (!used[s]) build(int(s), true);
+  // A canonical order, independent of how roots were numbered: by the first crank angle, then (branches
+  // born at one turning point) by the first psi past it.
+  std::sort(turn.branches.begin(), turn.branches.end(), [](const Branch& u, const Branch& v) {
+    if (u.phi.front() != v.phi.front()) return u.phi.front() < v.phi.front();
+    return u.psi[std::min<std::size_t>(1, u.psi.size() - 1)] < v.psi[std::min<std::size_t>(1, v.psi.size() - 1)];
+  });
 
   // Circuits: branches sharing a turning point.
   const int nb = int(turn.branches.size());
@@ -306,9 +543,10 @@ CrankTurn trace_crank_turn(const Linkage& linkage, const CrankTurnOptions& optio
     if (circuit_of[r] < 0) circuit_of[r] = turn.num_circuits++;
     turn.branches[u].circuit = circuit_of[r];
   }
-  turn.samples = solves;
   return turn;
 }
+
+}  // namespace
 
 namespace {
 

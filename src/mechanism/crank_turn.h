@@ -15,13 +15,34 @@
 
 namespace sixbar::mechanism {
 
+// How the positions are found at each crank angle.
+enum class CrankTurnMethod {
+  // The sextic from its Laurent form in Q (sextic_family.h), its roots continued from the previous crank
+  // angle by Aberth's iteration, real configurations refined on the loop equations (real_configuration.h)
+  // so that crossing branches keep their coupler angles; eigenvalues only to start or where Aberth fails.
+  tracked,
+  // The first implementation, kept to check the tracked one against: companion-matrix eigenvalues at every
+  // crank angle, the 720-permutation assignment at every step, real = within real_tolerance of |S| = 1.
+  reference,
+};
+
 struct CrankTurnOptions {
+  CrankTurnMethod method = CrankTurnMethod::tracked;
   int steps = 720;                // largest step 2 pi / steps
   double min_step = 1e-9;         // the adaptive step never goes below this (radians)
   double match_ratio = 0.25;      // a step is accepted when every root moves less than this fraction of
                                   // the smallest distance between two roots (chordal metric)
   double turning_tolerance = 1e-12;  // bisection width for turning points (radians)
+  // Tracked: roots within this of |S| = 1 are tried as real configurations by Newton on the loop
+  // equations (a double root at a crossing splits off the circle by ~sqrt(round-off)).
+  double candidate_tolerance = 1e-4;
+  int max_solves = 20000;  // hard cap on position solves; a typical linkage needs 800-2,000
   PositionOptions positions;
+};
+
+enum class TraceStatus {
+  complete,         // phi went round the full turn
+  cut_at_max_solves,  // the cap on solves was reached at CrankTurn::traced_to: the rest of the turn is missing
 };
 
 struct TurningPoint {
@@ -45,6 +66,8 @@ struct CrankTurn {
   std::vector<TurningPoint> turning_points;
   int num_circuits = 0;
   int samples = 0;  // crank angles at which the sextic was solved
+  TraceStatus status = TraceStatus::complete;
+  double traced_to = 0;  // 2 pi when complete; where the trace was cut otherwise (branches end there, open)
 };
 
 CrankTurn trace_crank_turn(const Linkage& linkage, const CrankTurnOptions& options = {});

@@ -83,29 +83,25 @@ double loop_residual(const Linkage& l, double phi, const Configuration& k) {
   return std::max(std::abs(loop1), std::abs(loop2));  // paper eq. 27-28
 }
 
-Positions solve_positions(const Linkage& linkage, double phi, const PositionOptions& options) {
-  const Sextic p = position_sextic(linkage, phi);
+int sextic_roots(const Sextic& p, std::array<Complex, 6>& roots, const PositionOptions& options) {
   double largest = 0;
   for (const Complex& c : p.c) largest = std::max(largest, std::abs(c));
-  Positions out;
-  if (!(largest > 0) || !std::isfinite(largest)) return out;
+  if (!(largest > 0) || !std::isfinite(largest)) return 0;
   int degree = 6;
   while (degree > 0 && std::abs(p.c[degree]) <= options.leading_tolerance * largest) --degree;
   int low = 0;  // roots at S = 0 are not configurations
   while (low < degree && std::abs(p.c[low]) <= options.leading_tolerance * largest) ++low;
   const int n = degree - low;
-  if (n <= 0) return out;
+  if (n <= 0) return 0;
 
   Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> companion(n, n);
   companion.setZero();
   for (int r = 1; r < n; ++r) companion(r, r - 1) = 1.0;
   for (int r = 0; r < n; ++r) companion(r, n - 1) = -p.c[low + r] / p.c[degree];
   Eigen::ComplexEigenSolver<decltype(companion)> solver(companion, false);
-  const auto& roots = solver.eigenvalues();
-
-  std::array<Configuration, 6> found{};
+  const auto& eigenvalues = solver.eigenvalues();
   for (int r = 0; r < n; ++r) {
-    Complex S = roots[r];
+    Complex S = eigenvalues[r];
     // Two Newton steps on the sextic itself.
     for (int it = 0; it < 2; ++it) {
       Complex v = p.c[6], dv = 0;
@@ -115,6 +111,20 @@ Positions solve_positions(const Linkage& linkage, double phi, const PositionOpti
       }
       if (dv != Complex(0.0)) S -= v / dv;
     }
+    roots[r] = S;
+  }
+  return n;
+}
+
+Positions solve_positions(const Linkage& linkage, double phi, const PositionOptions& options) {
+  const Sextic p = position_sextic(linkage, phi);
+  Positions out;
+  std::array<Complex, 6> roots{};
+  const int n = sextic_roots(p, roots, options);
+  if (n <= 0) return out;
+  std::array<Configuration, 6> found{};
+  for (int r = 0; r < n; ++r) {
+    Complex S = roots[r];
     if (std::abs(std::abs(S) - 1.0) <= options.real_tolerance) {
       // On the unit circle S^-3 P(S) = E(psi) is real (DESIGN.md §2.5): Newton on psi keeps S on the circle.
       double psi = std::arg(S);

@@ -38,6 +38,11 @@ struct Positions {
   int real_count() const;
 };
 
+// The finite non-zero roots of a sextic (companion-matrix eigenvalues, each polished by two Newton steps
+// on the sextic) into roots[0..n), n returned; coefficients below leading_tolerance times the largest
+// count as zero, so a degree drop loses roots at infinity and a vanishing c[0] roots at S = 0.
+int sextic_roots(const Sextic& p, std::array<Complex, 6>& roots, const PositionOptions& options = {});
+
 // All configurations at crank angle phi, real ones first, each sorted by psi; complex ones after. Real
 // roots are snapped onto the unit circle and polished by Newton's method on E(psi).
 Positions solve_positions(const Linkage& linkage, double phi, const PositionOptions& options = {});
