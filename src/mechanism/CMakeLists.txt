@@ -10,6 +10,7 @@ sixbar_library(mechanism
     crank_turn.cc
     sextic_family.cc
     real_configuration.cc
+    task_interpolant.cc
     function_analysis.cc
     newton.cc
     planting.cc

@@ -590,6 +590,25 @@ double exact_psi(const Linkage& linkage, double phi, double psi_guess, const Pos
   return best;
 }
 
+// psi of branch b at its cumulative phi t (crank angle phi), unwrapped near psi_guess: Newton on the loop
+// equations from the branch's interpolated configuration (real_configuration.h), which stays on the
+// branch where another crosses it; the sextic's nearest real root where Newton does not converge close by.
+double branch_exact_psi(const Branch& b, double t, const Linkage& linkage, double phi, double psi_guess,
+                        const PositionOptions& options) {
+  const int k = bracket(b, t);
+  if (k >= 0) {
+    const double w = (t - b.phi[k]) / std::max(b.phi[k + 1] - b.phi[k], 1e-300);
+    const Complex R = b.configurations[k].R + w * (b.configurations[k + 1].R - b.configurations[k].R);
+    const Complex Q = std::polar(1.0, phi), S0 = std::polar(1.0, psi_guess);
+    if (finite(R) && std::norm(R) > 0) {
+      const RealConfigurationResult q = refine_real_configuration(linkage, Q, S0, R / std::sqrt(std::norm(R)), 12);
+      const double d = wrap_angle(std::arg(q.S) - psi_guess);
+      if (q.converged && std::abs(d) < 1e-3) return psi_guess + d;
+    }
+  }
+  return exact_psi(linkage, phi, psi_guess, options);
+}
+
 }  // namespace
 
 BranchLocation locate(const CrankTurn& turn, const Linkage& linkage, double phi, double psi,
@@ -616,7 +635,7 @@ BranchLocation locate(const CrankTurn& turn, const Linkage& linkage, double phi,
     }
   }
   if (out.branch < 0) return out;
-  const double exact = exact_psi(linkage, phi, out.psi, options);
+  const double exact = branch_exact_psi(turn.branches[out.branch], out.phi, linkage, phi, out.psi, options);
   if (std::isfinite(exact)) out.psi = exact;
   out.psi_error = std::abs(wrap_angle(out.psi - psi));
   return out;
@@ -628,7 +647,7 @@ double branch_psi(const CrankTurn& turn, int branch, const Linkage& linkage, dou
   double t = 0;
   if (!branch_phi(b, phi, &t)) return std::numeric_limits<double>::quiet_NaN();
   const double guess = interpolate_psi(b, t);
-  const double exact = exact_psi(linkage, phi, guess, options);
+  const double exact = branch_exact_psi(b, t, linkage, phi, guess, options);
   return std::isfinite(exact) ? exact : guess;
 }
 

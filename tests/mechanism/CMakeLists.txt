@@ -9,4 +9,5 @@ sixbar_test(mechanism_test
     function_analysis_test.cc
     uneliminated_system_test.cc
     task_space_system_test.cc
+    tracked_turn_test.cc
   DEPS sixbar_mechanism)
