@@ -6,3 +6,7 @@ sixbar_configure_target(bench_mechanism)
 add_executable(formulation_bench formulation_bench.cc)
 target_link_libraries(formulation_bench PRIVATE sixbar_mechanism)
 sixbar_configure_target(formulation_bench)
+# Analyses per second over planted linkages with tasks and a target: reference against tracked crank turn.
+add_executable(analysis_throughput_bench analysis_throughput_bench.cc)
+target_link_libraries(analysis_throughput_bench PRIVATE sixbar_mechanism)
+sixbar_configure_target(analysis_throughput_bench)
