@@ -8,6 +8,9 @@ sixbar_library(mechanism
     task_positions.cc
     position_analysis.cc
     crank_turn.cc
+    sextic_family.cc
+    real_configuration.cc
+    task_interpolant.cc
     function_analysis.cc
     newton.cc
     planting.cc
