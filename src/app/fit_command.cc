@@ -1,4 +1,6 @@
-// `sixbar fit [--motion FILE] [--out DIR]`: a target motion in, Fourier joint functions out (paper §4-6).
+// `sixbar fit [--motion FILE] [--out DIR] [--wrist-angle table|auto]`: a target motion in, Fourier joint
+// functions out (paper §4-6); psi_D from Table 3 or from the wingtip points (docs/kinematics.md).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,12 +15,23 @@
 #include "io/motion_file.h"
 #include "io/svg.h"
 #include "trajectory/joint_function_fit.h"
+#include "trajectory/wrist_angle_fit.h"
 
 namespace sixbar::app {
 namespace {
 
 namespace fs = std::filesystem;
 using trajectory::Joint;
+
+// Where psi_D comes from: the motion's wrist-angle samples (Table 3) or the wingtip points.
+enum class WristAngleSource { kTable, kAuto };
+
+// The psi_D samples drawn and written: Table 3's, or the wingtip least-squares ones of --wrist-angle auto.
+struct WristAngleSamplesUsed {
+  const std::vector<double>* phi;
+  const std::vector<double>* psi_D;
+  const char* label;
+};
 
 constexpr std::size_t kRegeneratedPoints = 720;  // Fig. 3's regenerated path
 constexpr int kCurvePoints = 720;                // Fig. 4's fitted curves
@@ -33,7 +46,7 @@ const std::vector<double>* samples_of(const trajectory::JointSamples& s, Joint j
   return nullptr;
 }
 
-void write_samples_csv(const fs::path& path, const trajectory::Motion& motion,
+void write_samples_csv(const fs::path& path, const WristAngleSamplesUsed& wrist_angle,
                        const trajectory::JointFunctionFit& fit) {
   std::ofstream out(path);
   if (!out) throw io::InputError(path.string() + ": cannot write file");
@@ -41,8 +54,8 @@ void write_samples_csv(const fs::path& path, const trajectory::Motion& motion,
   char line[160];
   for (Joint j : trajectory::kJoints) {
     const std::vector<double>* psi = samples_of(fit.samples, j);
-    const std::vector<double>& phi = psi ? fit.samples.phi : motion.wrist_angle.phi;
-    if (!psi) psi = &motion.wrist_angle.psi_D;
+    const std::vector<double>& phi = psi ? fit.samples.phi : *wrist_angle.phi;
+    if (!psi) psi = wrist_angle.psi_D;
     for (std::size_t k = 0; k < phi.size(); ++k) {
       std::snprintf(line, sizeof line, "%c,%zu,%.9g,%.9g,%.9g\n", trajectory::joint_letter(j), k + 1, phi[k],
                     (*psi)[k], fit.functions[j].value(phi[k]));
@@ -91,7 +104,7 @@ void write_wrist_path_figure(const fs::path& path, const trajectory::Motion& mot
 }
 
 // Fig. 4: each joint's samples and its fitted curve against phi.
-void write_joint_functions_figure(const fs::path& path, const trajectory::Motion& motion,
+void write_joint_functions_figure(const fs::path& path, const WristAngleSamplesUsed& wrist_angle,
                                   const trajectory::JointFunctionFit& fit) {
   io::SvgDocument doc(1000, 760);
   doc.text({500, 20}, "Joint angle samples (black) and Fourier fits (gray) against the crank angle", 14, "middle");
@@ -104,9 +117,9 @@ void write_joint_functions_figure(const fs::path& path, const trajectory::Motion
     chart.x_label = "phi (rad)";
     chart.y_label = std::string("psi_") + letter + " (rad)";
     const std::vector<double>* psi = samples_of(fit.samples, j);
-    const std::vector<double>& phi = psi ? fit.samples.phi : motion.wrist_angle.phi;
-    if (!psi) psi = &motion.wrist_angle.psi_D;
-    io::ChartSeries samples{phi, *psi, j == Joint::D ? "Table 3 samples" : "samples", {"black", 1.0, ""},
+    const std::vector<double>& phi = psi ? fit.samples.phi : *wrist_angle.phi;
+    if (!psi) psi = wrist_angle.psi_D;
+    io::ChartSeries samples{phi, *psi, j == Joint::D ? wrist_angle.label : "samples", {"black", 1.0, ""},
                             true, j == Joint::D ? 2.5 : 1.2};
     io::ChartSeries curve{{}, {}, "Fourier fit", {"#888", 1.8, ""}, false, 2.5};
     for (int i = 0; i <= kCurvePoints; ++i) {
@@ -121,11 +134,69 @@ void write_joint_functions_figure(const fs::path& path, const trajectory::Motion
   doc.save(path);
 }
 
-void run_fit(const std::string& motion_option, const std::string& out_option) {
+// Throws InputError naming the motion file when psi_D cannot be chosen from its wingtip points.
+void throw_if_failed(const trajectory::WristAngleFit& wrist, const std::string& origin) {
+  using Status = trajectory::WristAngleFitStatus;
+  switch (wrist.status) {
+    case Status::kSuccess: return;
+    case Status::kNoWingtip:
+      throw io::InputError(origin + ": wingtip: --wrist-angle auto needs one wingtip point per wrist point");
+    case Status::kJointFitFailed: throw io::InputError(origin + ": the fit of psi_A..psi_C failed");
+    case Status::kUndetermined:
+      throw io::InputError(origin + ": wingtip[" + std::to_string(wrist.bad_point) +
+                           "]: lies on the axis of the wrist joint, so every psi_D is equally near");
+    case Status::kWinds:
+      throw io::InputError(origin + ": wingtip: the nearest psi_D turns a whole revolution over the period");
+    case Status::kFitFailed: throw io::InputError(origin + ": wingtip: the Fourier fit of psi_D failed");
+  }
+}
+
+void print_wingtip_errors(const char* heading, const std::vector<trajectory::WingtipError>& wingtip) {
+  std::printf("  wingtip, psi_D %s: distance to V_i in inches\n", heading);
+  std::printf("     i   phi      out of plane   best rigid   with f_A..f_D\n");
+  double worst = 0;
+  for (std::size_t i = 0; i < wingtip.size(); ++i) {
+    std::printf("    %2zu   %6.3f   %10.3f   %10.3f   %12.3f\n", i + 1, wingtip[i].phi, wingtip[i].out_of_plane,
+                wingtip[i].best_rigid, wingtip[i].fitted);
+    worst = std::max(worst, wingtip[i].fitted);
+  }
+  std::printf("    the chain with f_A..f_D misses the wingtip points by up to %.3f in\n", worst);
+}
+
+void print_summary(const fs::path& motion_path, const trajectory::Motion& motion,
+                   const trajectory::JointFunctionFit& fit, const trajectory::WristAngleFit* wrist) {
+  std::printf("sixbar fit: %s\n", motion_path.string().c_str());
+  std::printf("  wrist points %zu, spacing %g, n = %zu discretized points, branch %s\n", motion.wrist.size(),
+              motion.spacing, fit.samples.points.size(),
+              motion.branch == kinematics::IkBranch::kMinus ? "minus" : "plus");
+  for (Joint j : trajectory::kJoints) {
+    const std::size_t samples = j != Joint::D ? fit.samples.points.size()
+                                : wrist           ? wrist->psi_D.size()
+                                                  : motion.wrist_angle.phi.size();
+    std::printf("  psi_%c: order %d, %zu samples, RMS residual %.6f rad%s\n", trajectory::joint_letter(j),
+                fit.functions[j].order(), samples, fit.rms_residual[static_cast<std::size_t>(j)],
+                j == Joint::D && wrist ? (wrist->interpolates ? " (wingtip least squares; the smoothest series"
+                                                                " through them)"
+                                                              : " (wingtip least squares)")
+                                       : "");
+  }
+}
+
+void run_fit(const std::string& motion_option, const std::string& out_option, WristAngleSource source) {
   const fs::path motion_path = motion_option.empty() ? fs::path(data_path("magpie/motion.json")) : fs::path(motion_option);
   const trajectory::Motion motion = io::read_motion_file(motion_path);
-  const trajectory::JointFunctionFit fit = trajectory::fit_joint_functions(motion);
+  trajectory::JointFunctionFit fit = trajectory::fit_joint_functions(motion);
   io::throw_if_failed(fit, motion, motion_path.string());
+  const auto table_wingtip = trajectory::rigid_wingtip_errors(motion, fit);
+  trajectory::WristAngleFit wrist;
+  WristAngleSamplesUsed used{&motion.wrist_angle.phi, &motion.wrist_angle.psi_D, "Table 3 samples"};
+  if (source == WristAngleSource::kAuto) {
+    wrist = trajectory::fit_wrist_angle_to_wingtip(motion, fit);
+    throw_if_failed(wrist, motion_path.string());
+    fit.functions.psi_D = wrist.series;
+    fit.rms_residual[static_cast<std::size_t>(Joint::D)] = wrist.rms_residual;
+    used = {&wrist.phi, &wrist.psi_D, "nearest to V_i"};
+  }
 
   const fs::path out_dir(out_option);
   std::error_code error;
@@ -136,32 +207,18 @@ void run_fit(const std::string& motion_option, const std::string& out_option) {
   const fs::path functions_path = out_dir / "functions.json", samples_path = out_dir / "samples.csv";
   const fs::path path_figure = out_dir / "wrist_path.svg", joints_figure = out_dir / "joint_functions.svg";
   io::write_functions_file(functions_path, fit.functions);
-  write_samples_csv(samples_path, motion, fit);
+  write_samples_csv(samples_path, used, fit);
   write_wrist_path_figure(path_figure, motion, fit);
-  write_joint_functions_figure(joints_figure, motion, fit);
+  write_joint_functions_figure(joints_figure, used, fit);
 
-  std::printf("sixbar fit: %s\n", motion_path.string().c_str());
-  std::printf("  wrist points %zu, spacing %g, n = %zu discretized points, branch %s\n", motion.wrist.size(),
-              motion.spacing, fit.samples.points.size(),
-              motion.branch == kinematics::IkBranch::kMinus ? "minus" : "plus");
-  for (Joint j : trajectory::kJoints) {
-    const std::size_t samples = j == Joint::D ? motion.wrist_angle.phi.size() : fit.samples.points.size();
-    std::printf("  psi_%c: order %d, %zu samples, RMS residual %.6f rad\n", trajectory::joint_letter(j),
-                fit.functions[j].order(), samples, fit.rms_residual[static_cast<std::size_t>(j)]);
-  }
-  const auto wingtip = trajectory::rigid_wingtip_errors(motion, fit);
-  if (!wingtip.empty()) {
-    std::printf("  wingtip (rigid TRR, l3 = %g; DESIGN.md 2.7): distance to V_i in inches\n", motion.chain.l3);
-    std::printf("     i   phi      out of plane   best rigid   with f_A..f_D\n");
-    double worst = 0;
-    for (std::size_t i = 0; i < wingtip.size(); ++i) {
-      std::printf("    %2zu   %6.3f   %10.3f   %10.3f   %12.3f\n", i + 1, wingtip[i].phi, wingtip[i].out_of_plane,
-                  wingtip[i].best_rigid, wingtip[i].fitted);
-      worst = std::max(worst, wingtip[i].fitted);
-    }
-    std::printf("  the rigid chain misses the wingtip points by up to %.3f in: it keeps the wingtip in the\n"
-                "  wrist's plane through the y-axis; the paper shaped psi_D with a compliant hand wing\n",
-                worst);
+  print_summary(motion_path, motion, fit, source == WristAngleSource::kAuto ? &wrist : nullptr);
+  if (!table_wingtip.empty()) {
+    std::printf("  wingtip (rigid TRR, l3 = %g; docs/kinematics.md)\n", motion.chain.l3);
+    print_wingtip_errors("from Table 3 (the motion's wrist_angle)", table_wingtip);
+    if (source == WristAngleSource::kAuto)
+      print_wingtip_errors("from the wingtip points (--wrist-angle auto)", trajectory::rigid_wingtip_errors(motion, fit));
+    std::printf("  a rigid TRR keeps the wingtip in the wrist's plane through the y-axis, so some V_i are out of\n"
+                "  its reach; the paper shaped psi_D with a compliant hand wing\n");
   }
   std::printf("  wrote %s\n        %s\n        %s\n        %s\n", functions_path.string().c_str(),
               samples_path.string().c_str(), path_figure.string().c_str(), joints_figure.string().c_str());
@@ -173,7 +230,15 @@ const CommandRegistration registration({"fit", 10, [](CLI::App& app) {
   auto out = std::make_shared<std::string>("out/fit");
   command->add_option("--motion", *motion, "motion file (JSON, docs/motion-file.md); default: the built-in magpie");
   command->add_option("--out", *out, "output folder")->capture_default_str();
-  command->callback([motion, out] { run_fit(*motion, *out); });
+  auto wrist_angle = std::make_shared<std::string>("table");
+  command->add_option("--wrist-angle", *wrist_angle,
+                      "psi_D from the motion's wrist_angle samples (table, Table 3) or chosen so that the rigid "
+                      "chain's wingtip comes nearest to the wingtip points (auto)")
+      ->check(CLI::IsMember({"table", "auto"}))
+      ->capture_default_str();
+  command->callback([motion, out, wrist_angle] {
+    run_fit(*motion, *out, *wrist_angle == "auto" ? WristAngleSource::kAuto : WristAngleSource::kTable);
+  });
 }});
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -203,6 +204,83 @@ TEST(FitCli, OutputFolderThatIsAFileIsRefused) {
   const CommandRun run = run_sixbar("fit --out '" + (dir / "taken").string() + "'");
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_TRUE(contains(run.output, "cannot create the output folder")) << run.output;
+}
+
+// The distances printed in the "with f_A..f_D" column after `heading`, one per wingtip point.
+std::vector<double> printed_wingtip_distances(const std::string& output, const std::string& heading) {
+  std::vector<double> distances;
+  std::istringstream lines(output.substr(output.find(heading)));
+  std::string line;
+  std::getline(lines, line);  // the heading
+  std::getline(lines, line);  // the column titles
+  while (std::getline(lines, line)) {
+    std::istringstream fields(line);
+    int i;
+    double phi, out_of_plane, best, fitted;
+    if (!(fields >> i >> phi >> out_of_plane >> best >> fitted)) break;
+    distances.push_back(fitted);
+  }
+  return distances;
+}
+
+TEST(FitCli, WristAngleAutoFitsPsiDToTheWingtipAndPrintsBothChoices) {
+  const fs::path out = scratch("wrist_auto") / "out";
+  const CommandRun run = run_sixbar("fit --wrist-angle auto --out '" + out.string() + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(contains(run.output, "psi_D: order 6, 8 samples")) << run.output;
+  const auto table = printed_wingtip_distances(run.output, "psi_D from Table 3");
+  const auto automatic = printed_wingtip_distances(run.output, "psi_D from the wingtip points");
+  ASSERT_EQ(table.size(), 8u) << run.output;
+  ASSERT_EQ(automatic.size(), 8u) << run.output;
+  // 8 points for 13 coefficients: the series passes through each nearest angle (docs/kinematics.md).
+  for (std::size_t i = 0; i < 8; ++i) EXPECT_LE(automatic[i], table[i] + 0.0005) << i;  // printed to 3 decimals
+
+  // samples.csv holds psi_D's 8 wingtip samples, each on the fitted series; functions.json the new f_D.
+  std::ifstream csv(out / "samples.csv");
+  std::string line;
+  int d_rows = 0;
+  while (std::getline(csv, line)) {
+    if (line.rfind("D,", 0) != 0) continue;
+    ++d_rows;
+    std::istringstream fields(line.substr(2));
+    double k, phi, sample, fit;
+    char comma;
+    fields >> k >> comma >> phi >> comma >> sample >> comma >> fit;
+    EXPECT_NEAR(sample, fit, 1e-7) << line;
+  }
+  EXPECT_EQ(d_rows, 8);
+  std::ifstream functions_in(out / "functions.json");
+  const Json d = Json::parse(functions_in)["joints"]["D"];
+  EXPECT_EQ(d["order"], 6);
+  EXPECT_GT(std::abs(d["constant"].get<double>() - paper_tables()["table2"]["D"]["constant"].get<double>()), 0.01);
+}
+
+TEST(FitCli, WristAngleTableIsTheDefault) {
+  const fs::path dir = scratch("wrist_table");
+  const CommandRun plain = run_sixbar("fit --out '" + (dir / "plain").string() + "'");
+  const CommandRun table = run_sixbar("fit --wrist-angle table --out '" + (dir / "table").string() + "'");
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  ASSERT_EQ(table.exit_code, 0) << table.output;
+  EXPECT_EQ(read_text(dir / "plain" / "functions.json"), read_text(dir / "table" / "functions.json"));
+  EXPECT_FALSE(contains(table.output, "--wrist-angle auto")) << table.output;
+}
+
+TEST(FitCli, WristAngleAutoWithoutWingtipPointsIsRefused) {
+  const fs::path dir = scratch("wrist_auto_no_wingtip");
+  Json m = magpie();
+  m.erase("wingtip");
+  const fs::path motion = write_motion(dir, m.dump());
+  const CommandRun run = run_sixbar("fit --wrist-angle auto --motion '" + motion.string() + "' --out '" +
+                                    (dir / "out").string() + "'");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_TRUE(contains(run.output, motion.string() + ": wingtip: --wrist-angle auto needs")) << run.output;
+  EXPECT_FALSE(fs::exists(dir / "out" / "functions.json"));
+}
+
+TEST(FitCli, UnknownWristAngleChoiceIsRefused) {
+  const CommandRun run = run_sixbar("fit --wrist-angle hand --out '" + (scratch("wrist_bad") / "out").string() + "'");
+  EXPECT_NE(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(contains(run.output, "--wrist-angle")) << run.output;
 }
 
 }  // namespace
