@@ -28,6 +28,7 @@ add_subdirectory(src/validation)
 add_subdirectory(src/mechanism)
 add_subdirectory(src/synthesis)
 add_subdirectory(src/parallel)
+add_subdirectory(src/report)
 add_subdirectory(src/app)
 
 if(SIXBAR_BUILD_TESTS)
