@@ -75,7 +75,7 @@ class ReportInBrowser : public ::testing::Test {
   }
   // The browser with a profile of its own, killed after 60 s if it hangs.
   std::string browser(const std::string& arguments) const {
-    return "timeout 60 " + quoted(chromium_) + " --headless=new --no-sandbox --disable-gpu --no-first-run "
+    return "timeout 60 " + quoted(chromium_) + " --headless=new --no-sandbox --disable-gpu --no-first-run --disable-dev-shm-usage "
            "--user-data-dir=" + quoted((dir_ / "profile").string()) + " " + arguments;
   }
   // The DOM after load, once per fragment for the suite (each browser start takes seconds).
