@@ -216,7 +216,8 @@ void run_fit(const std::string& motion_option, const std::string& out_option, Wr
     std::printf("  wingtip (rigid TRR, l3 = %g; docs/kinematics.md)\n", motion.chain.l3);
     print_wingtip_errors("from Table 3 (the motion's wrist_angle)", table_wingtip);
     if (source == WristAngleSource::kAuto)
-      print_wingtip_errors("from the wingtip points (--wrist-angle auto)", trajectory::rigid_wingtip_errors(motion, fit));
+      print_wingtip_errors("from the wingtip points (--wrist-angle auto)",
+                           trajectory::rigid_wingtip_errors(motion, fit));
     std::printf("  a rigid TRR keeps the wingtip in the wrist's plane through the y-axis, so some V_i are out of\n"
                 "  its reach; the paper shaped psi_D with a compliant hand wing\n");
   }

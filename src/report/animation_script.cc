@@ -18,7 +18,9 @@ window.recordReportError = function (message) {
 window.addEventListener('error', function (e) {
   window.recordReportError((e.message || 'error') + ' (' + (e.filename || 'page') + ':' + (e.lineno || 0) + ')');
 });
-window.addEventListener('unhandledrejection', function (e) { window.recordReportError('unhandled rejection: ' + e.reason); });
+window.addEventListener('unhandledrejection', function (e) {
+  window.recordReportError('unhandled rejection: ' + e.reason);
+});
 (function () {
   var original = console.error;
   console.error = function () {
@@ -49,11 +51,14 @@ const char* const kAnimationScript = R"JS(
       xmin = Math.min(xmin, p[0]); xmax = Math.max(xmax, p[0]);
       ymin = Math.min(ymin, p[1]); ymax = Math.max(ymax, p[1]);
     });
-    var scale = Math.min((width - 2 * pad) / Math.max(xmax - xmin, 1e-9), (height - 2 * pad) / Math.max(ymax - ymin, 1e-9));
+    var scale = Math.min((width - 2 * pad) / Math.max(xmax - xmin, 1e-9),
+                         (height - 2 * pad) / Math.max(ymax - ymin, 1e-9));
     var x0 = (width - scale * (xmax - xmin)) / 2, y0 = (height - scale * (ymax - ymin)) / 2;
     return function (p) { return [x0 + scale * (p[0] - xmin), height - y0 - scale * (p[1] - ymin)]; };
   }
-  function text(points) { return points.map(function (q) { return q[0].toFixed(2) + ',' + q[1].toFixed(2); }).join(' '); }
+  function text(points) {
+    return points.map(function (q) { return q[0].toFixed(2) + ',' + q[1].toFixed(2); }).join(' ');
+  }
   var drawers = [];
 
   var views = [{name: 'lateral', h: 1, v: 2}, {name: 'cephalad', h: 0, v: 2}, {name: 'dorsal', h: 0, v: 1}];
@@ -64,14 +69,19 @@ const char* const kAnimationScript = R"JS(
     var all = [];
     data.chain.forEach(function (frame) { frame.forEach(function (p) { all.push(project(p)); }); });
     var map = fitting(all, 320, 320, 24);
-    element(svg, 'polyline', {points: text(data.chain.map(function (f) { return map(project(f[3])); })), 'class': 'trace'});
-    element(svg, 'circle', {cx: map(project(data.chain[0][0]))[0], cy: map(project(data.chain[0][0]))[1], r: 5, 'class': 'ground'});
+    var trace = data.chain.map(function (f) { return map(project(f[3])); });
+    element(svg, 'polyline', {points: text(trace), 'class': 'trace'});
+    var shoulder = map(project(data.chain[0][0]));
+    element(svg, 'circle', {cx: shoulder[0], cy: shoulder[1], r: 5, 'class': 'ground'});
     var chain = element(svg, 'polyline', {id: 'wing-' + view.name + '-chain', 'class': 'chain'});
     var joints = [0, 1, 2, 3].map(function () { return element(svg, 'circle', {r: 3.5, 'class': 'joint'}); });
     drawers.push(function (i) {
       var placed = data.chain[i].map(function (p) { return map(project(p)); });
       chain.setAttribute('points', text(placed));
-      joints.forEach(function (c, k) { c.setAttribute('cx', placed[k][0].toFixed(2)); c.setAttribute('cy', placed[k][1].toFixed(2)); });
+      joints.forEach(function (c, k) {
+        c.setAttribute('cx', placed[k][0].toFixed(2));
+        c.setAttribute('cy', placed[k][1].toFixed(2));
+      });
     });
   });
 
@@ -109,7 +119,8 @@ const char* const kAnimationScript = R"JS(
     frame = ((i % n) + n) % n;
     drawers.forEach(function (d) { d(frame); });
     slider.value = String(frame);
-    label.textContent = 'frame ' + frame + ' of ' + n + ', crank angle ' + (data.theta[frame] * 180 / Math.PI).toFixed(1) + '\u00b0';
+    label.textContent = 'frame ' + frame + ' of ' + n + ', crank angle ' +
+                        (data.theta[frame] * 180 / Math.PI).toFixed(1) + '\u00b0';
     document.documentElement.setAttribute('data-animation-frame', String(frame));
   }
   function setPlaying(on) { playing = on; button.textContent = on ? 'pause' : 'play'; }

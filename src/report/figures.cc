@@ -60,8 +60,8 @@ std::string spatial_figure_svg(const SpatialFigure& figure, const std::string& h
 std::string wrist_path_section(const std::optional<SpatialFigure>& figure, const std::string& units) {
   const std::string title = "Fig. 3: the wrist path";
   if (!figure || figure->paths.empty()) return section("fig3", title, absent("no wrist path (run the fit stage)"));
-  return section("fig3", title,
-                 inline_svg(spatial_figure_svg(*figure, "Target wrist path and the path from the fitted functions", units)));
+  const std::string heading = "Target wrist path and the path from the fitted functions";
+  return section("fig3", title, inline_svg(spatial_figure_svg(*figure, heading, units)));
 }
 
 std::string joint_functions_section(const std::vector<JointFunctionPlot>& plots) {
@@ -92,7 +92,8 @@ std::string linkages_section(const std::vector<Generator>& generators) {
   if (sketches.empty()) return section("fig7", title, absent("no linkage drawings (no generator chosen yet)"));
   io::SvgDocument doc(1000, 420.0 * static_cast<double>((sketches.size() + 1) / 2));
   for (std::size_t i = 0; i < sketches.size(); ++i)
-    io::draw_linkage(doc, sketches[i], 500.0 * static_cast<double>(i % 2), 420.0 * static_cast<double>(i / 2), 500, 420);
+    io::draw_linkage(doc, sketches[i], 500.0 * static_cast<double>(i % 2), 420.0 * static_cast<double>(i / 2), 500,
+                     420);
   return section("fig7", title, inline_svg(doc.str()));
 }
 

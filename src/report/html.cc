@@ -53,7 +53,8 @@ std::string HtmlTable::str() const {
   out += "</tr></thead><tbody>";
   for (const auto& row : rows) {
     out += "<tr>";
-    for (std::size_t c = 0; c < row.size(); ++c) out += (c == 0 ? "<th>" : "<td>") + row[c] + (c == 0 ? "</th>" : "</td>");
+    for (std::size_t c = 0; c < row.size(); ++c)  // the first cell names the row
+      out += (c == 0 ? "<th>" : "<td>") + row[c] + (c == 0 ? "</th>" : "</td>");
     out += "</tr>";
   }
   return out + "</tbody></table>\n";
@@ -63,7 +64,9 @@ std::string section(const std::string& id, const std::string& title, const std::
   return "<section id=\"" + id + "\"><h2>" + html_escape(title) + "</h2>\n" + body + "</section>\n";
 }
 
-std::string absent(const std::string& what) { return "<p class=\"absent\">Not available: " + html_escape(what) + "</p>\n"; }
+std::string absent(const std::string& what) {
+  return "<p class=\"absent\">Not available: " + html_escape(what) + "</p>\n";
+}
 
 std::string inline_svg(const std::string& svg_document) {
   const std::size_t start = svg_document.find("<svg");

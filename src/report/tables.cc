@@ -98,7 +98,8 @@ std::string table4_section(const std::optional<CountsTable>& table) {
 
 std::string generators_section(const std::vector<Generator>& generators, const std::string& units) {
   const std::string title = "The chosen function generators";
-  if (generators.empty()) return section("generators", title, absent("no generator chosen yet (run the candidates stage)"));
+  if (generators.empty())
+    return section("generators", title, absent("no generator chosen yet (run the candidates stage)"));
   HtmlTable summary;
   summary.caption = "each linkage in its own frame (A = 0, B = 1), in its initial configuration";
   summary.header.push_back("");
@@ -139,7 +140,8 @@ std::string errors_section(const std::optional<ErrorTable>& errors, const std::s
   HtmlTable joints;
   joints.caption = "|\u03c8 \u2212 f| over the crank turn, the generator's joint angle against its target function";
   joints.header = {"joint", "max (rad)", "RMS (rad)"};
-  for (const JointError& e : errors->joints) joints.rows.push_back({psi(e.joint), fixed(e.max_abs, 5), fixed(e.rms, 5)});
+  for (const JointError& e : errors->joints)
+    joints.rows.push_back({psi(e.joint), fixed(e.max_abs, 5), fixed(e.rms, 5)});
   body += errors->joints.empty() ? absent("no per-joint errors") : joints.str();
   body += "<p>wrist path: max " + fixed_or_dash(errors->wrist_max, 4) + " " + html_escape(units) + ", RMS " +
           fixed_or_dash(errors->wrist_rms, 4) + " " + html_escape(units) + "</p>\n";

@@ -75,8 +75,8 @@ class ReportInBrowser : public ::testing::Test {
   }
   // The browser with a profile of its own, killed after 60 s if it hangs.
   std::string browser(const std::string& arguments) const {
-    return "timeout 60 " + quoted(chromium_) + " --headless=new --no-sandbox --disable-gpu --no-first-run --disable-dev-shm-usage "
-           "--user-data-dir=" + quoted((dir_ / "profile").string()) + " " + arguments;
+    return "timeout 60 " + quoted(chromium_) +
+           " --headless=new --no-sandbox --disable-gpu --no-first-run --disable-dev-shm-usage --user-data-dir=" + quoted((dir_ / "profile").string()) + " " + arguments;
   }
   // The DOM after load, once per fragment for the suite (each browser start takes seconds).
   std::string dump_dom(const std::string& fragment) const {
@@ -139,9 +139,9 @@ TEST_F(ReportInBrowser, TheScreenshotIsNotBlank) {
       dir_ / "browser.log", &status);
   ASSERT_EQ(status, 0);
   ASSERT_TRUE(fs::exists(shot));
-  const std::string colours = run("/usr/bin/python3 " + quoted(std::string(SIXBAR_SOURCE_DIR) +
-                                                              "/tests/report/png_colours.py") + " " + quoted(shot.string()),
-                                  dir_ / "decode.log", &status);
+  const std::string decoder = std::string(SIXBAR_SOURCE_DIR) + "/tests/report/png_colours.py";
+  const std::string colours =
+      run("/usr/bin/python3 " + quoted(decoder) + " " + quoted(shot.string()), dir_ / "decode.log", &status);
   ASSERT_EQ(status, 0) << colours;
   EXPECT_GT(std::stoi(colours), 16) << "a blank page has one or two colours";
 }

@@ -100,7 +100,8 @@ TEST(Animation, TheDataInThePageAreTheFramesGiven) {
                   1e-5 * (1 + std::abs(a.chain[i].wingtip[static_cast<std::size_t>(c)])));
   }
   const GeneratorFrame& f = a.generators[1].frames[5];
-  EXPECT_NEAR(json["generators"][1]["frames"][5][6][1].get<double>(), f.joints[6].y, 1e-5 * (1 + std::abs(f.joints[6].y)));
+  EXPECT_NEAR(json["generators"][1]["frames"][5][6][1].get<double>(), f.joints[6].y,
+              1e-5 * (1 + std::abs(f.joints[6].y)));
   EXPECT_EQ(json["generators"][1]["joint"], "B");
 }
 

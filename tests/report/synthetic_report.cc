@@ -83,8 +83,8 @@ Generator generator_of(Joint j, const PlantedGenerator& p, const trajectory::Joi
   const mechanism::PlacedLinkage placed = mechanism::place(l, placement);
   g.joints = {{"A", point2(placed.A)}, {"B", point2(placed.B)}, {"C", point2(placed.C)}, {"D", point2(placed.D)},
               {"F", point2(placed.F)}, {"G", point2(placed.G)}, {"H", point2(placed.H)}};
-  g.drawing = io::LinkageSketch{point2(l.A), point2(l.B), point2(l.C), point2(l.D), point2(l.F),
-                                point2(l.G), point2(l.H), std::string("generator of psi_") + trajectory::joint_letter(j)};
+  g.drawing = io::LinkageSketch{point2(l.A), point2(l.B), point2(l.C), point2(l.D), point2(l.F), point2(l.G),
+                                point2(l.H), std::string("generator of psi_") + trajectory::joint_letter(j)};
   return g;
 }
 
@@ -128,7 +128,8 @@ void add_figures(ReportInput& r, const trajectory::Motion& motion, const traject
   Path3 target{"V_i (Table 1)", {}, "#888", true, false, 4}, machine{"rigid chain", {}, "black", false, true};
   for (const auto& v : motion.wingtip) target.points.push_back(point3(v));
   for (int i = 0; i < 360; ++i)
-    machine.points.push_back(point3(kinematics::wingtip_position(motion.chain, angles_at(fit.functions, kTwoPi * i / 360))));
+    machine.points.push_back(
+        point3(kinematics::wingtip_position(motion.chain, angles_at(fit.functions, kTwoPi * i / 360))));
   fig9.paths = {target, machine};
   r.wingtip_path = fig9;
 }
@@ -139,7 +140,8 @@ void add_errors(ReportInput& r, const trajectory::Motion& motion, const trajecto
   double worst = 0, squares = 0;
   for (std::size_t i = 0; i < motion.wrist.size(); ++i) {
     const double phi = fit.samples.phi[fit.samples.vertex_index[i]];
-    const double d = (kinematics::wrist_position(motion.chain, angles_at(fit.functions, phi).tr()) - motion.wrist[i]).norm();
+    const Eigen::Vector3d wrist = kinematics::wrist_position(motion.chain, angles_at(fit.functions, phi).tr());
+    const double d = (wrist - motion.wrist[i]).norm();
     e.wrist_distances.push_back(d);
     worst = std::max(worst, d);
     squares += d * d;
