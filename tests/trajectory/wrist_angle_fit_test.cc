@@ -1,5 +1,6 @@
 #include "trajectory/wrist_angle_fit.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -113,6 +114,55 @@ TEST(WristAngleFit, APlantedAngleFarFromZeroComesBackUnwrappedNearItsMean) {
   for (std::size_t i = 0; i < wrist.psi_D.size(); ++i) {
     EXPECT_NEAR(wrist.psi_D[i], g.value(wrist.phi[i]), 1e-12) << i;
     EXPECT_NEAR(wrist.series.value(wrist.phi[i]), g.value(wrist.phi[i]), 1e-10) << i;
+  }
+}
+
+// A motion made by a rigid chain: W_i and V_i from chosen psi_A..psi_D at t_i = 2 pi i / 12.
+struct ChainMotion {
+  Motion motion;
+  FourierSeries g_A{-0.4, {-0.8, 0.1}, {0.2, 0.1}}, g_B{-0.8, {0.36, 0.19}, {0.22, -0.07}};
+  FourierSeries g_C{0.74, {0.0}, {-0.41}}, g_D{-0.3, {-0.15, 0.2}, {0.58, -0.05}};
+  std::vector<kinematics::TrrAngles> q;  // the angles that made W_i and V_i
+};
+
+ChainMotion chain_motion() {
+  ChainMotion c;
+  c.motion.chain = {1.8, 2.3, 7.6};
+  c.motion.orders = {2, 2, 1, 2};
+  for (int i = 0; i < 12; ++i) {
+    const double t = 2 * std::numbers::pi * i / 12;
+    c.q.push_back({c.g_A.value(t), c.g_B.value(t), c.g_C.value(t), c.g_D.value(t)});
+    c.motion.wrist.push_back(kinematics::wrist_position(c.motion.chain, c.q.back().tr()));
+    c.motion.wingtip.push_back(kinematics::wingtip_position(c.motion.chain, c.q.back()));
+    if (i % 2 == 0) {  // a stand-in for Table 3, which the default psi_D fit needs
+      c.motion.wrist_angle.phi.push_back(t);
+      c.motion.wrist_angle.psi_D.push_back(c.g_D.value(t));
+    }
+  }
+  return c;
+}
+
+TEST(WristAngleFit, OnARigidChainMotionAutoComesAsNearAsTheAngleThatMadeTheWingtip) {
+  const ChainMotion c = chain_motion();
+  const Motion& m = c.motion;
+  const JointFunctionFit fit = fit_joint_functions(m);
+  ASSERT_TRUE(fit.is_success());
+  const WristAngleFit wrist = fit_wrist_angle_to_wingtip(m, fit);
+  ASSERT_TRUE(wrist.is_success());
+  EXPECT_FALSE(wrist.interpolates);  // 12 points, 5 coefficients: least squares
+  const JointFunctions& f = fit.functions;
+  for (std::size_t i = 0; i < m.wrist.size(); ++i) {
+    const double phi = wrist.phi[i];
+    const kinematics::TrAngles fitted{f.psi_A.value(phi), f.psi_B.value(phi), f.psi_C.value(phi)};
+    // No wrist angle does better at the fitted wrist, the one that made V_i included.
+    const kinematics::TrrAngles made{fitted.psi_A, fitted.psi_B, fitted.psi_C, c.q[i].psi_D};
+    EXPECT_LE(wrist.distance[i], (kinematics::wingtip_position(m.chain, made) - m.wingtip[i]).norm() + 1e-12) << i;
+    // The fitted wrist Q is delta from W_i and its plane turned by Delta: the in-plane direction of V_i - Q
+    // turns by at most asin(delta / (l3 cos Delta)) from moving the centre, plus Delta^2 from the tilt.
+    const double delta = (kinematics::wrist_position(m.chain, fitted) - m.wrist[i]).norm();
+    const double tilt = std::abs(angle_difference(fitted.psi_A, c.q[i].psi_A));
+    const double bound = std::asin(std::min(1.0, delta / (m.chain.l3 * std::cos(tilt)))) + tilt * tilt;
+    EXPECT_LE(std::abs(angle_difference(wrist.psi_D[i], c.q[i].psi_D)), bound + 1e-12) << i;
   }
 }
 
