@@ -23,3 +23,7 @@ sixbar_test(candidates_cli_test
   SOURCES candidates_cli_test.cc
   DEPS sixbar_io sixbar_candidates nlohmann_json::nlohmann_json)
 add_dependencies(candidates_cli_test sixbar)
+sixbar_test(device_cli_test
+  SOURCES device_cli_test.cc
+  DEPS sixbar_device_io sixbar_device nlohmann_json::nlohmann_json)
+add_dependencies(device_cli_test sixbar)
