@@ -13,9 +13,11 @@ namespace sixbar::report {
 // axis (the fixed axis of the shoulder's T joint), x the span, z up.
 std::string spatial_figure_svg(const SpatialFigure& figure, const std::string& heading, const std::string& units);
 
-std::string wrist_path_section(const std::optional<SpatialFigure>& figure, const std::string& units);
-std::string joint_functions_section(const std::vector<JointFunctionPlot>& plots);
-std::string linkages_section(const std::vector<Generator>& generators);
-std::string wingtip_path_section(const std::optional<SpatialFigure>& figure, const std::string& units);
+// Each section draws the input's typed series, or shows its prebuilt drawing when there is one.
+std::string wrist_path_section(const ReportInput& input);
+std::string joint_functions_section(const ReportInput& input);
+std::string linkages_section(const ReportInput& input);
+std::string wingtip_path_section(const ReportInput& input);
+std::string more_figures_section(const std::vector<NamedFigure>& figures);
 
 }  // namespace sixbar::report

@@ -54,14 +54,15 @@ std::string render_report(const ReportInput& input) {
                      kErrorRecorderScript + "</script>\n</head>\n<body>\n<h1>" + html_escape(input.title) +
                      "</h1>\n<ul id=\"report-errors\" hidden></ul>\n" + notes(input);
   page += table2_section(input.table2);
-  page += wrist_path_section(input.wrist_path, input.units);
-  page += joint_functions_section(input.joint_functions);
+  page += wrist_path_section(input);
+  page += joint_functions_section(input);
   page += table4_section(input.table4);
   page += generators_section(input.generators, input.units);
-  page += linkages_section(input.generators);
-  page += wingtip_path_section(input.wingtip_path, input.units);
+  page += linkages_section(input);
+  page += wingtip_path_section(input);
   page += errors_section(input.errors, input.units);
   page += animation_section(input.animation);
+  page += more_figures_section(input.more_figures);
   return page + "<script>" + kReadyScript + "</script>\n</body></html>\n";
 }
 

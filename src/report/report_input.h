@@ -111,6 +111,17 @@ struct Animation {
   std::vector<GeneratorAnimation> generators;
 };
 
+// Drawings made elsewhere (io::SvgDocument::str(), e.g. io/device_figures.h): shown instead of the typed
+// series of their figure. Trusted text, inlined as it is.
+struct PrebuiltFigures {
+  std::optional<std::string> wrist_path, joint_functions, linkages, wingtip_path;
+};
+
+struct NamedFigure {
+  std::string title;
+  std::string svg;  // io::SvgDocument::str()
+};
+
 struct ReportInput {
   std::string title = "sixbar design report";
   std::string units = "in";
@@ -124,6 +135,8 @@ struct ReportInput {
   std::optional<SpatialFigure> wingtip_path;  // Fig. 9: the generated wingtip over the target
   std::optional<ErrorTable> errors;
   std::optional<Animation> animation;
+  PrebuiltFigures prebuilt;
+  std::vector<NamedFigure> more_figures;  // after the others, in a section of their own
 };
 
 }  // namespace sixbar::report

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/input_error.h"
+#include "io/svg.h"
 #include "report/animation.h"
 #include "report/html.h"
 #include "synthetic_report.h"
@@ -83,6 +84,22 @@ TEST(Report, TextIsEscaped) {
   EXPECT_FALSE(contains(page, "<b>&\""));
   EXPECT_TRUE(contains(page, "&lt;b&gt;&amp;&quot;"));
   EXPECT_FALSE(contains(page, "<script>alert"));
+}
+
+TEST(Report, APrebuiltDrawingStandsInForItsFigureAndMoreFiguresFollow) {
+  ReportInput input = test::synthetic_report();
+  io::SvgDocument drawing(100, 50);
+  drawing.text({10, 20}, "prebuilt wingtip drawing");
+  input.prebuilt.wingtip_path = drawing.str();
+  input.more_figures.push_back({"generator poses", drawing.str()});
+  const std::string page = render_report(input);
+  const std::size_t fig9 = page.find("<section id=\"fig9\">"), end = page.find("</section>", fig9);
+  ASSERT_NE(fig9, std::string::npos);
+  EXPECT_EQ(occurrences(page.substr(fig9, end - fig9), "prebuilt wingtip drawing"), 1u);
+  EXPECT_FALSE(contains(page.substr(fig9, end - fig9), "Wingtip path of the machine"));  // the typed series' heading
+  EXPECT_TRUE(contains(page, "<section id=\"more-figures\"><h2>More figures</h2>"));
+  EXPECT_EQ(occurrences(page, "prebuilt wingtip drawing"), 2u);
+  EXPECT_EQ(occurrences(page, "<?xml"), 0u);
 }
 
 TEST(Animation, TheDataInThePageAreTheFramesGiven) {
