@@ -13,7 +13,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <map>
 #include <regex>
 #include <string>
 
@@ -76,21 +75,20 @@ class ReportInBrowser : public ::testing::Test {
   // The browser with a profile of its own, killed after 60 s if it hangs.
   std::string browser(const std::string& arguments) const {
     return "timeout 60 " + quoted(chromium_) +
-           " --headless=new --no-sandbox --disable-gpu --no-first-run --disable-dev-shm-usage --user-data-dir=" + quoted((dir_ / "profile").string()) + " " + arguments;
+           " --headless=new --no-sandbox --disable-gpu --no-first-run --disable-dev-shm-usage --disable-extensions"
+           " --mute-audio --user-data-dir=" + quoted((dir_ / "profile").string()) + " " + arguments;
   }
-  // The DOM after load, once per fragment for the suite (each browser start takes seconds).
+  // The DOM after the load event.
   std::string dump_dom(const std::string& fragment) const {
-    if (const auto known = dumps_.find(fragment); known != dumps_.end()) return known->second;
     int status = -1;
     const std::string dom =
         run(browser("--dump-dom " + quoted("file://" + page_.string() + fragment)), dir_ / "browser.log", &status);
     EXPECT_EQ(status, 0) << "see " << (dir_ / "browser.log");
-    return dumps_[fragment] = dom;
+    return dom;
   }
 
   std::string chromium_;
   static inline fs::path dir_, page_;
-  static inline std::map<std::string, std::string> dumps_;
 };
 
 std::string html_element(const std::string& dom) {
@@ -109,19 +107,18 @@ std::string attribute_of(const std::string& dom, const std::string& id, const st
   return value[1];
 }
 
-TEST_F(ReportInBrowser, ScriptsRunWithoutErrors) {
-  const std::string dom = dump_dom("#frame=0");
-  const std::string html = html_element(dom);
-  EXPECT_NE(html.find("data-report-ready=\"1\""), std::string::npos) << html;
-  EXPECT_NE(html.find("data-animation-ready=\"1\""), std::string::npos) << html;
-  EXPECT_EQ(html.find("data-report-errors"), std::string::npos)
-      << html << "\n" << dom.substr(dom.find("report-errors"), 2000);
-}
-
-TEST_F(ReportInBrowser, TwoFramesOfTheAnimationDiffer) {
+// One test for both, so that ctest (a process a test) starts the browser twice for them, not four times.
+TEST_F(ReportInBrowser, ScriptsRunWithoutErrorsAndTwoFramesDiffer) {
   const std::string first = dump_dom("#frame=0"), later = dump_dom("#frame=40");
-  EXPECT_EQ(html_element(first).find("data-animation-frame=\"0\"") != std::string::npos, true) << html_element(first);
-  EXPECT_EQ(html_element(later).find("data-animation-frame=\"40\"") != std::string::npos, true) << html_element(later);
+  for (const std::string* dom : {&first, &later}) {
+    const std::string html = html_element(*dom);
+    EXPECT_NE(html.find("data-report-ready=\"1\""), std::string::npos) << html;
+    EXPECT_NE(html.find("data-animation-ready=\"1\""), std::string::npos) << html;
+    EXPECT_EQ(html.find("data-report-errors"), std::string::npos)
+        << html << "\n" << dom->substr(dom->find("report-errors"), 2000);
+  }
+  EXPECT_NE(html_element(first).find("data-animation-frame=\"0\""), std::string::npos) << html_element(first);
+  EXPECT_NE(html_element(later).find("data-animation-frame=\"40\""), std::string::npos) << html_element(later);
   for (const char* id : {"wing-cephalad-chain", "wing-lateral-chain", "generator-A-crank", "generator-D-crank"}) {
     const std::string a = attribute_of(first, id, "points"), b = attribute_of(later, id, "points");
     EXPECT_FALSE(a.empty()) << id;
