@@ -1,5 +1,7 @@
 #include "report/figures.h"
 
+#include <cmath>
+
 #include "io/linkage_drawing.h"
 #include "io/svg.h"
 #include "report/html.h"
@@ -16,14 +18,20 @@ struct View {
 constexpr View kViews[] = {{"lateral view", 1, 2}, {"cephalad view", 0, 2}, {"dorsal view", 0, 1}};
 constexpr char kAxis[] = {'x', 'y', 'z'};
 
+// Points with a non-finite coordinate are left out: a chart cannot place them (and an infinite range
+// would never end its ticks).
+bool finite(double x, double y) { return std::isfinite(x) && std::isfinite(y); }
+
 io::ChartSeries projected(const Path3& path, const View& view) {
   io::ChartSeries s{{}, {}, path.label, {path.color, path.as_points ? 1.0 : 1.6, ""}, path.as_points,
                     path.marker_radius};
   for (const Point3& p : path.points) {
-    s.x.push_back(p[static_cast<std::size_t>(view.h)]);
-    s.y.push_back(p[static_cast<std::size_t>(view.v)]);
+    const double x = p[static_cast<std::size_t>(view.h)], y = p[static_cast<std::size_t>(view.v)];
+    if (!finite(x, y)) continue;
+    s.x.push_back(x);
+    s.y.push_back(y);
   }
-  if (path.closed && !path.as_points && !path.points.empty()) {
+  if (path.closed && !path.as_points && !s.x.empty()) {
     s.x.push_back(s.x.front());
     s.y.push_back(s.y.front());
   }
@@ -33,7 +41,8 @@ io::ChartSeries projected(const Path3& path, const View& view) {
 io::ChartSeries plot_series(const std::vector<Point2>& points, const std::string& label, io::Stroke stroke,
                             bool as_points) {
   io::ChartSeries s{{}, {}, label, std::move(stroke), as_points, 2.5};
-  for (const Point2& p : points) s.x.push_back(p.x), s.y.push_back(p.y);
+  for (const Point2& p : points)
+    if (finite(p.x, p.y)) s.x.push_back(p.x), s.y.push_back(p.y);
   return s;
 }
 

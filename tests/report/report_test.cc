@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -100,6 +101,18 @@ TEST(Report, APrebuiltDrawingStandsInForItsFigureAndMoreFiguresFollow) {
   EXPECT_TRUE(contains(page, "<section id=\"more-figures\"><h2>More figures</h2>"));
   EXPECT_EQ(occurrences(page, "prebuilt wingtip drawing"), 2u);
   EXPECT_EQ(occurrences(page, "<?xml"), 0u);
+}
+
+TEST(Report, NonFinitePointsAreLeftOutOfTheFigures) {
+  ReportInput input;
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  input.wingtip_path = SpatialFigure{{Path3{"target", {{0, 0, 0}, {1, inf, 2}, {nan, 1, 1}, {2, 1, 0}}}}};
+  input.joint_functions.push_back({trajectory::Joint::B, "samples", {{0, 1}, {1, nan}, {inf, 0}}, {}, {}});
+  const std::string page = render_report(input);  // an infinite range would never end the chart's ticks
+  const std::size_t fig4 = page.find("<section id=\"fig4\">"), animation = page.find("<section id=\"animation\">");
+  const std::string figures = page.substr(fig4, animation - fig4);
+  EXPECT_FALSE(contains(figures, "nan")) << figures;
+  EXPECT_FALSE(contains(figures, "inf")) << figures;
 }
 
 TEST(Animation, TheDataInThePageAreTheFramesGiven) {
