@@ -30,6 +30,7 @@ add_subdirectory(src/synthesis)
 add_subdirectory(src/candidates)
 add_subdirectory(src/device)
 add_subdirectory(src/parallel)
+add_subdirectory(src/report)
 add_subdirectory(src/app)
 
 if(SIXBAR_BUILD_TESTS)
