@@ -69,7 +69,9 @@ void save_linkage_file(const std::filesystem::path& path, const LinkageJoints& j
 
 TaskList parse_tasks(const Json& json, const std::string& where) {
   if (!json.is_object()) throw InputError(where + ": expected an object with arrays phi and psi");
-  require_known_fields(json, {"phi", "psi"}, where);
+  // The fields of the tasks file (docs/candidates.md): the positions, and what `sixbar tasks` adds about
+  // the target they come from (read by io/task_spec_file.h).
+  require_known_fields(json, {"phi", "psi", "joint", "phi_start", "psi_start", "target"}, where);
   TaskList t;
   for (const char* name : {"phi", "psi"}) {
     const Json& value = require_field(json, name, where);

@@ -192,6 +192,7 @@ TEST(HostileCli, AMachineThatRefusesThreadsOrMemoryGivesAnErrorNotAnAbort) {
     const CommandRun run = run_sixbar("solve-system " + shell_quoted(system) + " --out " + shell_quoted(out) +
                                           " --threads " + std::to_string(std::min(2u, std::thread::hardware_concurrency())),
                                       "ulimit -v " + std::to_string(kb) + "; ");
+    if (contains(run.output, "error while loading shared libraries")) continue;  // sixbar never started
     EXPECT_TRUE(run.exit_code == 0 || run.exit_code == 1) << kb << " KB: " << run.output;
     EXPECT_FALSE(contains(run.output, "terminate called")) << run.output;
     if (run.exit_code == 1) {
@@ -231,16 +232,17 @@ TEST(HostileCli, GenericNeverReplacesMoreCompleteWorkSilently) {
   expect_bad_input(tiny_generic(dir / "plain" / "set.sxs", 2), "cannot write");
 
   const fs::path out = dir / "set.sxs", checkpoint = dir / "set.sxs.checkpoint";
-  ASSERT_EQ(tiny_generic(out, 6).exit_code, 0);
+  // 24 orbits: far more than a run resumed to a target of 1 reaches (a few orbits past its target at most).
+  ASSERT_EQ(tiny_generic(out, 24).exit_code, 0);
   const std::size_t complete = synthesis::load_generic_set(out).orbits();
-  ASSERT_GE(complete, 6u);
+  ASSERT_GE(complete, 24u);
   const std::string checkpoint_bytes = read_file(checkpoint);
   // A fresh run would overwrite the checkpoint a run could resume from: refused without --force.
   expect_bad_input(tiny_generic(out, 1), "a checkpoint of an earlier run is there: continue it with --resume");
   EXPECT_EQ(read_file(checkpoint), checkpoint_bytes);
   EXPECT_EQ(synthesis::load_generic_set(out).orbits(), complete);
   // A resumed run that ends with fewer orbits than the set at --out does not replace it: here the
-  // checkpoint of a 2-orbit run in place of the 6-orbit one, resumed to a target of 1.
+  // checkpoint of a small run in place of the 24-orbit one, resumed to a target of 1.
   const fs::path small = dir / "small.sxs";
   ASSERT_EQ(tiny_generic(small, 1).exit_code, 0);
   fs::copy_file(dir / "small.sxs.checkpoint", checkpoint, fs::copy_options::overwrite_existing);
@@ -368,7 +370,7 @@ TEST(HostileCli, NonsenseInJsonInputsIsRefusedByName) {
   const std::string far = R"({"C": [0.25, -0.08], "D": [1.04, 0.2], "F": [0.46, 0.72], "G": [0.41, 1.54], "H": [1e308, 0]})";
   expect_bad_input(run_sixbar("analyze " + shell_quoted(write_file(dir / "far.json", far))), "far.json: H: (1e+308, 0) lies farther");
   const fs::path tasks = write_file(dir / "tasks.json", R"({"phi": [0,1,2,3,4,5,6,7,8,9,10], "psi": [0,1,2,3,4,5,6,7,8,9,10], "note": 1})");
-  expect_bad_input(run_sixbar("analyze " + kLinkage + " --tasks " + shell_quoted(tasks)), "tasks.json: unknown field 'note'");
+  expect_bad_input(run_sixbar("analyze " + kLinkage + " --tasks " + shell_quoted(tasks)), "tasks.json: unknown field 'note' (known: phi, psi, joint");
   const fs::path short_tasks = write_file(dir / "short.json", R"({"phi": [0, 1], "psi": [0, 1]})");
   expect_bad_input(run_sixbar("analyze " + kLinkage + " --tasks " + shell_quoted(short_tasks)),
                    "short.json: phi: expected 11 task positions");
