@@ -169,10 +169,8 @@ TEST(DeviceCli, DxfHolesAreAtTheTablesPivotsThroughAnIndependentReader) {
   }
 }
 
-TEST(DeviceCli, ALockingGeneratorIsRefusedNamingItsFileAndTheCrankAngle) {
-  const fs::path dir = scratch("locking");
-  const std::string generators = write_generators(dir);
-  // Generator C replaced by a random linkage whose crank does not turn fully.
+// A random linkage whose crank does not turn fully on its working branch, as generator-file JSON.
+Json locking_linkage() {
   std::mt19937_64 rng(7);
   sixbar::mechanism::Linkage l;
   while (true) {
@@ -180,14 +178,38 @@ TEST(DeviceCli, ALockingGeneratorIsRefusedNamingItsFileAndTheCrankAngle) {
     const auto a = sixbar::mechanism::analyze_function_generator(l);
     if (a.working_branch >= 0 && !a.crank_fully_rotates) break;
   }
+  return {{"C", {l.C.real(), l.C.imag()}}, {"D", {l.D.real(), l.D.imag()}}, {"F", {l.F.real(), l.F.imag()}},
+          {"G", {l.G.real(), l.G.imag()}}, {"H", {l.H.real(), l.H.imag()}}};
+}
+
+TEST(DeviceCli, ALockingGeneratorIsRefusedNamingItsFileAndTheCrankAngle) {
+  const fs::path dir = scratch("locking");
+  const std::string generators = write_generators(dir);
   Json c = Json::parse(slurp(dir / "C.json"));
-  c["linkage"] = {{"C", {l.C.real(), l.C.imag()}}, {"D", {l.D.real(), l.D.imag()}}, {"F", {l.F.real(), l.F.imag()}},
-                  {"G", {l.G.real(), l.G.imag()}}, {"H", {l.H.real(), l.H.imag()}}};
+  c["linkage"] = locking_linkage();
   std::ofstream(dir / "C.json") << c.dump();
   const Result d = run_device(dir, generators);
   EXPECT_EQ(d.exit_code, 2) << d.output;
   EXPECT_TRUE(contains(d.output, "C.json: generator C locks at crank angle theta = ")) << d.output;
   EXPECT_FALSE(fs::exists(dir / "device" / "device.json"));
+}
+
+// A device file whose generator C locks: simulate writes the rows up to the stop and fails naming it.
+TEST(DeviceCli, SimulatingALockingDeviceReportsTheGeneratorAndCrankAngle) {
+  const fs::path dir = scratch("locking_simulation");
+  ASSERT_EQ(run_device(dir, write_generators(dir)).exit_code, 0);
+  Json device = Json::parse(slurp(dir / "device" / "device.json"));
+  device["generators"]["C"]["linkage"] = locking_linkage();
+  const fs::path file = dir / "locking.json";
+  std::ofstream(file) << device.dump();
+  const Result r = sixbar("simulate " + shell_quoted(file) + " --out " + shell_quoted(dir / "sim"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, file.string() + ": generators.C: dead point at crank angle theta = ")) << r.output;
+  const Json e = Json::parse(slurp(dir / "sim" / "errors.json"));
+  EXPECT_FALSE(e.at("completed").get<bool>());
+  ASSERT_EQ(e.at("events").size(), 1u);
+  EXPECT_EQ(e.at("events")[0].at("joint"), "C");
+  EXPECT_EQ(e.at("events")[0].at("kind"), "dead point");
 }
 
 TEST(DeviceCli, BadGeneratorFilesAreRefusedNamingTheFileAndKey) {

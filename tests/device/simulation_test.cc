@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -105,6 +106,37 @@ TEST(Simulation, OptionsOutOfRangeAreNamed) {
   o.steps = 720;
   o.turns = 0;
   EXPECT_NE(simulation_options_issue(o).find("turns"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sixbar::device
+
+namespace sixbar::device {
+namespace {
+
+TEST(Simulation, ALockingGeneratorStopsTheMachineWithATypedEventAtItsCrankAngle) {
+  ExactDevice e = exact_device();
+  std::mt19937_64 rng(7);
+  mechanism::FunctionAnalysis a;
+  mechanism::Linkage l;
+  do {
+    l = mechanism::random_linkage(rng);
+    a = mechanism::analyze_function_generator(l);
+  } while (a.working_branch < 0 || a.crank_fully_rotates);
+  e.device[Joint::C].linkage = l;
+  const SimulationResult r = simulate(e.device, e.target, {});
+  EXPECT_FALSE(r.completed);
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_EQ(r.events[0].joint, Joint::C);
+  EXPECT_EQ(r.events[0].kind, FollowEventKind::kDeadPoint);
+  // The event's crank angle is where the working branch ends (its turning point), on the machine's axis.
+  const mechanism::Branch& w = a.turn.branches[std::size_t(a.working_branch)];
+  EXPECT_NEAR(std::remainder(r.events[0].phi - w.phi.back(), kTwoPi), 0.0, 1e-6);
+  EXPECT_NEAR(std::remainder(r.events[0].theta - e.device[Joint::C].phi_start - r.events[0].phi, kTwoPi), 0.0, 1e-9);
+  // Rows stop before it.
+  if (!r.rows.empty()) {
+    EXPECT_LE(r.rows.back().theta, r.events[0].theta + 1e-12);
+  }
 }
 
 }  // namespace
