@@ -16,7 +16,8 @@ using trajectory::Joint;
 
 mechanism::Complex point(const std::complex<double>& z) { return {z.real(), z.imag()}; }
 
-GeneratorUnit parse_unit(const Json& json, Joint slot, const std::string& where) {
+// A generator in the wrong slot parses; device::validate names it.
+GeneratorUnit parse_unit(const Json& json, const std::string& where) {
   refuse_unknown_keys(json, {"joint", "linkage", "phi_start", "psi_start", "assembly", "scale", "placement",
                              "transmission", "target"},
                       where);
@@ -25,7 +26,6 @@ GeneratorUnit parse_unit(const Json& json, Joint slot, const std::string& where)
   if (joint.size() != 1 || joint[0] < 'A' || joint[0] > 'D')
     throw InputError(where + ".joint: expected \"A\", \"B\", \"C\" or \"D\", found \"" + joint + "\"");
   u.joint = static_cast<Joint>(joint[0] - 'A');
-  (void)slot;  // a generator in the wrong slot is device::validate's to name
   const Json& linkage = require_field(json, "linkage", where);
   refuse_unknown_keys(linkage, {"C", "D", "F", "G", "H"}, where + ".linkage");
   const LinkageJoints l = parse_linkage(linkage, where + ".linkage");
@@ -90,8 +90,7 @@ DeviceFile parse_device(const Json& json, const std::string& origin) {
   refuse_unknown_keys(generators, {"A", "B", "C", "D"}, origin + ": generators");
   for (Joint j : trajectory::kJoints) {
     const std::string name(1, trajectory::joint_letter(j));
-    file.device[j] = parse_unit(require_field(generators, name, origin + ": generators"), j,
-                                origin + ": generators." + name);
+    file.device[j] = parse_unit(require_field(generators, name, origin + ": generators"), origin + ": generators." + name);
   }
   if (const auto issue = device::validate(file.device)) throw InputError(origin + ": " + issue->item + ": " + issue->what);
   file.fit = trajectory::fit_joint_functions(file.device.motion);
