@@ -15,7 +15,7 @@
 #include "device/packaging.h"
 #include "io/device_dimensions_file.h"
 #include "io/device_file.h"
-#include "io/device_output.h"
+#include "io/output_folder.h"
 #include "io/generator_file.h"
 #include "io/input_error.h"
 #include "io/motion_file.h"
@@ -78,7 +78,12 @@ void run_device(const DeviceOptions& o) {
     if (!(o.min_transmission_degrees < 90)) throw io::InputError("--min-transmission: must be in [0, 90) degrees");
     options->min_transmission = o.min_transmission_degrees * std::numbers::pi / 180;
   }
-  io::StagedFolder out(o.out);  // writable, before any long work
+  io::OutputFolder out(o.out);  // writable, before any long work; published only when every file is written
+  std::vector<std::string> names;
+  auto stage = [&](const std::string& name) {
+    names.push_back(name);
+    return out.file(name);
+  };
   const fs::path motion_path = o.motion.empty() ? fs::path(data_path("magpie/motion.json")) : fs::path(o.motion);
   const trajectory::Motion motion = io::read_motion_file(motion_path);
   const trajectory::JointFunctionFit fit = trajectory::fit_joint_functions(motion);
@@ -93,14 +98,14 @@ void run_device(const DeviceOptions& o) {
     throw io::InputError(file_of[0] + ": " + issue->item + ": " + issue->what);
   const device::DimensionTable table = device::dimension_table(packaging.device, packaging.checks);
 
-  io::write_device_file(out.stage("device.json"), packaging.device, {packaging.envelope, options->min_transmission});
-  io::write_dimensions_json(out.stage("dimensions.json"), table);
-  io::write_links_csv(out.stage("links.csv"), table);
-  io::write_pivots_csv(out.stage("pivots.csv"), table);
+  io::write_device_file(stage("device.json"), packaging.device, {packaging.envelope, options->min_transmission});
+  io::write_dimensions_json(stage("dimensions.json"), table);
+  io::write_links_csv(stage("links.csv"), table);
+  io::write_pivots_csv(stage("pivots.csv"), table);
   for (const device::GeneratorDimensions& g : table.generators)
-    io::write_dxf_file(out.stage(std::string("generator_") + trajectory::joint_letter(g.joint) + ".dxf"),
+    io::write_dxf_file(stage(std::string("generator_") + trajectory::joint_letter(g.joint) + ".dxf"),
                        io::outline_drawing(device::link_outlines(g)));
-  const std::vector<fs::path> written = out.commit();
+  out.publish();
 
   std::printf("sixbar device: %s, envelope %.4g, minimum transmission angle %.1f deg\n", motion_path.string().c_str(),
               packaging.envelope, options->min_transmission * 180 / std::numbers::pi);
@@ -113,8 +118,8 @@ void run_device(const DeviceOptions& o) {
                 device::transmission_name(u.transmission.kind), c.transmission_min * 180 / std::numbers::pi,
                 c.transmission_max * 180 / std::numbers::pi);
   }
-  for (std::size_t k = 0; k < written.size(); ++k)
-    std::printf("  %s %s\n", k == 0 ? "wrote" : "     ", written[k].string().c_str());
+  for (std::size_t k = 0; k < names.size(); ++k)
+    std::printf("  %s %s\n", k == 0 ? "wrote" : "     ", out.path(names[k]).string().c_str());
 }
 
 const CommandRegistration registration({"device", 60, [](CLI::App& app) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "io/functions_file.h"
 #include "io/generator_file.h"
 #include "io/linkage_file.h"
 #include "io/motion_file.h"
@@ -47,7 +48,7 @@ GeneratorUnit parse_unit(const Json& json, const std::string& where) {
   const auto k = device::transmission_from_name(kind);
   if (!k) throw InputError(tw + ".kind: unknown transmission \"" + kind + "\" (expected direct, bevel or pulley)");
   u.transmission = {*k, require_number(t, "ratio", tw), require_integer(t, "sign", tw)};
-  u.target = parse_fourier_series(require_field(json, "target", where), where + ".target");
+  u.target = parse_strict_fourier_series(require_field(json, "target", where), where + ".target");
   return u;
 }
 

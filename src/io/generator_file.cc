@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "io/functions_file.h"
+
 namespace sixbar::io {
 
 namespace {
@@ -30,18 +32,9 @@ void refuse_unknown_keys(const Json& object, std::initializer_list<const char*> 
   }
 }
 
-trajectory::FourierSeries parse_fourier_series(const Json& json, const std::string& where) {
+trajectory::FourierSeries parse_strict_fourier_series(const Json& json, const std::string& where) {
   refuse_unknown_keys(json, {"order", "constant", "cos", "sin"}, where);
-  const int order = require_integer(json, "order", where);
-  if (order < 0) throw InputError(where + ".order: must be >= 0, found " + std::to_string(order));
-  const double constant = require_number(json, "constant", where);
-  std::vector<double> a = as_number_array(require_field(json, "cos", where), where + ".cos", order);
-  std::vector<double> b = as_number_array(require_field(json, "sin", where), where + ".sin", order);
-  return {constant, std::move(a), std::move(b)};
-}
-
-Json fourier_series_to_json(const trajectory::FourierSeries& f) {
-  return Json{{"order", f.order()}, {"constant", f.constant()}, {"cos", f.a()}, {"sin", f.b()}};
+  return parse_fourier_series(json, where);
 }
 
 GeneratorFile parse_generator(const Json& json, const std::string& origin) {
@@ -59,7 +52,7 @@ GeneratorFile parse_generator(const Json& json, const std::string& origin) {
   g.linkage = parse_linkage(linkage, origin + ": linkage");
   g.phi_start = require_number(json, "phi_start", origin);
   g.psi_start = require_number(json, "psi_start", origin);
-  g.target = parse_fourier_series(require_field(json, "target", origin), origin + ": target");
+  g.target = parse_strict_fourier_series(require_field(json, "target", origin), origin + ": target");
   const Json& tasks = require_field(json, "tasks", origin);
   refuse_unknown_keys(tasks, {"phi", "psi"}, origin + ": tasks");
   g.tasks = parse_tasks(tasks, origin + ": tasks");

@@ -19,6 +19,10 @@ sixbar_test(verify_cli_test
   SOURCES verify_cli_test.cc
   DEPS sixbar_synthesis nlohmann_json::nlohmann_json)
 add_dependencies(verify_cli_test sixbar)
+sixbar_test(candidates_cli_test
+  SOURCES candidates_cli_test.cc
+  DEPS sixbar_io sixbar_candidates nlohmann_json::nlohmann_json)
+add_dependencies(candidates_cli_test sixbar)
 sixbar_test(device_cli_test
   SOURCES device_cli_test.cc
   DEPS sixbar_device_io sixbar_device nlohmann_json::nlohmann_json)

@@ -278,7 +278,7 @@ TEST(DeviceCli, AnUnwritableOutputFolderIsRefusedFirst) {
   std::ofstream(dir / "file") << "x";
   const Result r = sixbar("simulate " + shell_quoted(dir / "missing.json") + " --out " + shell_quoted(dir / "file" / "sub"));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_TRUE(contains(r.output, "cannot create the output folder")) << r.output;
+  EXPECT_TRUE(contains(r.output, "cannot write the output folder")) << r.output;
 }
 
 }  // namespace
