@@ -71,13 +71,16 @@ void accumulate(ErrorStats& s, double e, std::size_t* count) {
 
 void finish(ErrorStats& s, std::size_t count) { s.rms = count ? std::sqrt(s.rms / double(count)) : 0; }
 
-void record_point(const SimulationTarget& target, int i, double theta, const Eigen::Vector3d& wrist,
-                  const Eigen::Vector3d& tip, SimulationResult& out) {
+void record_point(const SimulationTarget& target, int i, const SimulationRow& row, SimulationResult& out) {
   const auto k = std::size_t(i);
-  if (k < target.wrist_points.size())
-    out.wrist_points.push_back({i, theta, (wrist - target.wrist_points[k].point).norm(), wrist, target.wrist_points[k].point});
-  if (k < target.wingtip_points.size())
-    out.wingtip_points.push_back({i, theta, (tip - target.wingtip_points[k].point).norm(), tip, target.wingtip_points[k].point});
+  if (k < target.wrist_points.size()) {
+    const Eigen::Vector3d& w = target.wrist_points[k].point;
+    out.wrist_points.push_back({i, row.theta, (row.wrist - w).norm(), row.wrist, w, row.psi});
+  }
+  if (k < target.wingtip_points.size()) {
+    const Eigen::Vector3d& v = target.wingtip_points[k].point;
+    out.wingtip_points.push_back({i, row.theta, (row.tip - v).norm(), row.tip, v, row.psi});
+  }
 }
 
 }  // namespace
@@ -150,7 +153,7 @@ SimulationResult simulate(const Device& device, const SimulationTarget& target, 
     const kinematics::TrrAngles q{row.psi[0], row.psi[1], row.psi[2], row.psi[3]};
     row.wrist = kinematics::wrist_position(device.chain(), q.tr());
     row.tip = kinematics::wingtip_position(device.chain(), q);
-    if (s.point >= 0) record_point(target, s.point, s.theta, row.wrist, row.tip, out);
+    if (s.point >= 0) record_point(target, s.point, row, out);
     if (s.row < 0) continue;
     for (Joint j : trajectory::kJoints) {
       const auto i = static_cast<std::size_t>(j);

@@ -74,6 +74,7 @@ struct PointError {
   double theta = 0;
   double distance = 0;
   Eigen::Vector3d simulated = Eigen::Vector3d::Zero(), target = Eigen::Vector3d::Zero();
+  std::array<double, 4> psi{};  // the joint angles psi_A..psi_D there
 };
 
 struct SimulationResult {

@@ -15,7 +15,8 @@ Json points_json(const std::vector<device::PointError>& points) {
   Json a = Json::array();
   for (const auto& p : points)
     a.push_back({{"i", p.index + 1}, {"theta", p.theta}, {"distance", p.distance},
-                 {"simulated", vector_json(p.simulated)}, {"target", vector_json(p.target)}});
+                 {"simulated", vector_json(p.simulated)}, {"target", vector_json(p.target)},
+                 {"psi", Json::array({p.psi[0], p.psi[1], p.psi[2], p.psi[3]})}});
   return a;
 }
 

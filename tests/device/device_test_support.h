@@ -26,6 +26,7 @@ inline trajectory::Motion magpie_chain_motion() {
 struct PlantedGenerator {
   GeneratorDesign design;
   std::function<double(double)> own;  // psi(phi) on the working branch, from trace_crank_turn
+  mechanism::TaskPositions tasks;     // the planted task positions, psi_j = own(2 pi j / 11)
 };
 
 // Generator for joint j from plant_task with seed 100 + j, with phi_start and psi_start chosen per joint.
@@ -40,6 +41,7 @@ inline PlantedGenerator planted_generator(Joint j) {
   g.design.phi_start = 0.4 + 1.3 * i;
   g.design.psi_start = -0.6 + 0.35 * i;
   g.own = mechanism::output_function(planted->linkage, planted->analysis);
+  g.tasks = planted->tasks;
   return g;
 }
 

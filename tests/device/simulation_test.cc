@@ -49,20 +49,19 @@ TEST(Simulation, PlantedGeneratorsGenerateTheirOwnFunctionsToRoundOff) {
     EXPECT_LT(r.joint_errors[std::size_t(j)].max, 1e-9) << trajectory::joint_letter(j);
     EXPECT_LE(r.joint_errors[std::size_t(j)].rms, r.joint_errors[std::size_t(j)].max);
   }
-  // At the planted task positions theta_j = phi_start + 2 pi j / 11 the joint angle is psi_start + psi_j.
+  // At the planted task positions theta_k = phi_start + phi_k the joint angle is psi_start + psi_k.
   for (Joint j : trajectory::kJoints) {
-    const auto& g = e.planted[std::size_t(j)].design;
-    std::vector<double> at_tasks;
+    const testing::PlantedGenerator& g = e.planted[std::size_t(j)];
     SimulationTarget at;
     at.f = e.target.f;
-    for (int k = 0; k < 11; ++k) at.wrist_points.push_back({g.phi_start + kTwoPi * k / 11, Eigen::Vector3d::Zero()});
+    for (int k = 0; k < 11; ++k)
+      at.wrist_points.push_back({g.design.phi_start + g.tasks.phi[std::size_t(k)], Eigen::Vector3d::Zero()});
     const SimulationResult rt = simulate(e.device, at, options);
     ASSERT_EQ(rt.wrist_points.size(), 11u);
     for (const PointError& p : rt.wrist_points) {
-      std::array<double, 4> psi{};
-      for (Joint k : trajectory::kJoints) psi[std::size_t(k)] = at.f[std::size_t(k)](p.theta);
-      const Eigen::Vector3d w = kinematics::wrist_position(e.device.chain(), {psi[0], psi[1], psi[2]});
-      EXPECT_LT((p.simulated - w).norm(), 1e-9) << trajectory::joint_letter(j) << " task " << p.index;
+      const double expected = g.design.psi_start + g.tasks.psi[std::size_t(p.index)];
+      EXPECT_NEAR(mechanism::wrap_angle(p.psi[std::size_t(j)] - expected), 0.0, 1e-9)
+          << trajectory::joint_letter(j) << " task " << p.index;
     }
   }
   // Wrist and wingtip: the chain's forward kinematics of the exact functions, row by row.
