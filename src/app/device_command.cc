@@ -72,7 +72,7 @@ std::array<device::GeneratorDesign, 4> read_designs(const std::vector<std::strin
 void run_device(const DeviceOptions& o) {
   auto options = device::packaging_preset(o.preset);
   if (!options) throw io::InputError("--preset: expected default or strict, found '" + o.preset + "'");
-  if (!std::isfinite(o.envelope) || o.envelope < 0) throw io::InputError("--envelope: must be a length > 0");
+  if (!std::isfinite(o.envelope) || o.envelope < 0) throw io::InputError("--envelope: must be a finite length > 0 (or 0 for the default, l1)");
   options->envelope = o.envelope;
   if (o.min_transmission_degrees >= 0) {
     if (!(o.min_transmission_degrees < 90)) throw io::InputError("--min-transmission: must be in [0, 90) degrees");
