@@ -56,8 +56,6 @@ std::array<device::GeneratorDesign, 4> read_designs(const std::vector<std::strin
     device::GeneratorDesign& d = designs[i];
     d.joint = g.joint;
     d.linkage = {g.linkage.C, g.linkage.D, g.linkage.F, g.linkage.G, g.linkage.H};
-    const std::string why = mechanism::degeneracy(d.linkage);
-    if (!why.empty()) throw io::InputError(file + ": linkage: degenerate linkage: " + why);
     d.phi_start = g.phi_start;
     d.psi_start = g.psi_start;
     d.target = g.target;

@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "io/functions_file.h"
+#include "mechanism/linkage.h"
 
 namespace sixbar::io {
 
@@ -50,6 +51,8 @@ GeneratorFile parse_generator(const Json& json, const std::string& origin) {
   const Json& linkage = require_field(json, "linkage", origin);
   refuse_unknown_keys(linkage, {"C", "D", "F", "G", "H"}, origin + ": linkage");
   g.linkage = parse_linkage(linkage, origin + ": linkage");
+  const std::string why = mechanism::degeneracy({g.linkage.C, g.linkage.D, g.linkage.F, g.linkage.G, g.linkage.H});
+  if (!why.empty()) throw InputError(origin + ": linkage: degenerate linkage: " + why);
   g.phi_start = require_number(json, "phi_start", origin);
   g.psi_start = require_number(json, "psi_start", origin);
   g.target = parse_strict_fourier_series(require_field(json, "target", origin), origin + ": target");

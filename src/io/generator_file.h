@@ -1,8 +1,8 @@
 #pragma once
 // The generator file (JSON, docs/generator-file.md): one chosen Stephenson II function generator for one
 // joint of the chain, with its target function, task positions and analysis. What `sixbar generator`
-// writes and `sixbar device` reads. Reading refuses unknown keys, missing keys and non-finite numbers,
-// naming the file and the key; geometric degeneracy is checked by the mechanism library.
+// writes and `sixbar device` reads. Reading refuses unknown keys, missing keys, non-finite numbers and a
+// degenerate linkage (mechanism::degeneracy), naming the file and the key.
 #include <filesystem>
 #include <string>
 

@@ -88,6 +88,9 @@ TEST(GeneratorFile, RefusesUnknownMissingAndNonFiniteNamingTheKey) {
   j["transmission"].erase("max");
   EXPECT_EQ(refusal(j), "gen.json: transmission: missing field 'max'");
   j = good;
+  j["linkage"]["G"] = j["linkage"]["D"];  // G on D: link DG has zero length
+  EXPECT_NE(refusal(j).find("gen.json: linkage: degenerate linkage: link DG"), std::string::npos) << refusal(j);
+  j = good;
   j["joint"] = "E";
   EXPECT_NE(refusal(j).find("gen.json.joint"), std::string::npos) << refusal(j);
   j = good;
