@@ -19,10 +19,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A scratch folder for this process, removed when it exits.
+struct Scratch {
+  fs::path dir = fs::temp_directory_path() / ("sixbar_device_files_test_" + std::to_string(::getpid()));
+  ~Scratch() {
+    std::error_code ignored;
+    fs::remove_all(dir, ignored);
+  }
+};
+
 fs::path scratch_file(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("sixbar_device_files_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
+  static Scratch scratch;
+  fs::create_directories(scratch.dir);
+  return scratch.dir / name;
 }
 
 GeneratorFile sample_generator() {
