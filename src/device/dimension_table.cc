@@ -37,6 +37,10 @@ DimensionTable dimension_table(const Device& device, const std::array<GeneratorC
     const GeneratorCheck& c = checks[static_cast<std::size_t>(j)];
     g.transmission_min = c.transmission_min;
     g.transmission_max = c.transmission_max;
+    g.transmission_worst = c.transmission_worst;
+    g.transmission_worst_theta = c.transmission_worst_theta;
+    g.footprint_width = s * c.footprint_width;
+    g.footprint_height = s * c.footprint_height;
   }
   return table;
 }

@@ -33,6 +33,9 @@ struct GeneratorDimensions {
   std::vector<LinkDimension> links;    // the 10 above, in that order
   std::vector<PivotPosition> pivots;   // A, B, C, D, F, G, H
   double transmission_min = 0, transmission_max = 0;  // radians, over mu_G and mu_H on the turn
+  double transmission_worst = 0;        // min over the turn of min(mu, pi - mu), radians
+  double transmission_worst_theta = 0;  // the machine crank angle where it occurs
+  double footprint_width = 0, footprint_height = 0;  // swept bounding box, motion's units
 
   const PivotPosition& pivot(char name) const;
 };

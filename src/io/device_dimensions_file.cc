@@ -36,7 +36,10 @@ Json dimension_table_to_json(const device::DimensionTable& table) {
                           {"sign", g.transmission.sign}}},
         {"links", links},
         {"pivots", pivots},
-        {"transmission_angle", {{"min", g.transmission_min}, {"max", g.transmission_max}, {"unit", "rad"}}}};
+        {"transmission_angle", {{"min", g.transmission_min}, {"max", g.transmission_max},
+                                {"worst", g.transmission_worst}, {"worst_theta", g.transmission_worst_theta},
+                                {"unit", "rad"}}},
+        {"footprint", {{"width", g.footprint_width}, {"height", g.footprint_height}}}};
   }
   return Json{{"generators", generators}};
 }
