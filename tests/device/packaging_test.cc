@@ -137,6 +137,8 @@ TEST(DimensionTable, LinkLengthsAreTheDistancesBetweenThePlacedPivots) {
       EXPECT_NEAR(link.length, std::hypot(a.x - b.x, a.y - b.y), 1e-12) << link.name;
     }
     EXPECT_NEAR(g.links[0].length, g.scale, 1e-15);
+    EXPECT_NEAR(std::max(g.footprint_width, g.footprint_height), p.envelope, 1e-12);  // scaled to the envelope
+    EXPECT_DOUBLE_EQ(g.transmission_worst, std::min(g.transmission_min, std::numbers::pi - g.transmission_max));
   }
   EXPECT_NEAR(std::atan2(t.generators[1].pivot('B').y, t.generators[1].pivot('B').x), 0.7, 1e-14);
 }
