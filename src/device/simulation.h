@@ -23,7 +23,7 @@ struct SimulationOptions {
   FollowOptions follow;
 };
 
-inline constexpr int kMaxSimulationSteps = 1'000'000;  // steps * turns, so a typo cannot run for hours
+inline constexpr int kMaxSimulationSteps = 200'000;  // steps * turns: rows keep every configuration (~0.5 kB)
 
 // Empty when the options are usable, else a sentence naming the option ("steps must be >= 8").
 std::string simulation_options_issue(const SimulationOptions& options);
