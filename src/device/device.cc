@@ -22,13 +22,17 @@ std::optional<DeviceIssue> validate_generator(const GeneratorUnit& g, Joint slot
     return DeviceIssue{generator_item(slot, "joint"),
                        std::string("drives joint ") + trajectory::joint_letter(g.joint) + ", not " +
                            trajectory::joint_letter(slot)};
-  if (!finite(g.scale) || g.scale <= 0)
-    return DeviceIssue{generator_item(slot, "scale"), "must be a finite length > 0, found " + std::to_string(g.scale)};
-  if (!finite(g.phi_start) || !finite(g.psi_start) || !finite(g.placement.angle))
-    return DeviceIssue{generator_item(slot, ""), "phi_start, psi_start and placement.angle must be finite"};
-  if (!finite(g.transmission.ratio) || g.transmission.ratio <= 0)
+  if (!finite(g.scale) || g.scale <= 0 || g.scale > kMaxDeviceLength)
+    return DeviceIssue{generator_item(slot, "scale"), "must be a finite length > 0 (at most 1e9), found " +
+                                                          std::to_string(g.scale)};
+  for (const auto& [name, angle] : {std::pair{"phi_start", g.phi_start}, std::pair{"psi_start", g.psi_start},
+                                    std::pair{"assembly.phi", g.assembly.phi}, std::pair{"assembly.psi", g.assembly.psi},
+                                    std::pair{"placement.angle", g.placement.angle}})
+    if (!finite(angle) || std::abs(angle) > kMaxDeviceAngle)
+      return DeviceIssue{generator_item(slot, name), "must be a finite angle within +-1e4 rad"};
+  if (!finite(g.transmission.ratio) || g.transmission.ratio <= 0 || g.transmission.ratio > kMaxTransmissionRatio)
     return DeviceIssue{generator_item(slot, "transmission.ratio"),
-                       "must be a finite ratio > 0, found " + std::to_string(g.transmission.ratio)};
+                       "must be a finite ratio > 0 (at most 1000), found " + std::to_string(g.transmission.ratio)};
   if (g.transmission.sign != 1 && g.transmission.sign != -1)
     return DeviceIssue{generator_item(slot, "transmission.sign"),
                        "must be 1 or -1, found " + std::to_string(g.transmission.sign)};
@@ -74,8 +78,8 @@ std::optional<DeviceIssue> validate(const Device& device) {
   const kinematics::TrrChain& chain = device.chain();
   for (const auto& [name, l] : {std::pair{"l1", chain.l1}, std::pair{"l2", chain.l2}, std::pair{"l3", chain.l3}})
     if (!finite(l) || l <= 0) return DeviceIssue{std::string("motion.chain.") + name, "must be a finite length > 0"};
-  if (!finite(device.crank.layer_pitch) || device.crank.layer_pitch < 0)
-    return DeviceIssue{"crank.layer_pitch", "must be a finite length >= 0"};
+  if (!finite(device.crank.layer_pitch) || device.crank.layer_pitch < 0 || device.crank.layer_pitch > kMaxDeviceLength)
+    return DeviceIssue{"crank.layer_pitch", "must be a finite length >= 0 (at most 1e9)"};
   for (Joint j : trajectory::kJoints) {
     if (auto issue = validate_generator(device[j], j)) return issue;
     for (Joint k : trajectory::kJoints)

@@ -82,9 +82,16 @@ struct DeviceIssue {
   std::string item, what;
 };
 
-// The first inconsistency of the device, or nothing: a generator in the wrong slot, a non-finite or
-// non-positive scale, a transmission ratio <= 0 or a sign other than +-1, two generators on one layer, a
-// degenerate linkage, an assembly configuration the linkage cannot take, a non-positive chain length.
+// Bounds that keep a hostile file from stalling the crank-angle arithmetic (an angle of 1e300 rad does
+// not move by a step) or overflowing the drawings.
+inline constexpr double kMaxDeviceAngle = 1e4;    // |phi_start|, |psi_start|, assembly, placement angle (rad)
+inline constexpr double kMaxDeviceLength = 1e9;   // scale, layer pitch (motion's units)
+inline constexpr double kMaxTransmissionRatio = 1e3;
+
+// The first inconsistency of the device, or nothing: a generator in the wrong slot, a scale that is not
+// in (0, kMaxDeviceLength], a transmission ratio outside (0, kMaxTransmissionRatio] or a sign other than
+// +-1, an angle beyond kMaxDeviceAngle, two generators on one layer, a degenerate linkage, an assembly
+// configuration the linkage cannot take, a non-positive chain length.
 std::optional<DeviceIssue> validate(const Device& device);
 
 }  // namespace sixbar::device

@@ -40,10 +40,10 @@ struct CrankOffset {
   double offset = 0;  // phi = theta + offset
 };
 CrankOffset crank_offset(const GeneratorUnit& unit) {
-  double phi0 = -unit.phi_start;  // phi at theta = 0 (docs/generator-file.md: theta = phi_start + phi)
-  while (phi0 < unit.assembly.phi) phi0 += kTwoPi;
-  while (phi0 - kTwoPi >= unit.assembly.phi) phi0 -= kTwoPi;
-  return {phi0};
+  // phi at theta = 0 is -phi_start (docs/generator-file.md: theta = phi_start + phi), taken on the first
+  // turn at or after the assembly.
+  const double ahead = std::fmod(-unit.phi_start - unit.assembly.phi, kTwoPi);
+  return {unit.assembly.phi + (ahead < 0 ? ahead + kTwoPi : ahead)};
 }
 
 struct Machine {

@@ -167,6 +167,12 @@ TEST(Device, ValidateNamesTheInconsistentItem) {
   d[Joint::A].assembly.psi = 1.0;
   EXPECT_EQ(item(d), "generators.A.assembly");
   d = good;
+  d[Joint::C].phi_start = 1e300;  // would stall the crank-angle arithmetic
+  EXPECT_EQ(item(d), "generators.C.phi_start");
+  d = good;
+  d[Joint::B].transmission.ratio = 0;
+  EXPECT_EQ(item(d), "generators.B.transmission.ratio");
+  d = good;
   d.motion.chain.l2 = -1;
   EXPECT_EQ(item(d), "motion.chain.l2");
 }
