@@ -92,8 +92,12 @@ void run_device(const DeviceOptions& o) {
   const device::Packaging packaging = device::package_device(motion, designs, *options);
   if (packaging.issue)
     throw io::InputError(file_of[static_cast<std::size_t>(packaging.issue->joint)] + ": " + packaging.issue->describe());
-  if (const auto issue = device::validate(packaging.device))
-    throw io::InputError(file_of[0] + ": " + issue->item + ": " + issue->what);
+  if (const auto issue = device::validate(packaging.device)) {
+    // "generators.X...." names the generator, hence its file; anything else is the motion's.
+    const bool generator = issue->item.rfind("generators.", 0) == 0 && issue->item.size() > 11;
+    const std::string origin = generator ? file_of[std::size_t(issue->item[11] - 'A')] : motion_path.string();
+    throw io::InputError(origin + ": " + issue->item + ": " + issue->what);
+  }
   const device::DimensionTable table = device::dimension_table(packaging.device, packaging.checks);
 
   io::write_device_file(stage("device.json"), packaging.device, {packaging.envelope, options->min_transmission});

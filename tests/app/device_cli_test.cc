@@ -234,6 +234,9 @@ TEST(DeviceCli, BadGeneratorFilesAreRefusedNamingTheFileAndKey) {
   with([](Json& j) { j["target"]["constant"] = j["target"]["constant"].get<double>() + 0.1; });
   r = run_device(dir, generators);
   EXPECT_TRUE(contains(r.output, "B.json: target: differs from the motion's f_B")) << r.output;
+  with([](Json& j) { j["phi_start"] = 1e300; });
+  r = run_device(dir, generators);
+  EXPECT_TRUE(contains(r.output, "B.json: generators.B.phi_start: must be a finite angle")) << r.output;
   with([](Json& j) { j["joint"] = "A"; });
   r = run_device(dir, generators);
   EXPECT_TRUE(contains(r.output, "joint: A is already driven by")) << r.output;
