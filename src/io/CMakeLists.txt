@@ -4,8 +4,8 @@ sixbar_library(io
     task_spec_file.cc candidates_file.cc linkages_csv.cc
   DEPS nlohmann_json::nlohmann_json sixbar_kinematics sixbar_trajectory sixbar_candidates)
 
-# The device stage's files (device.json, generator.json, DXF, dimension tables, simulation results, figures): a library of its
-# own so that only the device commands link dxflib and the device library.
+# The device stage's files (device.json, generator.json, DXF, dimension tables, simulation results,
+# figures): a library of its own so that only the device commands link dxflib and the device library.
 find_path(DXFLIB_INCLUDE_DIR dxflib/dl_dxf.h REQUIRED)
 find_library(DXFLIB_LIBRARY dxflib REQUIRED)
 sixbar_library(device_io

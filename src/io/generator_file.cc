@@ -33,11 +33,6 @@ void refuse_unknown_keys(const Json& object, std::initializer_list<const char*> 
   }
 }
 
-trajectory::FourierSeries parse_strict_fourier_series(const Json& json, const std::string& where) {
-  refuse_unknown_keys(json, {"order", "constant", "cos", "sin"}, where);
-  return parse_fourier_series(json, where);
-}
-
 GeneratorFile parse_generator(const Json& json, const std::string& origin) {
   refuse_unknown_keys(json, {"format", "joint", "linkage", "phi_start", "psi_start", "target", "tasks",
                              "crank_fully_rotates", "k", "defects", "structural_error",
@@ -55,7 +50,7 @@ GeneratorFile parse_generator(const Json& json, const std::string& origin) {
   if (!why.empty()) throw InputError(origin + ": linkage: degenerate linkage: " + why);
   g.phi_start = require_number(json, "phi_start", origin);
   g.psi_start = require_number(json, "psi_start", origin);
-  g.target = parse_strict_fourier_series(require_field(json, "target", origin), origin + ": target");
+  g.target = parse_fourier_series(require_field(json, "target", origin), origin + ": target");
   const Json& tasks = require_field(json, "tasks", origin);
   refuse_unknown_keys(tasks, {"phi", "psi"}, origin + ": tasks");
   g.tasks = parse_tasks(tasks, origin + ": tasks");

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "io/functions_file.h"
 #include "io/json_file.h"
 #include "io/linkage_file.h"
 #include "trajectory/fourier_series.h"
@@ -40,8 +41,6 @@ GeneratorFile read_generator_file(const std::filesystem::path& path);
 Json generator_to_json(const GeneratorFile& generator);
 void write_generator_file(const std::filesystem::path& path, const GeneratorFile& generator);
 
-// One joint's series in the schema of functions.json (io/functions_file.h), refusing unknown keys.
-trajectory::FourierSeries parse_strict_fourier_series(const Json& json, const std::string& where);
 
 // Throws InputError("WHERE: unknown field 'KEY'") for a key of `object` not in `known`.
 void refuse_unknown_keys(const Json& object, std::initializer_list<const char*> known, const std::string& where);
