@@ -1,5 +1,7 @@
 #include "io/functions_file.h"
 
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include "io/output_folder.h"
@@ -8,20 +10,38 @@
 
 namespace sixbar::io {
 
+namespace {
+
+constexpr double kMaxJointAngle = 1e6;  // radians; far beyond any joint, far below overflow
+
+std::string format_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+}  // namespace
+
+
 Json fourier_series_to_json(const trajectory::FourierSeries& f) {
   return Json{{"order", f.order()}, {"constant", f.constant()}, {"cos", f.a()}, {"sin", f.b()}};
 }
 
 trajectory::FourierSeries parse_fourier_series(const Json& f, const std::string& where) {
   if (!f.is_object()) throw InputError(where + ": expected an object {\"order\", \"constant\", \"cos\", \"sin\"}");
-  for (const auto& [key, value] : f.items())
-    if (key != "order" && key != "constant" && key != "cos" && key != "sin")
-      throw InputError(where + ": unknown field '" + key + "'");
+  require_known_fields(f, {"order", "constant", "cos", "sin"}, where);
   const int order = require_integer(f, "order", where);
   if (order < 0) throw InputError(where + ".order: must be >= 0, found " + std::to_string(order));
   const double constant = require_number(f, "constant", where);
   std::vector<double> a = as_number_array(require_field(f, "cos", where), where + ".cos", order);
   std::vector<double> b = as_number_array(require_field(f, "sin", where), where + ".sin", order);
+  // |f(phi)| <= |constant| + sum |a_m| + |b_m|: bounded so that every value, derivative and error
+  // computed from it stays finite (1e308 coefficients gave "structural error 0" and NaN drawings).
+  double bound = std::abs(constant);
+  for (std::size_t m = 0; m < a.size(); ++m) bound += std::abs(a[m]) + std::abs(b[m]);
+  if (!(bound <= kMaxJointAngle))
+    throw InputError(where + ": |constant| + sum of |cos| and |sin| is " + format_number(bound) +
+                     " rad: a joint function must stay within " + format_number(kMaxJointAngle) + " rad");
   return trajectory::FourierSeries(constant, std::move(a), std::move(b));
 }
 
@@ -50,7 +70,9 @@ void write_functions_file(const std::filesystem::path& path, const trajectory::J
 }
 
 trajectory::JointFunctions parse_functions(const Json& json, const std::string& origin) {
+  require_known_fields(json, {"joints"}, origin);
   const Json& joints = require_field(json, "joints", origin);
+  require_known_fields(joints, {"A", "B", "C", "D"}, origin + ": joints");
   trajectory::JointFunctions out;
   for (trajectory::Joint j : trajectory::kJoints) {
     const std::string name(1, trajectory::joint_letter(j));

@@ -165,12 +165,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"parameters_without_any", "", "1 0\n", "--parameters EXTRA", "declares no parameters"},
         BadCase{"start_without_solutions", kCircleHyperbola, "2 0\n0.5 0\n", "--start-parameters EXTRA",
                 "needs both --start-parameters and --start-solutions"},
-        BadCase{"short_start_solutions", kCircleHyperbola, "3\n\n1 0\n1 0\n\n", "--start-parameters EXTRA --start-solutions EXTRA",
-                "announces 3 solutions"},
+        BadCase{"short_start_solutions", kCircleHyperbola, "2\n\n1 0\n1 0\n\n", "--start-parameters EXTRA --start-solutions EXTRA",
+                "announces 2 solutions"},
         BadCase{"rational_total_degree", "INPUT\nvariable_group x;\nfunction f;\nf = 1/x - 2;\nEND;\n", "", "",
                 "no total-degree start system"},
         BadCase{"missing_file", kCircleHyperbola, "", "--parameters /nonexistent/params", "cannot open"},
-        BadCase{"bad_threads", "", "", "--threads -3", "--threads must be"}),
+        BadCase{"bad_threads", "", "", "--threads -3", "--threads: '-3' is not a thread count"}),
     [](const auto& case_info) { return std::string(case_info.param.name); });
 
 }  // namespace
