@@ -142,6 +142,7 @@ struct Trace {
   std::array<int, kSlots> wrap{};  // slot i at phi = 2 pi is slot wrap[i] at phi = 0
   bool complete = true;
   int solves = 0;
+  int continued = 0;  // samples continued by Newton on the loop equations alone (TrackedSolver::light_step)
 };
 
 // The reference solver: companion eigenvalues at every crank angle, in no particular order.
@@ -153,6 +154,7 @@ struct ReferenceSolver {
     *in_order = false;
     return solve_slots(linkage, phi, options);
   }
+  bool light_step(const Trace&, double, int, bool, Slots*) const { return false; }
 };
 
 // The tracked solver (CrankTurnMethod::tracked): roots continued from a nearby crank angle, in its order.
@@ -182,6 +184,72 @@ class TrackedSolver {
       sextic_roots(p, z, options_.positions);
     }
     return classify(phi, z);
+  }
+
+  // A sample without the sextic, where nothing can change before the next full solve. A run of up to
+  // light_steps such samples starts after two full ones only where every complex root is far from the
+  // unit circle and every root pair involving a real one far apart, each by a margin of 4 (light_steps + 1)
+  // times its rate of approach over the step: a pair meets like the square root of the crank angle left,
+  // so it is 1/2 of its distance over its rate away, and this leaves twice the run. The real
+  // configurations are continued by Newton on the loop equations from their linear prediction (the same
+  // configurations a full solve gives); the complex roots are the prediction after one Newton step on the
+  // sextic, which must move each by less than a tenth of its distance from the circle (they are used only
+  // in the distances of the step control).
+  bool light_step(const Trace& t, double phi, int since_full, bool two_full, Slots* out) const {
+    const std::size_t n = t.slots.size();
+    if (n < 2 || since_full >= options_.light_steps || (since_full == 0 && !two_full)) return false;
+    const Slots &a = t.slots[n - 2], &b = t.slots[n - 1];
+    const double dp = t.phis[n - 1] - t.phis[n - 2], h = phi - t.phis[n - 1];
+    if (!(dp > 0) || h > 1.5 * dp) return false;
+    constexpr double kFar = 0.05, kOff = 0.02;
+    const double times = 4.0 * (options_.light_steps + 1);
+    for (int i = 0; i < kSlots; ++i)
+      if (!finite(a[i].S) || !finite(b[i].S) || a[i].is_real != b[i].is_real) return false;
+    if (since_full == 0) {
+      for (int i = 0; i < kSlots; ++i) {
+        if (b[i].is_real) continue;
+        const double off_b = std::abs(std::sqrt(std::norm(b[i].S)) - 1);
+        const double off_a = std::abs(std::sqrt(std::norm(a[i].S)) - 1);
+        if (off_b < kOff || off_b < times * std::abs(off_b - off_a) / dp * h) return false;
+      }
+      for (int i = 0; i < kSlots; ++i)
+        for (int k = i + 1; k < kSlots; ++k) {
+          if (!b[i].is_real && !b[k].is_real) continue;
+          const double d_b = configuration_distance(b[i], b[k]), d_a = configuration_distance(a[i], a[k]);
+          if (d_b < kFar || d_b < times * std::abs(d_b - d_a) / dp * h) return false;
+        }
+    }
+    const Complex Q = std::polar(1.0, phi);
+    const double w = h / dp;
+    const Sextic p = family_.at(Q);
+    for (int i = 0; i < kSlots; ++i) {
+      const Complex S = b[i].S + w * (b[i].S - a[i].S), R = b[i].R + w * (b[i].R - a[i].R);
+      if (!b[i].is_real) {
+        // One Newton step on the sextic checks the prediction: a complex root that moved towards the
+        // circle faster than predicted shows as a large correction.
+        Complex v = p.c[6], dv = 0;
+        for (int m = 5; m >= 0; --m) {
+          dv = dv * S + v;
+          v = v * S + p.c[m];
+        }
+        const Complex z = S - v / dv;
+        const double off_predicted = std::abs(std::sqrt(std::norm(S)) - 1);
+        const double off = std::abs(std::sqrt(std::norm(z)) - 1);
+        if (!finite(z) || off < kOff || std::norm(z - S) > 0.01 * off_predicted * off_predicted) return false;
+        (*out)[i] = Configuration{};
+        (*out)[i].S = z;
+        (*out)[i].R = R;
+        continue;
+      }
+      const Complex S0 = S / std::sqrt(std::norm(S)), R0 = R / std::sqrt(std::norm(R));
+      const RealConfigurationResult q = refine_real_configuration(linkage_, Q, S0, R0);
+      if (!q.converged || std::norm(q.S - S0) + std::norm(q.R - R0) > 0.01 * kFar * kFar) return false;
+      (*out)[i] = real_configuration(linkage_, Q, q.S, q.R);
+    }
+    for (int i = 0; i < kSlots; ++i)  // two real roots that met or swapped
+      for (int k = i + 1; k < kSlots; ++k)
+        if ((*out)[i].is_real && (*out)[k].is_real && configuration_distance((*out)[i], (*out)[k]) < kFar) return false;
+    return true;
   }
 
  private:
@@ -294,6 +362,8 @@ Trace sample_turn(Solver& solver, const CrankTurnOptions& options) {
   const double base = kTwoPi / options.steps;
   double h = base;
   double from_separation = min_separation(t.slots.back());
+  int since_full = 0;     // light steps since the last full solve
+  bool two_full = false;  // the last two samples were full solves
   while (t.phis.back() < kTwoPi) {
     if (t.solves >= options.max_solves) {
       t.complete = false;
@@ -307,19 +377,39 @@ Trace sample_turn(Solver& solver, const CrankTurnOptions& options) {
     const std::size_t n = t.slots.size();
     const Roots start = n >= 2 ? predict(t.slots[n - 2], t.phis[n - 2], from, phi, next_phi)
                                : predict(from, phi, from, phi, next_phi);
-    Slots next = last ? t.slots.front() : solver.solve(next_phi, start, &in_order);
-    if (!last) ++t.solves;
-    const double next_separation = min_separation(next);
-    const double separation = std::min(from_separation, next_separation);
+    Slots next;
+    bool light = false;
+    if (last) {
+      next = t.slots.front();
+    } else if (solver.light_step(t, next_phi, since_full, two_full, &next)) {
+      light = in_order = true;
+    } else {
+      next = solver.solve(next_phi, start, &in_order);
+      ++t.solves;
+    }
+    double next_separation = min_separation(next);
+    double separation = std::min(from_separation, next_separation);
+    double move = in_order ? identity_move(from, next) : 0.0;
+    if (light && move > 0.8 * options.match_ratio * separation) {
+      // Not clearly accepted: decide on the full roots, as the reference would.
+      light = false;
+      next = solver.solve(next_phi, start, &in_order);
+      ++t.solves;
+      next_separation = min_separation(next);
+      separation = std::min(from_separation, next_separation);
+      move = in_order ? identity_move(from, next) : 0.0;
+    }
     const bool refine = h > options.min_step;
     std::array<int, kSlots> perm;
     std::iota(perm.begin(), perm.end(), 0);
-    double move = in_order ? identity_move(from, next) : 0.0;
     if (!in_order || move > options.match_ratio * separation) perm = best_matching(from, next, &move);
     if (move > options.match_ratio * separation && refine) {
       h = std::max(h / 2, options.min_step);
       continue;
     }
+    two_full = !light && since_full == 0;
+    since_full = light ? since_full + 1 : 0;
+    t.continued += light ? 1 : 0;
     Slots ordered;
     for (int i = 0; i < kSlots; ++i) ordered[i] = next[perm[i]];
     if (last) t.wrap = perm;
@@ -412,6 +502,7 @@ CrankTurn trace_crank_turn(const Linkage& linkage, const CrankTurnOptions& optio
   turn.status = t.complete ? TraceStatus::complete : TraceStatus::cut_at_max_solves;
   turn.traced_to = t.phis.back();
   turn.samples = t.solves;
+  turn.continued = t.continued;
   return assemble_turn(linkage, t, std::move(turn), records);
 }
 

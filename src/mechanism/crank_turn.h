@@ -37,6 +37,9 @@ struct CrankTurnOptions {
   // equations (a double root at a crossing splits off the circle by ~sqrt(round-off)).
   double candidate_tolerance = 1e-4;
   int max_solves = 20000;  // hard cap on position solves; a typical linkage needs 800-2,000
+  // Tracked: at most this many samples in a row continued by Newton on the loop equations alone, without
+  // the sextic, where no root is near a change (0: the sextic at every sample).
+  int light_steps = 3;
   PositionOptions positions;
 };
 
@@ -65,7 +68,8 @@ struct CrankTurn {
   std::vector<Branch> branches;
   std::vector<TurningPoint> turning_points;
   int num_circuits = 0;
-  int samples = 0;  // crank angles at which the sextic was solved
+  int samples = 0;    // crank angles at which the sextic was solved
+  int continued = 0;  // grid samples continued without the sextic (CrankTurnOptions::light_steps)
   TraceStatus status = TraceStatus::complete;
   double traced_to = 0;  // 2 pi when complete; where the trace was cut otherwise (branches end there, open)
 };
