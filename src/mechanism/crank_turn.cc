@@ -92,12 +92,25 @@ std::array<int, kSlots> best_matching(const Slots& from, const Slots& to, double
   return best;
 }
 
+// The smallest configuration_distance between two roots, one of them real; the chordal scale factors
+// 1 / sqrt(1 + |z|^2) are computed once per root rather than once per pair.
 double min_separation(const Slots& s) {
+  std::array<double, kSlots> scale_S, scale_R;
+  std::array<bool, kSlots> plain;  // S and R finite
+  for (int i = 0; i < kSlots; ++i) {
+    plain[i] = finite(s[i].S) && finite(s[i].R);
+    scale_S[i] = plain[i] ? 1 / std::sqrt(1 + std::norm(s[i].S)) : 0.0;
+    scale_R[i] = plain[i] ? 1 / std::sqrt(1 + std::norm(s[i].R)) : 0.0;
+  }
   double d = std::numeric_limits<double>::infinity();
   for (int i = 0; i < kSlots; ++i)
     for (int k = i + 1; k < kSlots; ++k) {
       if (!s[i].is_real && !s[k].is_real) continue;
-      d = std::min(d, configuration_distance(s[i], s[k]));
+      const double dik = plain[i] && plain[k]
+                             ? std::sqrt(std::norm(s[i].S - s[k].S)) * scale_S[i] * scale_S[k] +
+                                   std::sqrt(std::norm(s[i].R - s[k].R)) * scale_R[i] * scale_R[k]
+                             : configuration_distance(s[i], s[k]);
+      d = std::min(d, dik);
     }
   return d;
 }
@@ -128,6 +141,7 @@ int find_root(std::vector<int>& parent, int i) {
 }  // namespace
 
 double wrap_angle(double angle) {
+  if (angle > -std::numbers::pi && angle <= std::numbers::pi) return angle;  // the common case, exactly
   double a = std::remainder(angle, kTwoPi);
   if (a <= -std::numbers::pi) a += kTwoPi;
   return a;
@@ -154,7 +168,7 @@ struct ReferenceSolver {
     *in_order = false;
     return solve_slots(linkage, phi, options);
   }
-  bool light_step(const Trace&, double, int, bool, Slots*) const { return false; }
+  bool light_step(const Trace&, double, int, Slots*) const { return false; }
 };
 
 // The tracked solver (CrankTurnMethod::tracked): roots continued from a nearby crank angle, in its order.
@@ -170,7 +184,8 @@ class TrackedSolver {
 
   // Aberth's iteration from `start` keeps its order (*in_order); eigenvalues otherwise.
   Slots solve(double phi, const Roots& start, bool* in_order) {
-    const Sextic p = family_.at(phi);
+    const Complex Q = std::polar(1.0, phi);
+    const Sextic p = family_.at(Q);
     Roots z = start;
     bool all_finite = true;
     for (int i = 0; i < kSlots; ++i) all_finite = all_finite && finite(z[i]) && z[i] != Complex(0.0);
@@ -183,11 +198,11 @@ class TrackedSolver {
       z.fill(Complex(std::numeric_limits<double>::infinity(), 0));
       sextic_roots(p, z, options_.positions);
     }
-    return classify(phi, z);
+    return classify(Q, z);
   }
 
   // A sample without the sextic, where nothing can change before the next full solve. A run of up to
-  // light_steps such samples starts after two full ones only where every complex root is far from the
+  // light_steps such samples starts after a full one only where every complex root is far from the
   // unit circle and every root pair involving a real one far apart, each by a margin of 4 (light_steps + 1)
   // times its rate of approach over the step: a pair meets like the square root of the crank angle left,
   // so it is 1/2 of its distance over its rate away, and this leaves twice the run. The real
@@ -195,9 +210,9 @@ class TrackedSolver {
   // configurations a full solve gives); the complex roots are the prediction after one Newton step on the
   // sextic, which must move each by less than a tenth of its distance from the circle (they are used only
   // in the distances of the step control).
-  bool light_step(const Trace& t, double phi, int since_full, bool two_full, Slots* out) const {
+  bool light_step(const Trace& t, double phi, int since_full, Slots* out) const {
     const std::size_t n = t.slots.size();
-    if (n < 2 || since_full >= options_.light_steps || (since_full == 0 && !two_full)) return false;
+    if (n < 2 || since_full >= options_.light_steps) return false;
     const Slots &a = t.slots[n - 2], &b = t.slots[n - 1];
     const double dp = t.phis[n - 1] - t.phis[n - 2], h = phi - t.phis[n - 1];
     if (!(dp > 0) || h > 1.5 * dp) return false;
@@ -241,7 +256,16 @@ class TrackedSolver {
         (*out)[i].R = R;
         continue;
       }
-      const Complex S0 = S / std::sqrt(std::norm(S)), R0 = R / std::sqrt(std::norm(R));
+      Complex Sq = S, Rq = R;  // through three samples where there are three real ones: O(h^3) from it
+      if (n >= 3 && t.slots[n - 3][i].is_real) {
+        const double p0 = t.phis[n - 3], p1 = t.phis[n - 2], p2 = t.phis[n - 1];
+        const double l0 = (phi - p1) * (phi - p2) / ((p0 - p1) * (p0 - p2));
+        const double l1 = (phi - p0) * (phi - p2) / ((p1 - p0) * (p1 - p2));
+        const double l2 = (phi - p0) * (phi - p1) / ((p2 - p0) * (p2 - p1));
+        Sq = l0 * t.slots[n - 3][i].S + l1 * a[i].S + l2 * b[i].S;
+        Rq = l0 * t.slots[n - 3][i].R + l1 * a[i].R + l2 * b[i].R;
+      }
+      const Complex S0 = Sq / std::sqrt(std::norm(Sq)), R0 = Rq / std::sqrt(std::norm(Rq));
       const RealConfigurationResult q = refine_real_configuration(linkage_, Q, S0, R0);
       if (!q.converged || std::norm(q.S - S0) + std::norm(q.R - R0) > 0.01 * kFar * kFar) return false;
       (*out)[i] = real_configuration(linkage_, Q, q.S, q.R);
@@ -257,8 +281,7 @@ class TrackedSolver {
   // equations from each pairing of the two dyads' coupler rotations, best first; a root is real when one
   // converges close to it to a configuration no earlier root took (two roots at a crossing share psi and
   // take the two coupler angles).
-  Slots classify(double phi, const std::array<Complex, kSlots>& z) const {
-    const Complex Q = std::polar(1.0, phi);
+  Slots classify(Complex Q, const std::array<Complex, kSlots>& z) const {
     Slots s;
     std::array<int, kSlots> order{};
     std::array<double, kSlots> off{};
@@ -363,7 +386,6 @@ Trace sample_turn(Solver& solver, const CrankTurnOptions& options) {
   double h = base;
   double from_separation = min_separation(t.slots.back());
   int since_full = 0;     // light steps since the last full solve
-  bool two_full = false;  // the last two samples were full solves
   while (t.phis.back() < kTwoPi) {
     if (t.solves >= options.max_solves) {
       t.complete = false;
@@ -381,7 +403,7 @@ Trace sample_turn(Solver& solver, const CrankTurnOptions& options) {
     bool light = false;
     if (last) {
       next = t.slots.front();
-    } else if (solver.light_step(t, next_phi, since_full, two_full, &next)) {
+    } else if (solver.light_step(t, next_phi, since_full, &next)) {
       light = in_order = true;
     } else {
       next = solver.solve(next_phi, start, &in_order);
@@ -407,7 +429,6 @@ Trace sample_turn(Solver& solver, const CrankTurnOptions& options) {
       h = std::max(h / 2, options.min_step);
       continue;
     }
-    two_full = !light && since_full == 0;
     since_full = light ? since_full + 1 : 0;
     t.continued += light ? 1 : 0;
     Slots ordered;

@@ -39,7 +39,7 @@ struct CrankTurnOptions {
   int max_solves = 20000;  // hard cap on position solves; a typical linkage needs 800-2,000
   // Tracked: at most this many samples in a row continued by Newton on the loop equations alone, without
   // the sextic, where no root is near a change (0: the sextic at every sample).
-  int light_steps = 3;
+  int light_steps = 7;
   PositionOptions positions;
 };
 

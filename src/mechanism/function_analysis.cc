@@ -25,6 +25,23 @@ int longest_increasing(const std::vector<double>& v) {
 
 double angle_between(Complex u, Complex v) { return std::abs(std::arg(v / u)); }
 
+// The samples of least and greatest angle between u and v, by a key that decreases with the angle on
+// [0, pi] (cos / (|sin| + |cos|), no trigonometry); the angles themselves are taken at those two only.
+struct AngleExtremes {
+  double key_smallest = -2, key_largest = 2;
+  Complex u_smallest, v_smallest, u_largest, v_largest;
+  void add(Complex u, Complex v) {
+    const Complex w = std::conj(u) * v;
+    const double key = w.real() / (std::abs(w.imag()) + std::abs(w.real()));
+    if (key > key_smallest) key_smallest = key, u_smallest = u, v_smallest = v;
+    if (key < key_largest) key_largest = key, u_largest = u, v_largest = v;
+  }
+  void into(double* min, double* max) const {
+    if (key_smallest > -2) *min = std::min(*min, angle_between(u_smallest, v_smallest));
+    if (key_largest < 2) *max = std::max(*max, angle_between(u_largest, v_largest));
+  }
+};
+
 }  // namespace
 
 int ordered_task_count(const std::vector<double>& branch_phi, double period) {
@@ -77,17 +94,16 @@ FunctionAnalysis analyze_function_generator(const Linkage& linkage, const TaskPo
     };
     extend(Linkage::A);
     extend(Linkage::B);
+    AngleExtremes at_G, at_H;
     for (std::size_t k = 0; k < w.phi.size(); ++k) {
       const Configuration& c = w.configurations[k];
       const Linkage m = moved(linkage, std::polar(1.0, w.phi[k]), c.R, c.S);  // paper eq. 27-28
-      const double mu_G = angle_between(m.C - m.G, m.D - m.G);
-      const double mu_H = angle_between(m.C - m.H, m.F - m.H);
-      ta.min_G = std::min(ta.min_G, mu_G);
-      ta.max_G = std::max(ta.max_G, mu_G);
-      ta.min_H = std::min(ta.min_H, mu_H);
-      ta.max_H = std::max(ta.max_H, mu_H);
+      at_G.add(m.C - m.G, m.D - m.G);
+      at_H.add(m.C - m.H, m.F - m.H);
       for (Complex z : {m.C, m.D, m.F, m.G, m.H}) extend(z);
     }
+    at_G.into(&ta.min_G, &ta.max_G);
+    at_H.into(&ta.min_H, &ta.max_H);
     ta.min = std::min(ta.min_G, ta.min_H);
     ta.max = std::max(ta.max_G, ta.max_H);
 

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <complex>
 #include <numbers>
 
 #include "mechanism/crank_turn.h"
@@ -27,8 +28,11 @@ TargetFunction trigonometric_target(const TaskPositions& tasks) {
   a[0] /= 2;
   TargetFunction target;
   target.f = [a, b, n](double phi) {
+    // cos m phi + i sin m phi = e^{i phi}^m: one sine and cosine, then products.
+    const std::complex<double> z = std::polar(1.0, phi);
+    std::complex<double> zm = z;
     double v = a[0] + n * phi;
-    for (int m = 1; m <= M; ++m) v += a[m] * std::cos(m * phi) + b[m] * std::sin(m * phi);
+    for (int m = 1; m <= M; ++m, zm *= z) v += a[m] * zm.real() + b[m] * zm.imag();
     return v;
   };
   return target;
