@@ -365,8 +365,18 @@ Roots predict(const Slots& a, double phi_a, const Slots& b, double phi_b, double
 // The largest move of a root involving a real configuration when `next` continues `from` slot by slot.
 double identity_move(const Slots& from, const Slots& next) {
   double worst = 0;
-  for (int i = 0; i < kSlots; ++i)
-    if (from[i].is_real || next[i].is_real) worst = std::max(worst, configuration_distance(from[i], next[i]));
+  for (int i = 0; i < kSlots; ++i) {
+    if (!from[i].is_real && !next[i].is_real) continue;
+    const Configuration &a = from[i], &b = next[i];
+    if (finite(a.S) && finite(b.S) && finite(a.R) && finite(b.R)) {
+      // configuration_distance written out with one division.
+      const double d = std::sqrt(std::norm(a.S - b.S) / ((1 + std::norm(a.S)) * (1 + std::norm(b.S)))) +
+                       std::sqrt(std::norm(a.R - b.R) / ((1 + std::norm(a.R)) * (1 + std::norm(b.R))));
+      worst = std::max(worst, d);
+    } else {
+      worst = std::max(worst, configuration_distance(a, b));
+    }
+  }
   return worst;
 }
 
@@ -431,11 +441,10 @@ Trace sample_turn(Solver& solver, const CrankTurnOptions& options) {
     }
     since_full = light ? since_full + 1 : 0;
     t.continued += light ? 1 : 0;
-    Slots ordered;
-    for (int i = 0; i < kSlots; ++i) ordered[i] = next[perm[i]];
     if (last) t.wrap = perm;
     t.phis.push_back(next_phi);
-    t.slots.push_back(ordered);
+    t.slots.emplace_back();
+    for (int i = 0; i < kSlots; ++i) t.slots.back()[i] = next[perm[i]];
     from_separation = next_separation;
     h = std::min(2 * h, base);
   }

@@ -35,10 +35,11 @@ std::array<Complex, 2> dyad_roots(Complex a, Complex b, Complex f) {
 
 }  // namespace
 
-// e^{-i t} to third order, renormalized: exact on the circle, its angle off by O(t^5) for Newton's small steps.
+// e^{-i t} to third order: |w| = 1 - t^4 / 24 + ..., so renormalized only for steps above 1e-4 (below,
+// the modulus is 1 to round-off); its angle is off by O(t^5), which Newton's next step absorbs.
 Complex rotation_by_minus(double t) {
   const Complex w(1 - 0.5 * t * t, -t + t * t * t / 6);
-  return w / std::sqrt(std::norm(w));
+  return std::abs(t) < 1e-4 ? w : w / std::sqrt(std::norm(w));
 }
 
 RealConfigurationResult refine_real_configuration(const Linkage& linkage, Complex Q, Complex S, Complex R,
