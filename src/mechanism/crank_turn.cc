@@ -585,6 +585,14 @@ CrankTurn assemble_turn(const Linkage& linkage, const Trace& trace, CrankTurn tu
   std::vector<bool> used(segments.size(), false);
   auto build = [&](int first, bool cyclic) {
     Branch b;
+    std::size_t length = 2;  // the samples of the chain, and its turning points
+    for (int u = first, hops = 0; u >= 0 && hops <= int(segments.size()); u = segments[u].next, ++hops) {
+      length += std::size_t(segments[u].k1 - segments[u].k0 + 1);
+      if (segments[u].next == first) break;
+    }
+    b.phi.reserve(length);
+    b.psi.reserve(length);
+    b.configurations.reserve(length);
     double offset = 0;
     int s = first;
     if (!cyclic && segments[s].start_tp >= 0) {
