@@ -115,6 +115,29 @@ double min_separation(const Slots& s) {
   return d;
 }
 
+// A lower bound of min_separation with one square root: chordal_S + chordal_R >= sqrt(chordal_S^2 +
+// chordal_R^2), scaled down by 1e-12 against rounding.
+double separation_lower_bound(const Slots& s) {
+  std::array<double, kSlots> scale_S, scale_R;  // 1 / (1 + |z|^2)
+  std::array<bool, kSlots> plain;
+  for (int i = 0; i < kSlots; ++i) {
+    plain[i] = finite(s[i].S) && finite(s[i].R);
+    scale_S[i] = plain[i] ? 1 / (1 + std::norm(s[i].S)) : 0.0;
+    scale_R[i] = plain[i] ? 1 / (1 + std::norm(s[i].R)) : 0.0;
+  }
+  double squared = std::numeric_limits<double>::infinity(), exact = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < kSlots; ++i)
+    for (int k = i + 1; k < kSlots; ++k) {
+      if (!s[i].is_real && !s[k].is_real) continue;
+      if (plain[i] && plain[k])
+        squared = std::min(squared, std::norm(s[i].S - s[k].S) * scale_S[i] * scale_S[k] +
+                                        std::norm(s[i].R - s[k].R) * scale_R[i] * scale_R[k]);
+      else
+        exact = std::min(exact, configuration_distance(s[i], s[k]));
+    }
+  return std::min(std::sqrt(squared), exact) * (1 - 1e-12);
+}
+
 int real_count(const Slots& s) {
   int n = 0;
   for (const auto& c : s) n += c.is_real ? 1 : 0;
@@ -394,8 +417,13 @@ Trace sample_turn(Solver& solver, const CrankTurnOptions& options) {
   t.solves = 1;
   const double base = kTwoPi / options.steps;
   double h = base;
-  double from_separation = min_separation(t.slots.back());
-  int since_full = 0;     // light steps since the last full solve
+  // The smallest distance between roots of a sample, one of them real: a cheap lower bound first, the
+  // exact value (min_separation) only where a decision is not clear on the bound.
+  struct Separation {
+    double lower = 0, exact = -1;  // exact < 0: not computed yet
+  };
+  Separation from_sep{separation_lower_bound(t.slots.back())};
+  int since_full = 0;  // light steps since the last full solve
   while (t.phis.back() < kTwoPi) {
     if (t.solves >= options.max_solves) {
       t.complete = false;
@@ -419,23 +447,28 @@ Trace sample_turn(Solver& solver, const CrankTurnOptions& options) {
       next = solver.solve(next_phi, start, &in_order);
       ++t.solves;
     }
-    double next_separation = min_separation(next);
-    double separation = std::min(from_separation, next_separation);
+    Separation next_sep{separation_lower_bound(next)};
+    // move > factor * min(separation of from, of next), decided on the bounds where they suffice.
+    auto exceeds = [&](double m, double factor) {
+      if (m <= factor * std::min(from_sep.lower, next_sep.lower)) return false;
+      if (from_sep.exact < 0) from_sep.exact = min_separation(from);
+      if (next_sep.exact < 0) next_sep.exact = min_separation(next);
+      return m > factor * std::min(from_sep.exact, next_sep.exact);
+    };
     double move = in_order ? identity_move(from, next) : 0.0;
-    if (light && move > 0.8 * options.match_ratio * separation) {
+    if (light && exceeds(move, 0.8 * options.match_ratio)) {
       // Not clearly accepted: decide on the full roots, as the reference would.
       light = false;
       next = solver.solve(next_phi, start, &in_order);
       ++t.solves;
-      next_separation = min_separation(next);
-      separation = std::min(from_separation, next_separation);
+      next_sep = Separation{separation_lower_bound(next)};
       move = in_order ? identity_move(from, next) : 0.0;
     }
     const bool refine = h > options.min_step;
     std::array<int, kSlots> perm;
     std::iota(perm.begin(), perm.end(), 0);
-    if (!in_order || move > options.match_ratio * separation) perm = best_matching(from, next, &move);
-    if (move > options.match_ratio * separation && refine) {
+    if (!in_order || exceeds(move, options.match_ratio)) perm = best_matching(from, next, &move);
+    if (exceeds(move, options.match_ratio) && refine) {
       h = std::max(h / 2, options.min_step);
       continue;
     }
@@ -445,7 +478,7 @@ Trace sample_turn(Solver& solver, const CrankTurnOptions& options) {
     t.phis.push_back(next_phi);
     t.slots.emplace_back();
     for (int i = 0; i < kSlots; ++i) t.slots.back()[i] = next[perm[i]];
-    from_separation = next_separation;
+    from_sep = next_sep;
     h = std::min(2 * h, base);
   }
   return t;
