@@ -44,24 +44,31 @@ Complex rotation_by_minus(double t) {
 
 RealConfigurationResult refine_real_configuration(const Linkage& linkage, Complex Q, Complex S, Complex R,
                                                   int max_iterations) {
-  const Complex I(0, 1);
+  // Constant over the iterations: u = (Q C - 1) - S (D - 1) + R a, v = (Q C - 1) - S (F - 1) + R c.
+  const Complex a = linkage.G - linkage.C, c = linkage.H - linkage.C;
+  const Complex D1 = linkage.D - 1.0, F1c = linkage.F - 1.0, QC1 = Q * linkage.C - 1.0;
+  const double f2 = std::norm(linkage.G - linkage.D), g2 = std::norm(linkage.H - linkage.F);
+  // Im(conj(x) y): with du/dpsi = -i S (D - 1) and du/dtheta = i R a, dF/dx = 2 Re(conj(u) du/dx) is
+  // 2 Im(conj(u) S (D - 1)) and -2 Im(conj(u) R a).
+  auto cross = [](Complex x, Complex y) { return x.real() * y.imag() - x.imag() * y.real(); };
   RealConfigurationResult out;
   for (int it = 0; it < max_iterations; ++it) {
-    const Loop o = loop_at(linkage, Q, S);
-    const Complex u = o.b + R * o.a, v = o.d + R * o.c;
-    const double F1 = std::norm(u) - std::norm(o.f), F2 = std::norm(v) - std::norm(o.g);
-    // dF/dx = 2 Re(conj(u) du/dx), x = psi or theta.
-    const double J11 = 2 * std::real(std::conj(u) * o.b_psi), J12 = 2 * std::real(std::conj(u) * I * R * o.a);
-    const double J21 = 2 * std::real(std::conj(v) * o.d_psi), J22 = 2 * std::real(std::conj(v) * I * R * o.c);
+    const Complex SD = S * D1, SF = S * F1c, Ra = R * a, Rc = R * c;
+    const Complex u = QC1 - SD + Ra, v = QC1 - SF + Rc;
+    const double nu = std::norm(u), nv = std::norm(v);
+    const double F1 = nu - f2, F2 = nv - g2;
+    const double J11 = 2 * cross(u, SD), J12 = -2 * cross(u, Ra);
+    const double J21 = 2 * cross(v, SF), J22 = -2 * cross(v, Rc);
     const double det = J11 * J22 - J12 * J21;
     if (!(std::abs(det) > 0) || !std::isfinite(det)) return out;
-    const double dpsi = (F1 * J22 - F2 * J12) / det, dtheta = (J11 * F2 - J21 * F1) / det;
+    const double inverse = 1 / det;
+    const double dpsi = (F1 * J22 - F2 * J12) * inverse, dtheta = (J11 * F2 - J21 * F1) * inverse;
     if (!std::isfinite(dpsi) || !std::isfinite(dtheta) || std::abs(dpsi) + std::abs(dtheta) > 1.0) return out;
     S *= rotation_by_minus(dpsi);
     R *= rotation_by_minus(dtheta);
     // Converged at round-off in the residuals (the last step may stay larger near a turning point, where
     // the Jacobian is nearly singular) or with a step whose square is below round-off.
-    const double scale = std::norm(o.f) + std::norm(o.g) + std::norm(u) + std::norm(v);
+    const double scale = f2 + g2 + nu + nv;
     const double step = std::abs(dpsi) + std::abs(dtheta), residual = std::abs(F1) + std::abs(F2);
     if (step <= 1e-9 || (residual <= 1e-13 * scale && step <= 1e-8)) {
       out.converged = true;
