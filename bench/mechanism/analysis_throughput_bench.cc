@@ -52,6 +52,24 @@ int main(int argc, char** argv) {
   std::printf("  tracked:   %8.3f ms an analysis, %8.0f analyses/s (%.1fx)\n", 1e3 * t_tracked / double(cases.size()),
               double(cases.size()) / t_tracked, t_reference / t_tracked);
 
+  // Random physical linkages (random_linkage), no tasks: most have turning points, unlike planted ones.
+  std::vector<Linkage> random;
+  for (int i = 0; i < n; ++i) random.push_back(random_linkage(rng));
+  for (const auto& [name, options] : {std::pair{"reference", reference}, std::pair{"tracked", tracked}}) {
+    const std::clock_t start = std::clock();
+    long turning_points = 0;
+    for (const Linkage& l : random)
+      turning_points += long(analyze_function_generator(l, nullptr, nullptr, options).turn.turning_points.size());
+    const double t = double(std::clock() - start) / CLOCKS_PER_SEC;
+    std::printf("  %zu random linkages, %-9s: %8.3f ms an analysis (%.1f turning points on average)\n", random.size(),
+                name, 1e3 * t / double(random.size()), double(turning_points) / double(random.size()));
+  }
+  // A coarser grid (CrankTurnOptions::steps) for screening: faster, structural errors and angles move.
+  AnalysisOptions coarse = tracked;
+  coarse.crank_turn.steps = 360;
+  const double t_coarse = run(cases, coarse, &check);
+  std::printf("  tracked, steps = 360: %8.3f ms an analysis on the planted set\n", 1e3 * t_coarse / double(cases.size()));
+
   Linkage chatter;  // docs/mechanism.md: the linkage whose reference trace chattered
   chatter.C = {0.030277250039336265, -0.1058601831365739};
   chatter.D = {2.2103011076901331, 1.3581078066132575};

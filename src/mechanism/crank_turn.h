@@ -36,7 +36,8 @@ struct CrankTurnOptions {
   // Tracked: roots within this of |S| = 1 are tried as real configurations by Newton on the loop
   // equations (a double root at a crossing splits off the circle by ~sqrt(round-off)).
   double candidate_tolerance = 1e-4;
-  int max_solves = 20000;  // hard cap on position solves; a typical linkage needs 800-2,000
+  int max_solves = 20000;  // hard cap on full position solves; a typical linkage needs 200-500 (reference:
+                           // 800-2,000); at most light_steps light samples follow each
   // Tracked: at most this many samples in a row continued by Newton on the loop equations alone, without
   // the sextic, where no root is near a change (0: the sextic at every sample).
   int light_steps = 7;
