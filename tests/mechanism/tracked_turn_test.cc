@@ -202,6 +202,19 @@ TEST(TrackedCrankTurn, AgreesWithTheReference) {
     const FunctionAnalysis fast = analyze_function_generator(planted->linkage, &planted->tasks, &target);
     EXPECT_EQ(fast.task_points_reached, 11);
     expect_same_analysis(ref, fast, "planted task " + std::to_string(trial));
+    // branch_psi (Newton on the loops from the branch) is the sextic's real root nearest to the branch,
+    // as the first implementation found it. Both close the loops to round-off; where a dyad is near a dead
+    // point psi is that round-off times a condition number of up to ~1e4.
+    for (int j = 0; j < 2 * kTaskPositions; ++j) {
+      const double phi = kTwoPi * (j + 0.37) / (2 * kTaskPositions);
+      const double psi = branch_psi(fast.turn, fast.working_branch, planted->linkage, phi);
+      const Positions at = solve_positions(planted->linkage, phi);
+      double nearest = 1e300;
+      for (int r = 0; r < at.count; ++r)
+        if (at.configurations[r].is_real)
+          nearest = std::min(nearest, std::abs(wrap_angle(at.configurations[r].psi() - psi)));
+      EXPECT_LT(nearest, 1e-10) << "planted task " << trial << " phi " << phi;
+    }
   }
 }
 
