@@ -68,7 +68,8 @@ int main(int argc, char** argv) {
   AnalysisOptions coarse = tracked;
   coarse.crank_turn.steps = 360;
   const double t_coarse = run(cases, coarse, &check);
-  std::printf("  tracked, steps = 360: %8.3f ms an analysis on the planted set\n", 1e3 * t_coarse / double(cases.size()));
+  std::printf("  tracked, steps = 360: %8.3f ms an analysis on the planted set\n",
+              1e3 * t_coarse / double(cases.size()));
 
   Linkage chatter;  // docs/mechanism.md: the linkage whose reference trace chattered
   chatter.C = {0.030277250039336265, -0.1058601831365739};

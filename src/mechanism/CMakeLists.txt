@@ -8,6 +8,7 @@ sixbar_library(mechanism
     task_positions.cc
     position_analysis.cc
     crank_turn.cc
+    crank_samples.cc
     sextic_family.cc
     real_configuration.cc
     task_interpolant.cc

@@ -24,9 +24,9 @@ struct RealConfigurationResult {
 RealConfigurationResult refine_real_configuration(const Linkage& linkage, Complex Q, Complex S, Complex R,
                                                   int max_iterations = 8);
 
-// The coupler rotations that close each dyad alone at (Q, S) = (e^{i phi}, e^{i psi}): the two roots R of F1 = 0 with |R| = 1
-// (dyad C-G-D, [0] and [1]) and the two of F2 = 0 (dyad C-H-F, [2] and [3]); a configuration's R is a
-// common root. Complex (off the unit circle) where a dyad cannot close.
+// The coupler rotations that close each dyad alone at (Q, S) = (e^{i phi}, e^{i psi}): the two roots R
+// of F1 = 0 with |R| = 1 (dyad C-G-D, [0] and [1]) and the two of F2 = 0 (dyad C-H-F, [2] and [3]); a
+// configuration's R is a common root. Off the unit circle where a dyad cannot close.
 std::array<Complex, 4> dyad_rotations(const Linkage& linkage, Complex Q, Complex S);
 
 // The configuration (S, R, T, U) at unit S and R, is_real = true.
