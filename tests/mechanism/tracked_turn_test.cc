@@ -2,6 +2,7 @@
 // (the Laurent form of the sextic, Aberth's iteration, Newton on the loop equations), and the linkage whose
 // reference trace chattered.
 #include <random>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -216,6 +217,29 @@ TEST(TrackedCrankTurn, AgreesWithTheReference) {
       EXPECT_LT(nearest, 1e-10) << "planted task " << trial << " phi " << phi;
     }
   }
+}
+
+// analyze_function_generator is called from several threads at once by the candidates stage: two threads
+// analysing the same linkages give bit-identical results to one.
+TEST(TrackedCrankTurn, ConcurrentAnalysesAgreeWithSerialOnes) {
+  std::mt19937_64 rng(77);
+  std::vector<Linkage> linkages;
+  for (int i = 0; i < 16; ++i) linkages.push_back(random_linkage(rng));
+  std::vector<FunctionAnalysis> serial, a(linkages.size()), b(linkages.size());
+  for (const Linkage& l : linkages) serial.push_back(analyze_function_generator(l));
+  auto run = [&](std::vector<FunctionAnalysis>* out) {
+    for (std::size_t i = 0; i < linkages.size(); ++i) (*out)[i] = analyze_function_generator(linkages[i]);
+  };
+  std::thread first(run, &a), second(run, &b);
+  first.join();
+  second.join();
+  for (std::size_t i = 0; i < linkages.size(); ++i)
+    for (const auto* other : {&a[i], &b[i]}) {
+      ASSERT_EQ(other->turn.branches.size(), serial[i].turn.branches.size());
+      for (std::size_t k = 0; k < serial[i].turn.branches.size(); ++k)
+        EXPECT_EQ(other->turn.branches[k].psi, serial[i].turn.branches[k].psi);
+      EXPECT_EQ(other->transmission.min, serial[i].transmission.min);
+    }
 }
 
 }  // namespace
