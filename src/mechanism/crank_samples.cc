@@ -218,6 +218,20 @@ bool TrackedSolver::light_step(const CrankSamples& t, double phi, int since_full
   const Complex Q = std::polar(1.0, phi);
   const double w = h / dp;
   const Sextic p = family_.at(Q);
+  // Lagrange weights at phi through the last 3..kOrder samples.
+  constexpr int kOrder = 5;
+  std::array<std::array<double, kOrder>, kOrder - 2> lagrange{};
+  for (int order = 3; order <= kOrder && std::size_t(order) <= n; ++order)
+    for (int j = 0; j < order; ++j) {
+      const double pj = t.phis[n - std::size_t(order) + std::size_t(j)];
+      double l = 1;
+      for (int k = 0; k < order; ++k)
+        if (k != j) {
+          const double pk = t.phis[n - std::size_t(order) + std::size_t(k)];
+          l *= (phi - pk) / (pj - pk);
+        }
+      lagrange[order - 3][j] = l;
+    }
   for (int i = 0; i < kSlots; ++i) {
     const Complex S = b[i].S + w * (b[i].S - a[i].S), R = b[i].R + w * (b[i].R - a[i].R);
     if (!b[i].is_real) {
@@ -237,14 +251,18 @@ bool TrackedSolver::light_step(const CrankSamples& t, double phi, int since_full
       (*out)[i].R = R;
       continue;
     }
-    Complex Sq = S, Rq = R;  // through three samples where there are three real ones: O(h^3) from it
-    if (n >= 3 && t.slots[n - 3][i].is_real) {
-      const double p0 = t.phis[n - 3], p1 = t.phis[n - 2], p2 = t.phis[n - 1];
-      const double l0 = (phi - p1) * (phi - p2) / ((p0 - p1) * (p0 - p2));
-      const double l1 = (phi - p0) * (phi - p2) / ((p1 - p0) * (p1 - p2));
-      const double l2 = (phi - p0) * (phi - p1) / ((p2 - p0) * (p2 - p1));
-      Sq = l0 * t.slots[n - 3][i].S + l1 * a[i].S + l2 * b[i].S;
-      Rq = l0 * t.slots[n - 3][i].R + l1 * a[i].R + l2 * b[i].R;
+    // Through the last `order` samples where the slot is real in all of them (Lagrange): O(h^order) from
+    // the new root, so that one Newton step mostly suffices.
+    int order = 2;
+    while (order < kOrder && std::size_t(order) < n && t.slots[n - 1 - std::size_t(order)][i].is_real) ++order;
+    Complex Sq = S, Rq = R;
+    if (order > 2) {
+      Sq = Rq = 0;
+      for (int j = 0; j < order; ++j) {
+        const std::size_t m = n - std::size_t(order) + std::size_t(j);
+        Sq += lagrange[order - 3][j] * t.slots[m][i].S;
+        Rq += lagrange[order - 3][j] * t.slots[m][i].R;
+      }
     }
     const Complex S0 = Sq / std::sqrt(std::norm(Sq)), R0 = Rq / std::sqrt(std::norm(Rq));
     const RealConfigurationResult q = refine_real_configuration(linkage_, Q, S0, R0);
