@@ -218,20 +218,23 @@ bool TrackedSolver::light_step(const CrankSamples& t, double phi, int since_full
   const Complex Q = std::polar(1.0, phi);
   const double w = h / dp;
   const Sextic p = family_.at(Q);
-  // Lagrange weights at phi through the last 3..kOrder samples.
+  // Lagrange weights at phi through the last 3..kOrder samples, each order computed when first needed.
   constexpr int kOrder = 5;
   std::array<std::array<double, kOrder>, kOrder - 2> lagrange{};
-  for (int order = 3; order <= kOrder && std::size_t(order) <= n; ++order)
-    for (int j = 0; j < order; ++j) {
-      const double pj = t.phis[n - std::size_t(order) + std::size_t(j)];
-      double l = 1;
-      for (int k = 0; k < order; ++k)
-        if (k != j) {
-          const double pk = t.phis[n - std::size_t(order) + std::size_t(k)];
-          l *= (phi - pk) / (pj - pk);
-        }
-      lagrange[order - 3][j] = l;
+  std::array<bool, kOrder - 2> have{};
+  auto weights = [&](int order) -> const std::array<double, kOrder>& {
+    if (!have[order - 3]) {
+      const double* ph = t.phis.data() + (n - std::size_t(order));
+      for (int j = 0; j < order; ++j) {
+        double num = 1, den = 1;
+        for (int k = 0; k < order; ++k)
+          if (k != j) num *= phi - ph[k], den *= ph[j] - ph[k];
+        lagrange[order - 3][j] = num / den;
+      }
+      have[order - 3] = true;
     }
+    return lagrange[order - 3];
+  };
   for (int i = 0; i < kSlots; ++i) {
     const Complex S = b[i].S + w * (b[i].S - a[i].S), R = b[i].R + w * (b[i].R - a[i].R);
     if (!b[i].is_real) {
@@ -258,10 +261,11 @@ bool TrackedSolver::light_step(const CrankSamples& t, double phi, int since_full
     Complex Sq = S, Rq = R;
     if (order > 2) {
       Sq = Rq = 0;
+      const auto& l = weights(order);
       for (int j = 0; j < order; ++j) {
         const std::size_t m = n - std::size_t(order) + std::size_t(j);
-        Sq += lagrange[order - 3][j] * t.slots[m][i].S;
-        Rq += lagrange[order - 3][j] * t.slots[m][i].R;
+        Sq += l[j] * t.slots[m][i].S;
+        Rq += l[j] * t.slots[m][i].R;
       }
     }
     const Complex S0 = Sq / std::sqrt(std::norm(Sq)), R0 = Rq / std::sqrt(std::norm(Rq));
