@@ -19,10 +19,12 @@ namespace sixbar::mechanism {
 enum class CrankTurnMethod {
   // The sextic from its Laurent form in Q (sextic_family.h), its roots continued from the previous crank
   // angle by Aberth's iteration, real configurations refined on the loop equations (real_configuration.h)
-  // so that crossing branches keep their coupler angles; eigenvalues only to start or where Aberth fails.
+  // so that crossing branches keep their coupler angles; eigenvalues only to start or where Aberth fails;
+  // light steps (light_steps) where no root is near a change. The same grid and decisions as reference.
   tracked,
   // The first implementation, kept to check the tracked one against: companion-matrix eigenvalues at every
-  // crank angle, the 720-permutation assignment at every step, real = within real_tolerance of |S| = 1.
+  // crank angle, the least-distance assignment over the 720 permutations at every step, real = within
+  // real_tolerance of |S| = 1, R = N / Delta. It chatters where real branches cross (docs/mechanism.md).
   reference,
 };
 
