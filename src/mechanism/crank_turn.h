@@ -19,10 +19,12 @@ namespace sixbar::mechanism {
 enum class CrankTurnMethod {
   // The sextic from its Laurent form in Q (sextic_family.h), its roots continued from the previous crank
   // angle by Aberth's iteration, real configurations refined on the loop equations (real_configuration.h)
-  // so that crossing branches keep their coupler angles; eigenvalues only to start or where Aberth fails.
+  // so that crossing branches keep their coupler angles; eigenvalues only to start or where Aberth fails;
+  // light steps (light_steps) where no root is near a change. The same grid and decisions as reference.
   tracked,
   // The first implementation, kept to check the tracked one against: companion-matrix eigenvalues at every
-  // crank angle, the 720-permutation assignment at every step, real = within real_tolerance of |S| = 1.
+  // crank angle, the least-distance assignment over the 720 permutations at every step, real = within
+  // real_tolerance of |S| = 1, R = N / Delta. It chatters where real branches cross (docs/mechanism.md).
   reference,
 };
 
@@ -36,7 +38,11 @@ struct CrankTurnOptions {
   // Tracked: roots within this of |S| = 1 are tried as real configurations by Newton on the loop
   // equations (a double root at a crossing splits off the circle by ~sqrt(round-off)).
   double candidate_tolerance = 1e-4;
-  int max_solves = 20000;  // hard cap on position solves; a typical linkage needs 800-2,000
+  int max_solves = 20000;  // hard cap on full position solves; a typical linkage needs 200-500 (reference:
+                           // 800-2,000); at most light_steps light samples follow each
+  // Tracked: at most this many samples in a row continued by Newton on the loop equations alone, without
+  // the sextic, where no root is near a change (0: the sextic at every sample).
+  int light_steps = 7;
   PositionOptions positions;
 };
 
@@ -65,7 +71,8 @@ struct CrankTurn {
   std::vector<Branch> branches;
   std::vector<TurningPoint> turning_points;
   int num_circuits = 0;
-  int samples = 0;  // crank angles at which the sextic was solved
+  int samples = 0;    // crank angles at which the sextic was solved
+  int continued = 0;  // grid samples continued without the sextic (CrankTurnOptions::light_steps)
   TraceStatus status = TraceStatus::complete;
   double traced_to = 0;  // 2 pi when complete; where the trace was cut otherwise (branches end there, open)
 };

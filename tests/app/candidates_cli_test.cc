@@ -104,6 +104,10 @@ TEST(TasksCli, WritesElevenPositionsOnTheFittedFunctionAndRefusesAnUnknownJoint)
   EXPECT_EQ(spec.joint, trajectory::Joint::B);
   EXPECT_DOUBLE_EQ(spec.phi_start, 0.7);
   EXPECT_LT(candidates::task_target_mismatch(spec), 1e-12);
+  // The file is a tasks file for analyze (and synthesize) too.
+  run = test::run_sixbar("analyze '" + std::string(SIXBAR_SOURCE_DIR) + "/examples/linkage.json' --tasks '" +
+                         tasks.string() + "' --out '" + (dir / "analyze").string() + "'");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
   run = test::run_sixbar("tasks '" + (dir / "fit" / "functions.json").string() + "' --joint Z --out '" +
                          (dir / "z.json").string() + "'");
   EXPECT_EQ(run.exit_code, 2);
