@@ -11,7 +11,7 @@
 #include "device/simulation.h"
 #include "io/device_figures.h"
 #include "io/device_file.h"
-#include "io/device_output.h"
+#include "io/output_folder.h"
 #include "io/device_simulation_file.h"
 #include "io/input_error.h"
 
@@ -46,23 +46,28 @@ void run_simulate(const SimulateOptions& o) {
   options.turns = o.turns;
   const std::string issue = device::simulation_options_issue(options);
   if (!issue.empty()) throw io::InputError("--steps/--turns: " + issue);
-  io::StagedFolder out(o.out);  // writable, before any long work
+  io::OutputFolder out(o.out);  // writable, before any long work; published only when every file is written
+  std::vector<std::string> names;
+  auto stage = [&](const std::string& name) {
+    names.push_back(name);
+    return out.file(name);
+  };
   const io::DeviceFile file = io::read_device_file(o.device);
   const device::SimulationTarget target = device::simulation_target(file.device.motion, file.fit);
   const device::SimulationResult result = device::simulate(file.device, target, options);
 
-  io::write_simulation_csv(out.stage("simulation.csv"), result);
-  io::write_simulation_errors(out.stage("errors.json"), result, options);
-  io::wingtip_path_figure(file.device, result).save(out.stage("wingtip_path.svg"));
-  io::device_joint_functions_figure(result).save(out.stage("joint_functions.svg"));
-  io::generator_poses_figure(file.device, result).save(out.stage("generators.svg"));
-  const std::vector<fs::path> written = out.commit();
+  io::write_simulation_csv(stage("simulation.csv"), result);
+  io::write_simulation_errors(stage("errors.json"), result, options);
+  io::wingtip_path_figure(file.device, result).save(stage("wingtip_path.svg"));
+  io::device_joint_functions_figure(result).save(stage("joint_functions.svg"));
+  io::generator_poses_figure(file.device, result).save(stage("generators.svg"));
+  out.publish();
 
   std::printf("sixbar simulate: %s, %d steps a turn, %d turn(s), %zu rows\n", o.device.c_str(), options.steps,
               options.turns, result.rows.size());
   print_summary(result);
-  for (std::size_t k = 0; k < written.size(); ++k)
-    std::printf("  %s %s\n", k == 0 ? "wrote" : "     ", written[k].string().c_str());
+  for (std::size_t k = 0; k < names.size(); ++k)
+    std::printf("  %s %s\n", k == 0 ? "wrote" : "     ", out.path(names[k]).string().c_str());
   // A machine that stops is the device file's fault: its results up to the stop are written, then it fails.
   if (!result.completed) {
     const device::SimulationEvent& e = result.events.front();

@@ -4,8 +4,9 @@
 #include <cstdio>
 #include <fstream>
 
-#include "io/motion_file.h"
 #include "io/output_folder.h"
+
+#include "io/motion_file.h"
 
 namespace sixbar::io {
 
@@ -20,6 +21,7 @@ std::string format_number(double x) {
 }
 
 }  // namespace
+
 
 Json fourier_series_to_json(const trajectory::FourierSeries& f) {
   return Json{{"order", f.order()}, {"constant", f.constant()}, {"cos", f.a()}, {"sin", f.b()}};

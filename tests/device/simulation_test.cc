@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -48,20 +49,19 @@ TEST(Simulation, PlantedGeneratorsGenerateTheirOwnFunctionsToRoundOff) {
     EXPECT_LT(r.joint_errors[std::size_t(j)].max, 1e-9) << trajectory::joint_letter(j);
     EXPECT_LE(r.joint_errors[std::size_t(j)].rms, r.joint_errors[std::size_t(j)].max);
   }
-  // At the planted task positions theta_j = phi_start + 2 pi j / 11 the joint angle is psi_start + psi_j.
+  // At the planted task positions theta_k = phi_start + phi_k the joint angle is psi_start + psi_k.
   for (Joint j : trajectory::kJoints) {
-    const auto& g = e.planted[std::size_t(j)].design;
-    std::vector<double> at_tasks;
+    const testing::PlantedGenerator& g = e.planted[std::size_t(j)];
     SimulationTarget at;
     at.f = e.target.f;
-    for (int k = 0; k < 11; ++k) at.wrist_points.push_back({g.phi_start + kTwoPi * k / 11, Eigen::Vector3d::Zero()});
+    for (int k = 0; k < 11; ++k)
+      at.wrist_points.push_back({g.design.phi_start + g.tasks.phi[std::size_t(k)], Eigen::Vector3d::Zero()});
     const SimulationResult rt = simulate(e.device, at, options);
     ASSERT_EQ(rt.wrist_points.size(), 11u);
     for (const PointError& p : rt.wrist_points) {
-      std::array<double, 4> psi{};
-      for (Joint k : trajectory::kJoints) psi[std::size_t(k)] = at.f[std::size_t(k)](p.theta);
-      const Eigen::Vector3d w = kinematics::wrist_position(e.device.chain(), {psi[0], psi[1], psi[2]});
-      EXPECT_LT((p.simulated - w).norm(), 1e-9) << trajectory::joint_letter(j) << " task " << p.index;
+      const double expected = g.design.psi_start + g.tasks.psi[std::size_t(p.index)];
+      EXPECT_NEAR(mechanism::wrap_angle(p.psi[std::size_t(j)] - expected), 0.0, 1e-9)
+          << trajectory::joint_letter(j) << " task " << p.index;
     }
   }
   // Wrist and wingtip: the chain's forward kinematics of the exact functions, row by row.
@@ -105,6 +105,37 @@ TEST(Simulation, OptionsOutOfRangeAreNamed) {
   o.steps = 720;
   o.turns = 0;
   EXPECT_NE(simulation_options_issue(o).find("turns"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sixbar::device
+
+namespace sixbar::device {
+namespace {
+
+TEST(Simulation, ALockingGeneratorStopsTheMachineWithATypedEventAtItsCrankAngle) {
+  ExactDevice e = exact_device();
+  std::mt19937_64 rng(7);
+  mechanism::FunctionAnalysis a;
+  mechanism::Linkage l;
+  do {
+    l = mechanism::random_linkage(rng);
+    a = mechanism::analyze_function_generator(l);
+  } while (a.working_branch < 0 || a.crank_fully_rotates);
+  e.device[Joint::C].linkage = l;
+  const SimulationResult r = simulate(e.device, e.target, {});
+  EXPECT_FALSE(r.completed);
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_EQ(r.events[0].joint, Joint::C);
+  EXPECT_EQ(r.events[0].kind, FollowEventKind::kDeadPoint);
+  // The event's crank angle is where the working branch ends (its turning point), on the machine's axis.
+  const mechanism::Branch& w = a.turn.branches[std::size_t(a.working_branch)];
+  EXPECT_NEAR(std::remainder(r.events[0].phi - w.phi.back(), kTwoPi), 0.0, 1e-6);
+  EXPECT_NEAR(std::remainder(r.events[0].theta - e.device[Joint::C].phi_start - r.events[0].phi, kTwoPi), 0.0, 1e-9);
+  // Rows stop before it.
+  if (!r.rows.empty()) {
+    EXPECT_LE(r.rows.back().theta, r.events[0].theta + 1e-12);
+  }
 }
 
 }  // namespace
