@@ -161,7 +161,9 @@ SetFile parse_set_file(const std::vector<char>& bytes, const std::string& origin
     if (block.complex) {
       auto& data = file.complex_blocks[block.name];
       data.resize(block.count);
-      std::memcpy(data.data(), bytes.data() + offset, block.count * width);
+      // An empty block has no storage: memcpy from or to a null pointer is undefined even for 0 bytes
+      // (found by fuzz/fuzz_set_file; a set of 0 orbits has an empty block).
+      if (block.count > 0) std::memcpy(data.data(), bytes.data() + offset, block.count * width);
       // Every number sixbar stores is finite: a NaN or an infinity is corruption, whatever the checksum says.
       for (std::size_t i = 0; i < data.size(); ++i)
         if (!std::isfinite(data[i].real()) || !std::isfinite(data[i].imag()))

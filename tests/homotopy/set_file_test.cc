@@ -101,5 +101,19 @@ TEST(SetFile, TheBlockListAndTheNumbersAreCheckedBehindAValidChecksum) {
   EXPECT_EQ(error_of(with_checksum(R"({"blocks":[{"name":"a","type":"uint8","count":3}]})", "xyz")), "");
 }
 
+// Empty blocks (a set of no orbits) round-trip; reading one copied 0 bytes through a null pointer, which
+// is undefined behaviour (found by fuzz/fuzz_set_file under UBSan).
+TEST(SetFile, EmptyBlocksRoundTrip) {
+  SetFile file;
+  file.complex_blocks["none"] = {};
+  file.byte_blocks["nothing"] = {};
+  const auto path = temp_file("empty.sxs");
+  write_set_file(path, file);
+  const SetFile back = read_set_file(path);
+  EXPECT_TRUE(back.complex_blocks.at("none").empty());
+  EXPECT_TRUE(back.byte_blocks.at("nothing").empty());
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace sixbar::homotopy
