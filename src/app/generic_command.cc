@@ -111,6 +111,24 @@ void print_progress(const homotopy::MonodromyProgress& p) {
   std::fflush(stderr);
 }
 
+// Everything `generic --task-space` can refuse before its work: flags that do not go together, and an
+// output that cannot be written or holds a set this run would replace (a fresh derivation writes `out`
+// first; a closed set there has more orbits).
+void check_task_space_run(const GenericFlags& flags, const fs::path& out, const fs::path& from,
+                          const synthesis::GenericSet& full, const fs::path& checkpoint) {
+  if (flags.resume && !flags.close)
+    throw io::InputError("--task-space --resume: only closing (--close) keeps checkpoints to resume from");
+  if (full.task_space && !flags.close)
+    throw io::InputError("--task-space: " + from.string() + " is a task-space set already (--close closes it under monodromy)");
+  if (flags.close) check_before_run(flags, out, checkpoint);
+  io::check_output_file(out);
+  if (const ExistingSet e = existing_set(out); e.present && !flags.resume && !flags.force)
+    throw io::InputError(out.string() + ": holds " + e.description + ": give --force to replace it, or another --out" +
+                         (flags.close ? ", or --resume to go on closing it" : ""));
+  if (flags.resume && flags.close && !fs::exists(checkpoint))
+    throw io::InputError("--resume: no checkpoint at " + checkpoint.string());
+}
+
 // `sixbar generic --task-space [--from FILE] [--out FILE] [--close [--resume]]`: the task-space set, derived
 // from the complete set, and closed under monodromy.
 void run_task_space(const GenericFlags& flags) {
@@ -128,16 +146,8 @@ void run_task_space(const GenericFlags& flags) {
   const synthesis::GenericSet full = synthesis::load_generic_set(from);
   const fs::path checkpoint =
       flags.checkpoint.empty() ? fs::path(out.string() + ".checkpoint") : fs::path(flags.checkpoint);
-  if (flags.resume && !flags.close)
-    throw io::InputError("--task-space --resume: only closing (--close) keeps checkpoints to resume from");
-  if (full.task_space && !flags.close)
-    throw io::InputError("--task-space: " + from.string() + " is a task-space set already (--close closes it under monodromy)");
-  if (flags.close) check_before_run(flags, out, checkpoint);
-  io::check_output_file(out);
-  // A fresh derivation writes `out` first: it replaces no set there (a closed one would have more orbits).
-  if (const ExistingSet e = existing_set(out); e.present && !flags.resume && !flags.force)
-    throw io::InputError(out.string() + ": holds " + e.description + ": give --force to replace it, or another --out" +
-                         (flags.close ? ", or --resume to go on closing it" : ""));
+  check_task_space_run(flags, out, from, full, checkpoint);
+  const double budget = flags.budget.empty() ? 1e300 : parse_duration_seconds(flags.budget, "--budget");
   if (full.status != "saturated" && !flags.resume)
     std::fprintf(stderr, "sixbar generic: warning: %s is %s (%zu orbits): the task-space set will miss what it misses\n",
                  from.c_str(), full.status.c_str(), full.orbits());
@@ -166,10 +176,8 @@ void run_task_space(const GenericFlags& flags) {
     close.checkpoint = checkpoint;
     close.checkpoint_seconds = flags.checkpoint_seconds;
     close.resume = flags.resume;
-    if (flags.resume && !fs::exists(close.checkpoint))
-      throw io::InputError("--resume: no checkpoint at " + close.checkpoint.string());
     std::fprintf(stderr, "sixbar generic: checkpoints in %s\n", close.checkpoint.c_str());
-    if (!flags.budget.empty()) close.budget_seconds = parse_duration_seconds(flags.budget, "--budget");
+    close.budget_seconds = budget;
     if (!flags.quiet) close.progress = print_progress;
     const auto task_space_remote = stephenson_remote_tracking(flags.threads, /*task_space=*/true);
     close.remote = task_space_remote.get();
