@@ -337,9 +337,9 @@ class Parser {
   }
 
   // Nesting (parentheses, unary signs, exponents: each passes through parse_unary) is bounded: the parser
-  // recurses a few frames per level, and 20000 levels overflowed the stack (issue 26). No real system
-  // nests a tenth as deep.
-  static constexpr int kMaxNesting = 2000;
+  // recurses five frames per level, and 20000 levels overflowed the stack (issue 26); under AddressSanitizer
+  // 2000 did (scripts/sanitize.sh). No real system nests a tenth as deep as 500.
+  static constexpr int kMaxNesting = 500;
   struct Nesting {
     Parser& parser;
     explicit Nesting(Parser& p) : parser(p) {

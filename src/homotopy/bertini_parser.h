@@ -16,7 +16,7 @@
 // Refused with io::InputError naming file, line and column: syntax errors, undefined or redefined names,
 // hom_variable_group and user homotopies (variable), function calls (sin, exp, ...), non-integer
 // exponents, division by zero, non-finite numbers and constants (1e200^2), expressions nested deeper than
-// 2000 levels, a declared function never defined, a non-square system.
+// 500 levels, a declared function never defined, a non-square system.
 #include <cstdint>
 #include <filesystem>
 #include <optional>

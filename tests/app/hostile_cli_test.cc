@@ -107,7 +107,7 @@ TEST(HostileCli, BertiniParserBoundsNestingAndRefusesOverflow) {
   };
   // The reproductions: 20,000 parentheses, 50,000 chained '^', 200,000 unary minuses (SIGSEGV before).
   expect_bad_input(solve("parens", deep_system(20000)), "parens.input: line 4, column ");
-  expect_bad_input(solve("parens", deep_system(20000)), "nests deeper than 2000 levels");
+  expect_bad_input(solve("parens", deep_system(20000)), "nests deeper than 500 levels");
   std::string powers = "INPUT\nvariable_group x;\nfunction f1;\nf1 = x";
   for (int i = 0; i < 50000; ++i) powers += "^1";
   expect_bad_input(solve("powers", powers + " - 1;\nEND;\n"), "nests deeper");
@@ -115,7 +115,7 @@ TEST(HostileCli, BertiniParserBoundsNestingAndRefusesOverflow) {
                                       "x - 1;\nEND;\n"),
                    "nests deeper");
   // Nesting within the bound still solves: (((x))) - 1 = 0 has the one root x = 1.
-  const CommandRun ok = solve("nested", deep_system(1500));
+  const CommandRun ok = solve("nested", deep_system(400));
   ASSERT_EQ(ok.exit_code, 0) << ok.output;
   EXPECT_TRUE(contains(read_file(dir / "nested" / "summary.json"), "\"nonsingular_finite\": 1"));
   // Overflow is refused with the place, not tracked into "max residual 0".

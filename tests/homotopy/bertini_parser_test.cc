@@ -148,14 +148,14 @@ TEST(BertiniParser, NestingIsBoundedAndReported) {
     for (int i = 0; i < depth; ++i) text += close;
     return text + " - 1;\nEND;\n";
   };
-  // The expression itself is the first level: 1999 parentheses inside it make 2000.
-  EXPECT_EQ(error_of(nested("(", ")", 1999)), "");
-  EXPECT_NE(error_of(nested("(", ")", 2000)).find("bad.input: line 4, column 2005: "), std::string::npos);
-  EXPECT_NE(error_of(nested("(", ")", 20000)).find("nests deeper than 2000 levels"), std::string::npos);
+  // The expression itself is the first level: 499 parentheses inside it make 500.
+  EXPECT_EQ(error_of(nested("(", ")", 499)), "");
+  EXPECT_NE(error_of(nested("(", ")", 500)).find("bad.input: line 4, column 505: "), std::string::npos);
+  EXPECT_NE(error_of(nested("(", ")", 20000)).find("nests deeper than 500 levels"), std::string::npos);
   EXPECT_NE(error_of(nested("-", "", 200000)).find("nests deeper"), std::string::npos);
   EXPECT_NE(error_of(nested("", "^1", 50000)).find("nests deeper"), std::string::npos);
   // Deep parentheses within the bound evaluate like none: ((x)) - 1 at x = 3 is 2.
-  EXPECT_NEAR(std::abs(value_at(nested("(", ")", 1999), {3.0}) - Complex(2.0)), 0, 1e-15);
+  EXPECT_NEAR(std::abs(value_at(nested("(", ")", 499), {3.0}) - Complex(2.0)), 0, 1e-15);
 }
 
 TEST(BertiniParser, OverflowingConstantsAndCoefficientsAreRefused) {
