@@ -1,4 +1,4 @@
-# Per-target settings: C++20, warnings on, optional CPU tuning. No global flags (DESIGN.md §7).
+# Per-target settings: C++20, warnings on, optional CPU tuning. No global flags (docs/equations.md §8).
 function(sixbar_configure_target target)
   target_compile_features(${target} PUBLIC cxx_std_20)
   set_target_properties(${target} PROPERTIES CXX_EXTENSIONS OFF)

@@ -1,5 +1,5 @@
 // Eliminated (10 unknowns, degree 8) against uneliminated (70 quadratics, eq. 27-34) on identical parameter
-// homotopies (DESIGN.md §3, "Formulation is a measured choice"): each path starts from a planted generic
+// homotopies (docs/equations.md §7, "Formulation is a measured choice"): each path starts from a planted generic
 // solution (x_i, p_i) and goes to the same target with the same gamma in both formulations. The
 // uneliminated form is tracked with the block-arrow Schur solver and, for reference, with dense LU.
 // Prints paths, successes, mean steps, microseconds per path and how often both formulations end at the

@@ -1,7 +1,7 @@
 #pragma once
 // Each subcommand of `sixbar` lives in its own file and registers itself here, so adding a command
 // touches only that file and the SOURCES list. Commands parse flags, read and write files, and call the
-// libraries; they hold no numerics (DESIGN.md §4).
+// libraries; they hold no numerics (docs/equations.md §8).
 #include <functional>
 #include <string>
 #include <vector>

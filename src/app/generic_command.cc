@@ -1,6 +1,6 @@
 // `sixbar generic` computes the generic solution set of the Stephenson II system by monodromy (with
 // --task-space, derives the task-space set from it), and
-// `sixbar export` writes a stored set as CSV and Bertini-style text (issue 5, DESIGN.md §3).
+// `sixbar export` writes a stored set as CSV and Bertini-style text (issue 5, docs/solution-set-format.md).
 #include <cstdio>
 #include <filesystem>
 #include <string>

@@ -1,4 +1,4 @@
-// The `sixbar` command line: a thin shell over the libraries (DESIGN.md §4).
+// The `sixbar` command line: a thin shell over the libraries (docs/equations.md §8).
 #include <algorithm>
 #include <cstdio>
 #include <exception>

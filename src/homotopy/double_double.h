@@ -1,6 +1,6 @@
 #pragma once
 // Double-double arithmetic (about 32 significant digits) for the second, higher-precision pass of the
-// tracker and for endpoint refinement (DESIGN.md §3). Error-free transformations after Dekker and Knuth;
+// tracker and for endpoint refinement (docs/equations.md §7). Error-free transformations after Dekker and Knuth;
 // products use std::fma, so they are exact whatever the compiler's contraction setting.
 #include <cmath>
 #include <complex>

@@ -1,6 +1,6 @@
 #pragma once
 // A homotopy H(x, t): C^n x C -> C^n, tracked from t = 1 (start) to t = 0 (target). t is complex because
-// the Cauchy endgame circles t = 0 (DESIGN.md §3).
+// the Cauchy endgame circles t = 0 (Morgan, Sommese & Wampler 1992; docs/equations.md §7).
 #include <complex>
 #include <memory>
 

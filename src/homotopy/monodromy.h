@@ -1,6 +1,7 @@
 #pragma once
-// Monodromy solving of a parameterized system F(x; p) (DESIGN.md §3): from one start pair (x0, p0),
-// track known solutions along the edges of a graph of random complex parameter points; an endpoint not
+// Monodromy solving of a parameterized system F(x; p) (Duff, Hill, Jensen, Lee, Leykin & Sommars 2019;
+// docs/equations.md §7): from one start pair (x0, p0), track known solutions along the edges of a graph
+// of random complex parameter points; an endpoint not
 // yet known at its node is a new solution there and is tracked on. The loops of the graph act on the
 // solutions by monodromy; when every known solution at every node has been carried along every edge
 // and nothing new appears, the set is closed under those loops; fresh verification loops then test
@@ -40,7 +41,7 @@ struct MonodromyOptions {
   // The running estimate (MonodromyProgress::estimated_orbits), when random_start_pair is set: every
   // estimate_seconds while the set grows, estimate_sample fresh start pairs (x_i, p_i) are tracked to
   // the base. Their endpoints are random solutions drawn independently of the graph's exploration; each
-  // is already known with probability K/N for K known of N (Lincoln-Petersen capture-recapture), and the
+  // is already known with probability K/N for K known of N (Lincoln-Petersen capture-recapture, docs/equations.md §7), and the
   // last 2000 of them give N. (Probes around fresh loops were measured to be biased: a loop moves
   // solutions to nearby ones, and the graph's own loops explore by the same moves.) A probe endpoint
   // that is new joins the graph. Without random_start_pair, the estimate is the known fraction of recent

@@ -1,6 +1,6 @@
 #pragma once
 // The straight-line parameter homotopy with the gamma trick (Morgan & Sommese's coefficient-parameter
-// continuation): H(x, t) = F(x; p(t)), p(t) = p_target + tau(t) (p_start - p_target),
+// continuation, 1989; docs/equations.md §7): H(x, t) = F(x; p(t)), p(t) = p_target + tau(t) (p_start - p_target),
 // tau(t) = gamma t / (1 + (gamma - 1) t). tau(1) = 1, tau(0) = 0, and for a generic complex gamma the real
 // segment t in (0, 1] maps to a complex detour that misses the discriminant of F.
 #include <functional>

@@ -1,5 +1,5 @@
 #pragma once
-// The outcome of tracking one path: a result code instead of an exception (DESIGN.md §3), the endpoint,
+// The outcome of tracking one path: a result code instead of an exception (docs/equations.md §7), the endpoint,
 // and the numbers the endgame and the final Newton refinement measured.
 #include <complex>
 #include <vector>

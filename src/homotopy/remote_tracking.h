@@ -1,5 +1,5 @@
 #pragma once
-// Paths tracked in another process (MPI ranks, DESIGN.md §3): the homotopy library only knows this
+// Paths tracked in another process (MPI ranks, docs/equations.md §7): the homotopy library only knows this
 // interface; src/parallel implements it over MPI. A job is one path of a gamma-trick parameter homotopy
 // (homotopy/parameter_homotopy.h) of the system the remote side was set up with; its result is what
 // Tracker::track would return for it here, so remote and local paths are interchangeable.

@@ -1,6 +1,6 @@
 #pragma once
 // A straight-line program: the nodes of an ExpressionGraph that some outputs need, flattened into a list
-// of register instructions (DESIGN.md §3, "Evaluation"). Registers hold the inputs (variables, then
+// of register instructions (docs/equations.md §7, "Evaluation"). Registers hold the inputs (variables, then
 // parameters), the constants, and temporaries reused once dead, so the scratch stays small. One program
 // evaluates F and its Jacobians together, sharing every common subexpression. run() never allocates;
 // the caller supplies scratch of num_registers() scalars (one per thread).

@@ -1,7 +1,8 @@
 #pragma once
 // The total-degree homotopy H(x, t) = (1 - t) F(x; p) + gamma t G(x), G_i(x) = x_i^{d_i} - 1 with d_i the
 // degree of F_i (Bezout): its prod d_i start solutions are tuples of roots of unity, and for a generic
-// complex gamma every isolated solution of F is the end of some path.
+// complex gamma every isolated solution of F is the end of some path (the gamma trick: Morgan & Sommese
+// 1989, docs/equations.md §7).
 #include <cstddef>
 #include <vector>
 

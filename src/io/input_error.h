@@ -1,6 +1,6 @@
 #pragma once
 // The one exception type for bad user input (files, flags, values). Numerical outcomes are not
-// exceptions: they are result codes in the library that produced them (DESIGN.md §7).
+// exceptions: they are result codes in the library that produced them (docs/equations.md §8).
 #include <stdexcept>
 #include <string>
 

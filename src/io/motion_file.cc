@@ -115,7 +115,7 @@ void check_wrist_angle(const Motion& m, const std::string& where) {
     throw InputError(where + ": " + std::to_string(n) + " samples cannot determine a Fourier series of order " +
                      std::to_string(m.orders.D) + " (orders.D); at least " + std::to_string(std::max<std::size_t>(needed, 2)) +
                      " are needed");
-  // The psi_D fit is the discrete Fourier transform of equally spaced samples (DESIGN.md §2.1).
+  // The psi_D fit is the discrete Fourier transform of equally spaced samples (docs/equations.md §1).
   constexpr double kTolerance = 1e-5;  // Table 3 prints phi to 6 decimals
   for (std::size_t k = 0; k < n; ++k) {
     const double expected = 2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(n);

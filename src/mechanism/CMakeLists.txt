@@ -1,4 +1,4 @@
-# The mechanism library (DESIGN.md §4); sources are listed here as they are added.
+# The mechanism library (docs/equations.md §8); sources are listed here as they are added.
 sixbar_library(mechanism
   SOURCES
     linkage.cc

@@ -1,5 +1,5 @@
 #pragma once
-// A full turn of the crank: the configurations of DESIGN.md §2.5 continued over phi in [0, 2 pi) into
+// A full turn of the crank: the configurations of docs/equations.md §4 continued over phi in [0, 2 pi) into
 // branches, with the turning points where two real configurations meet and become complex, and the
 // circuits (connected components of the real configuration curve) that join branches at turning points.
 //

@@ -10,7 +10,7 @@ namespace sixbar::mechanism {
 
 using Complex = std::complex<double>;
 
-// The 10 unknowns of the synthesis equations, x = [C, D, F, G, H, Cb, Db, Fb, Gb, Hb] (DESIGN.md §2.3).
+// The 10 unknowns of the synthesis equations, x = [C, D, F, G, H, Cb, Db, Fb, Gb, Hb] (docs/equations.md §2).
 using Unknowns = std::array<Complex, 10>;
 
 struct Linkage {

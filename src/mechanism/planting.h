@@ -1,6 +1,6 @@
 #pragma once
 // Planted solutions: random linkages whose crank turns fully, with the 11 task positions taken from their
-// own motion, so that the linkage is a known solution of its synthesis problem (DESIGN.md §6).
+// own motion, so that the linkage is a known solution of its synthesis problem (docs/equations.md §8).
 #include <optional>
 #include <random>
 

@@ -12,7 +12,7 @@ namespace sixbar::mechanism {
 
 namespace {
 
-// E at output rotation S with Sb = 1/S (DESIGN.md §2.5).
+// E at output rotation S with Sb = 1/S (docs/equations.md §4).
 EquationParts<Complex> parts_at(const Unknowns& x, Complex Q, Complex S) {
   return equation_parts(x.data(), Q, S, 1.0 / Q, 1.0 / S);
 }
@@ -48,7 +48,7 @@ Sextic position_sextic(const Linkage& linkage, double phi) {
   for (int k = 0; k < M; ++k) {
     roots_of_unity[k] = std::polar(1.0, 2 * std::numbers::pi * k / M);
     const Complex S = roots_of_unity[k];
-    samples[k] = S * S * S * parts_at(x, Q, S).E;  // DESIGN.md §2.5: S^3 E(S)
+    samples[k] = S * S * S * parts_at(x, Q, S).E;  // docs/equations.md §4: S^3 E(S)
   }
   Sextic p;
   for (int n = 0; n <= 6; ++n) {
@@ -65,11 +65,11 @@ Configuration configuration_at(const Linkage& linkage, double phi, Complex S, do
   const auto e = parts_at(x, Q, S);
   Configuration conf;
   conf.S = S;
-  conf.R = e.N / e.Delta;            // eq. 38 solved by Cramer's rule (DESIGN.md §2.3)
+  conf.R = e.N / e.Delta;            // eq. 38 solved by Cramer's rule (docs/equations.md §2)
   conf.T = (e.b + conf.R * e.a) / e.f;  // eq. 27
   conf.U = (e.d + conf.R * e.c) / e.g;  // eq. 28
   auto on_circle = [&](Complex z) { return std::abs(std::abs(z) - 1.0) <= real_tolerance; };
-  // For a physical linkage |S| = 1 implies |R| = |T| = |U| = 1 (DESIGN.md §2.5), so S alone decides;
+  // For a physical linkage |S| = 1 implies |R| = |T| = |U| = 1 (docs/equations.md §4), so S alone decides;
   // R, T, U lose accuracy where two configurations share psi (Delta -> 0) and would only add noise.
   auto finite = [](Complex z) { return std::isfinite(z.real()) && std::isfinite(z.imag()); };
   conf.is_real = on_circle(conf.S) && finite(conf.R) && finite(conf.T) && finite(conf.U);
@@ -126,7 +126,7 @@ Positions solve_positions(const Linkage& linkage, double phi, const PositionOpti
   for (int r = 0; r < n; ++r) {
     Complex S = roots[r];
     if (std::abs(std::abs(S) - 1.0) <= options.real_tolerance) {
-      // On the unit circle S^-3 P(S) = E(psi) is real (DESIGN.md §2.5): Newton on psi keeps S on the circle.
+      // On the unit circle S^-3 P(S) = E(psi) is real (docs/equations.md §4): Newton on psi keeps S on the circle.
       double psi = std::arg(S);
       for (int it = 0; it < 3; ++it) {
         const Complex Z = std::polar(1.0, psi);

@@ -1,6 +1,6 @@
 #pragma once
 // Position analysis of a Stephenson II function generator: for a crank angle phi, the output angles psi
-// are the roots of a sextic in S = e^{i psi} (DESIGN.md §2.5). Each root gives the coupler rotation R from
+// are the roots of a sextic in S = e^{i psi} (docs/equations.md §4). Each root gives the coupler rotation R from
 // eq. 38 and the dyad rotations T = (b + R a) / f, U = (d + R c) / g; up to 6 assembly configurations.
 #include <array>
 

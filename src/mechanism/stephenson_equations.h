@@ -1,7 +1,7 @@
 #pragma once
 // The eliminated Stephenson II synthesis equation for one task position, written once as a template over
 // the scalar (std::complex<double> or homotopy::ComplexDD) and shared by the synthesis system, the
-// position analysis and the tests. With A = 0, B = 1 (DESIGN.md §2.3, correcting the paper's eq. 38-41):
+// position analysis and the tests. With A = 0, B = 1 (docs/equations.md §2, correcting the paper's eq. 38-41):
 //   a = G - C, c = H - C, f = G - D, g = H - F,
 //   b_j = -1 + Q_j C - S_j (D - 1), d_j = -1 + Q_j C - S_j (F - 1),     (paper eq. 39)
 //   p_j = f fb - a ab - b_j bb_j,   q_j = g gb - c cb - d_j db_j,
@@ -19,7 +19,7 @@ template <class T>
 struct EquationParts {
   T a, c, f, g, ab, cb, fb, gb;  // link vectors (paper eq. 39)
   T b, d, bb, db;                // loop vectors of position j
-  T p, q;                        // right-hand sides of DESIGN.md §2.2
+  T p, q;                        // right-hand sides of docs/equations.md §2
   T Delta, N, Nb;                // R_j = N / Delta, Rb_j = Nb / Delta
   T E;
 };
@@ -42,7 +42,7 @@ EquationParts<T> equation_parts(const T* x, const T& Q, const T& S, const T& Qb,
   e.d = QC - one - S * (x[kF] - one);
   e.bb = QCb - one - Sb * (x[kDb] - one);
   e.db = QCb - one - Sb * (x[kFb] - one);
-  e.p = e.f * e.fb - e.a * e.ab - e.b * e.bb;  // DESIGN.md §2.3
+  e.p = e.f * e.fb - e.a * e.ab - e.b * e.bb;  // docs/equations.md §2
   e.q = e.g * e.gb - e.c * e.cb - e.d * e.db;
   e.Delta = e.a * e.bb * e.cb * e.d - e.ab * e.b * e.c * e.db;
   e.N = e.p * e.cb * e.d - e.q * e.ab * e.b;

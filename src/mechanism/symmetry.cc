@@ -20,7 +20,7 @@ Unknowns join(const Half& u, const Half& b) {
   return {u.C, u.D, u.F, u.G, u.H, b.C, b.D, b.F, b.G, b.H};
 }
 
-// DESIGN.md §2.4, applied to one half with its own lambda.
+// docs/equations.md §3, applied to one half with its own lambda.
 Half kappa1_half(const Half& h) {
   const Complex lambda = (h.C - h.G) / (h.H - h.G);
   const Complex O = h.D + lambda * (h.F - h.D);

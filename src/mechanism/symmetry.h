@@ -1,5 +1,5 @@
 #pragma once
-// The symmetry group of the Stephenson II synthesis equations (DESIGN.md §2.4): the relabelling sigma
+// The symmetry group of the Stephenson II synthesis equations (docs/equations.md §3): the relabelling sigma
 // (D <-> F and G <-> H) and the two Roberts-Chebyshev cognate maps kappa1 (keeps D) and kappa2 (keeps F)
 // generate a group isomorphic to S3 that acts freely on solutions and leaves every E_j unchanged, for any
 // parameters. An orbit has 6 members: 3 linkage geometries (the cognate triple) x 2 labellings.

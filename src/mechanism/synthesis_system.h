@@ -1,6 +1,6 @@
 #pragma once
 // The Stephenson II 11-position function generation system E_j = N_j Nb_j - Delta_j^2, j = 1..10
-// (DESIGN.md §2.3), as a homotopy::System: 10 unknowns x = [C, D, F, G, H, Cb, Db, Fb, Gb, Hb] and 40
+// (docs/equations.md §2), as a homotopy::System: 10 unknowns x = [C, D, F, G, H, Cb, Db, Fb, Gb, Hb] and 40
 // parameters in the order Q_1..Q_10, S_1..S_10, Qb_1..Qb_10, Sb_1..Sb_10. Each equation has total degree 8.
 #include <array>
 #include <string>

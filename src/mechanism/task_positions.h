@@ -1,6 +1,6 @@
 #pragma once
 // The 11 task positions of a Stephenson II function generator: pairs (phi_j, psi_j), j = 0..10, given as
-// displacements from the first, so (phi_0, psi_0) = (0, 0) (paper Fig. 4, DESIGN.md §2.6), and the
+// displacements from the first, so (phi_0, psi_0) = (0, 0) (paper Fig. 4, docs/equations.md §5), and the
 // synthesis parameters they define.
 #include <array>
 #include <functional>

@@ -6,7 +6,7 @@
 // Equations 7(j-1) .. 7(j-1)+6 belong to position j: eq. 27, 28, 29, 30 (A = 0, B = 1), then
 // R_j Rb_j - 1, T_j Tb_j - 1, U_j Ub_j - 1 (eq. 32-34). The Jacobian is block-arrow: each position's
 // 7 rows touch its 6 private columns and the 10 shared ones, so BlockArrowSolver eliminates the private
-// unknowns block by block and solves a 10 x 10 Schur complement (DESIGN.md §3).
+// unknowns block by block and solves a 10 x 10 Schur complement (docs/equations.md §7).
 #include <array>
 #include <memory>
 #include <string>

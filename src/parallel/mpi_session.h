@@ -1,5 +1,5 @@
 #pragma once
-// The MPI environment of one process (DESIGN.md §3, docs/mpi.md). Under mpirun / mpiexec (OpenMPI, or
+// The MPI environment of one process (docs/equations.md §7, docs/mpi.md). Under mpirun / mpiexec (OpenMPI, or
 // any launcher that sets the PMIx / PMI variables) it initializes MPI with MPI_THREAD_MULTIPLE, because
 // rank 0's tracking threads and a serving rank's workers each talk to MPI themselves; started any other
 // way it leaves MPI alone and the process is rank 0 of 1, so a plain run is unchanged.

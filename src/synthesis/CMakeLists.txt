@@ -1,4 +1,4 @@
-# The synthesis layer (DESIGN.md §1, "generic solution set" and "synthesis"): monodromy over the
+# The synthesis layer (docs/generic-set.md): monodromy over the
 # Stephenson II system with its symmetry group, the generic set file, and parameter homotopies to tasks.
 sixbar_library(synthesis
   SOURCES start_pair.cc generic_set.cc synthesize.cc verify_generic_set.cc planted_preimage.cc

@@ -1,5 +1,5 @@
 #pragma once
-// The generic solution set of the 11-position Stephenson II problem (paper §8, DESIGN.md §2.4, §3): all
+// The generic solution set of the 11-position Stephenson II problem (paper §8, docs/equations.md §3, §7): all
 // isolated solutions of the synthesis system at one random complex parameter point, computed once by
 // monodromy (one representative per orbit of the order-6 group), stored in a checksummed binary file
 // (docs/solution-set-format.md) and reused by every synthesis.

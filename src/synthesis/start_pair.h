@@ -1,5 +1,5 @@
 #pragma once
-// A start pair for the generic Stephenson II system (DESIGN.md §3): a random complex x0 and parameters
+// A start pair for the generic Stephenson II system (docs/equations.md §7): a random complex x0 and parameters
 // that make it a solution. Each E_j involves only (Q_j, S_j, Qb_j, Sb_j) and
 // is a cubic in Sb_j (Delta_j and N_j are affine in it, Nb_j quadratic), so Q_j, S_j, Qb_j are drawn and
 // Sb_j is a root of that cubic.

@@ -1,7 +1,7 @@
 #pragma once
 // Synthesis of a task from the generic set (paper §8): the gamma-trick parameter homotopy from the generic
 // parameters to the task's, one path per orbit representative, endpoints expanded by the group (the maps
-// commute with the homotopy, DESIGN.md §2.4), then the physical solutions (xb = conj(x)) as linkages. From
+// commute with the homotopy, docs/equations.md §3), then the physical solutions (xb = conj(x)) as linkages. From
 // a task-space set (GenericSet::task_space, synthesis/task_space_set.h) the homotopy runs within the task
 // space (synthesis/tracking_space.h, synthesis/route.h) and nearly every path ends finite.
 #include <cstdint>

@@ -1,4 +1,4 @@
-# The trajectory library (DESIGN.md §4): polygon discretization, crank pairing, periodic Fourier fits, and
+# The trajectory library (docs/equations.md §8): polygon discretization, crank pairing, periodic Fourier fits, and
 # the stage from a target motion to joint functions (uses kinematics for the inverse kinematics).
 sixbar_eigen_sources(fourier_least_squares.cc)
 sixbar_library(trajectory

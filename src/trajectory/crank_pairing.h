@@ -10,7 +10,7 @@ enum class FourierConvention {
   // two different samples, and a_m, b_m = (2 / (n - 1)) sum_{k=1..n}. Reproduces Table 2's psi_A..psi_C.
   kLiteral,
   // Samples equally spaced on [0, 2 pi): phi_k = 2 pi (k - 1) / n and a_m, b_m = (2 / n) sum, the exact
-  // discrete Fourier transform. Reproduces Table 2's psi_D from Table 3 (DESIGN.md §2.1).
+  // discrete Fourier transform. Reproduces Table 2's psi_D from Table 3 (docs/equations.md §1).
   kPeriodic,
 };
 

@@ -41,7 +41,7 @@ FourierFitResult fit_fourier_series(std::span<const double> phi, std::span<const
     a[static_cast<std::size_t>(m - 1)] = N * sa;
     b[static_cast<std::size_t>(m - 1)] = N * sb;
   }
-  out.series = FourierSeries(sum / static_cast<double>(n), std::move(a), std::move(b));  // DESIGN.md §2.1
+  out.series = FourierSeries(sum / static_cast<double>(n), std::move(a), std::move(b));  // docs/equations.md §1
   double squares = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const double r = out.series.value(phi[k]) - psi[k];

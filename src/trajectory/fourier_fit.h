@@ -25,7 +25,7 @@ struct FourierFitResult {
 
 // a_m = N sum psi_k cos(m phi_k), b_m = N sum psi_k sin(m phi_k) with N = 2 / (n - 1) (kLiteral, paper
 // eq. 25) or 2 / n (kPeriodic); the constant is the mean of psi_k, which is what Table 2 prints as a0
-// (DESIGN.md §2.1). phi is used as given; the normalization assumes it is spaced as the convention says.
+// (docs/equations.md §1). phi is used as given; the normalization assumes it is spaced as the convention says.
 FourierFitResult fit_fourier_series(std::span<const double> phi, std::span<const double> psi, int order,
                                     FourierConvention convention);
 

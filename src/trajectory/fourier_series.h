@@ -1,6 +1,6 @@
 #pragma once
 // A truncated real Fourier series of the crank angle, f(phi) = c + sum_{m=1..o} a_m cos(m phi) + b_m sin(m phi)
-// (paper eq. 25, with Table 2's a0 row as the constant c itself: DESIGN.md §2.1).
+// (paper eq. 25, with Table 2's a0 row as the constant c itself: docs/equations.md §1).
 #include <vector>
 
 namespace sixbar::trajectory {

@@ -63,7 +63,7 @@ JointFunctionFit fit_joint_functions(const Motion& motion);
 std::vector<Eigen::Vector3d> regenerate_wrist_path(const kinematics::TrrChain& chain,
                                                    const JointFunctions& functions, std::size_t count);
 
-// How far the rigid chain is from a wingtip point V_i whose wrist point W_i it reaches (DESIGN.md §2.7).
+// How far the rigid chain is from a wingtip point V_i whose wrist point W_i it reaches (docs/equations.md §6).
 struct WingtipError {
   double phi = 0;           // the crank angle paired with W_i
   double out_of_plane = 0;  // distance of V_i from the chain's plane through the y-axis and W_i

@@ -77,7 +77,7 @@ double relative_residual_eliminated(const Complex* x8, const Complex* p);
 // singular (Delta_j = 0).
 bool lift_rotations(const Complex* x8, const Complex* p, Complex* x24);
 
-// A start pair (DESIGN.md §3): random dyads and coupler rotations gamma_j (gammab_j from the unit
+// A start pair (docs/equations.md §7): random dyads and coupler rotations gamma_j (gammab_j from the unit
 // equation), then for each position the displacement (delta_j, deltab_j) that solves both dyad equations:
 // their difference is linear, which leaves a quadratic in delta_j. x is the 24-unknown solution (its
 // first 8 entries solve the eliminated form at the same parameters).

@@ -76,7 +76,7 @@ TEST(FitCli, BuiltInMagpieReproducesTable2AndWritesEveryOutput) {
   for (const char* joint : {"A", "B", "C", "D"}) {
     const Json& f = functions["joints"][joint];
     const Json& printed = table2[joint];
-    const double tolerance = std::string(joint) == "D" ? 1e-6 : 0.015;  // DESIGN.md §2.1
+    const double tolerance = std::string(joint) == "D" ? 1e-6 : 0.015;  // docs/equations.md §1
     ASSERT_EQ(f["order"], printed["order"]) << joint;
     EXPECT_NEAR(f["constant"].get<double>(), printed["constant"].get<double>(), tolerance) << joint;
     for (std::size_t m = 0; m < printed["cos"].size(); ++m) {

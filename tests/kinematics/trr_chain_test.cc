@@ -51,7 +51,7 @@ TEST(TrrChain, LinksHaveTheirLengthsAndStayInOnePlaneThroughTheYAxis) {
     EXPECT_NEAR(E.norm(), chain.l1, 1e-12);
     EXPECT_NEAR((W - E).norm(), chain.l2, 1e-12);
     EXPECT_NEAR((V - W).norm(), chain.l3, 1e-12);
-    // DESIGN.md §2.7: shoulder, elbow, wrist and wingtip lie in the plane with normal (sin psi_A, 0, cos psi_A).
+    // docs/equations.md §6: shoulder, elbow, wrist and wingtip lie in the plane with normal (sin psi_A, 0, cos psi_A).
     const Eigen::Vector3d normal(std::sin(q.psi_A), 0, std::cos(q.psi_A));
     EXPECT_NEAR(E.dot(normal), 0, 1e-12);
     EXPECT_NEAR(W.dot(normal), 0, 1e-12);

@@ -37,7 +37,7 @@ TEST(PlantedSolutions, ElevenPointMechanismsFoundAgain) {
     const Parameters p = task_parameters(tasks);
     const Orbit members = orbit(planted->linkage.unknowns());
     for (const Unknowns& y : members) EXPECT_LT(relative_residual(y, p), 1e-10);
-    // Newton from a perturbed start returns to the linkage. Real tasks are ill-conditioned (DESIGN.md §3,
+    // Newton from a perturbed start returns to the linkage. Real tasks are ill-conditioned (docs/equations.md §7,
     // condition numbers up to 1e11), so double Newton gets the residual to round-off and double-double
     // Newton gets x itself back to full double accuracy.
     const Unknowns exact = planted->linkage.unknowns();

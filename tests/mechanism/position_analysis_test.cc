@@ -97,7 +97,7 @@ TEST(PositionAnalysis, SexticMatchesNewtonOnLoopEquations) {
     for (std::size_t k = 0; k < newton_psi.size(); ++k) EXPECT_NEAR(sextic_psi[k], newton_psi[k], 1e-9);
     ++real_counts_seen[sextic_psi.size()];
   }
-  // DESIGN.md §2.5: 0, 2, 4 and 6 real configurations occur; never an odd number.
+  // docs/equations.md §4: 0, 2, 4 and 6 real configurations occur; never an odd number.
   for (int odd : {1, 3, 5}) EXPECT_EQ(real_counts_seen[std::size_t(odd)], 0);
   EXPECT_GT(real_counts_seen[0] + real_counts_seen[2] + real_counts_seen[4] + real_counts_seen[6], 0);
 }

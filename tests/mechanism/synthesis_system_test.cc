@@ -22,7 +22,7 @@ TEST(SynthesisSystem, Shape) {
 }
 
 // E_j = N Nb - Delta^2 is R_j Rb_j = 1 times Delta^2: on a true linkage in a true configuration it
-// vanishes (the check that the paper's eq. 40 fails, DESIGN.md §2.3).
+// vanishes (the check that the paper's eq. 40 fails, docs/equations.md §2).
 TEST(SynthesisSystem, VanishesOnLinkageInItsOwnPositions) {
   std::mt19937_64 rng(21);
   const Linkage l = random_linkage(rng);

@@ -36,7 +36,7 @@ TEST(JointFunctionFit, ReproducesTable2FromTheBuiltInMagpie) {
   const nlohmann::json paper = paper_tables();
   const JointFunctionFit fit = fit_joint_functions(magpie());
   ASSERT_TRUE(fit.is_success());
-  // DESIGN.md §2.1: Table 1 rounded to 2 decimals moves psi_A..psi_C's coefficients by up to 0.015 rad;
+  // docs/equations.md §1: Table 1 rounded to 2 decimals moves psi_A..psi_C's coefficients by up to 0.015 rad;
   // Table 3 gives psi_D's to the printed 6 decimals.
   EXPECT_LT(max_coefficient_error(fit.functions.psi_A, paper["table2"]["A"]), 0.015);
   EXPECT_LT(max_coefficient_error(fit.functions.psi_B, paper["table2"]["B"]), 0.015);
@@ -113,7 +113,7 @@ TEST(JointFunctionFit, RegeneratedWristPathFollowsTheDiscretizedPath) {
 }
 
 TEST(JointFunctionFit, RigidWingtipErrorIsAtLeastTheOutOfPlaneDistance) {
-  // DESIGN.md §2.7: the rigid chain keeps the wingtip in the wrist's plane through the y-axis.
+  // docs/equations.md §6: the rigid chain keeps the wingtip in the wrist's plane through the y-axis.
   const Motion motion = magpie();
   const JointFunctionFit fit = fit_joint_functions(motion);
   ASSERT_TRUE(fit.is_success());
