@@ -1,5 +1,6 @@
 #include "mechanism/crank_turn.h"
 
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -60,17 +61,28 @@ TEST(CrankTurn, BranchesCoverEveryRealConfiguration) {
   EXPECT_GT(with_turning_points, 0);  // the sample exercises turning points
 }
 
+// Each turning point joins exactly two open branches, and each such branch starts or ends on it. The
+// sample must contain turning points, or the test would pass on nothing.
 TEST(CrankTurn, OpenBranchesPairUpAtTurningPoints) {
   std::mt19937_64 rng(52);
+  std::size_t turning_points = 0;
   for (int trial = 0; trial < 25; ++trial) {
     const CrankTurn turn = trace_crank_turn(random_linkage(rng));
+    turning_points += turn.turning_points.size();
     std::vector<int> uses(turn.turning_points.size(), 0);
+    // The branch's end sample is the turning point itself (phi mod 2 pi, psi mod 2 pi).
+    auto expect_at = [&](const Branch& b, int index, std::size_t k) {
+      const TurningPoint& tp = turn.turning_points[std::size_t(index)];
+      EXPECT_NEAR(std::remainder(b.phi[k] - tp.phi, kTwoPi), 0, 1e-6) << "trial " << trial;
+      EXPECT_NEAR(std::remainder(b.psi[k] - tp.psi, kTwoPi), 0, 1e-3) << "trial " << trial;
+    };
     for (const Branch& b : turn.branches) {
-      if (b.start_turning_point >= 0) ++uses[std::size_t(b.start_turning_point)];
-      if (b.end_turning_point >= 0) ++uses[std::size_t(b.end_turning_point)];
+      if (b.start_turning_point >= 0) ++uses[std::size_t(b.start_turning_point)], expect_at(b, b.start_turning_point, 0);
+      if (b.end_turning_point >= 0) ++uses[std::size_t(b.end_turning_point)], expect_at(b, b.end_turning_point, b.phi.size() - 1);
     }
-    for (int u : uses) EXPECT_EQ(u, 2);  // two real configurations meet at each
+    for (int u : uses) EXPECT_EQ(u, 2) << "trial " << trial;  // two real configurations meet at each
   }
+  EXPECT_GE(turning_points, 10u);  // the sample exercises turning points
 }
 
 TEST(CrankTurn, WrapAngle) {

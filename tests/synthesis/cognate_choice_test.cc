@@ -52,21 +52,35 @@ TEST(CognateChoice, PicksTheCognateOfSmallestConditionNumber) {
     }
     triples.push_back(orbit);
   }
+  // Copies of the 15 points, enough that the work is split over three threads (a few hundred points a
+  // thread, cognate_choice.cc); one thread on the same points must give the same bits.
+  const std::size_t copies = 60, per_copy = points.size() / 10;
+  for (std::size_t c = 1; c < copies; ++c) {
+    points.insert(points.end(), points.begin(), points.begin() + static_cast<std::ptrdiff_t>(10 * per_copy));
+    for (std::size_t k = 0; k < per_copy; ++k) which.push_back(c * per_copy + which[k]);
+  }
+  ASSERT_GE(which.size(), 2 * 256u);
   const std::vector<Complex> before = points;
-  choose_best_conditioned_cognates(final_stretch, 1.0, points, which, 2);
+  std::vector<Complex> one_thread = points;
+  choose_best_conditioned_cognates(final_stretch, 1.0, points, which, 3);
+  choose_best_conditioned_cognates(final_stretch, 1.0, one_thread, which, 1);
+  EXPECT_TRUE(points == one_thread) << "the threads' results differ from one thread's";
   std::size_t moved = 0;
-  for (std::size_t i = 0; i < triples.size(); ++i) {
-    double best = 1e300;
-    for (int k = 0; k < 3; ++k) best = std::min(best, condition_number(final_stretch, triples[i].data() + 10 * k, 1.0));
-    // Every member of the triple is replaced by the same, best conditioned, cognate.
-    for (int k = 0; k < 3; ++k) {
-      const Complex* x = points.data() + 10 * (3 * i + static_cast<std::size_t>(k));
-      // (each member's own maps give the cognate to the last bits only)
-      EXPECT_NEAR(condition_number(final_stretch, x, 1.0), best, 1e-6 * best) << "orbit " << i << " member " << k;
-      moved += !std::equal(x, x + 10, before.data() + 10 * (3 * i + static_cast<std::size_t>(k)));
+  for (std::size_t c = 0; c < copies; ++c) {
+    for (std::size_t i = 0; i < triples.size(); ++i) {
+      double best = 1e300;
+      for (int k = 0; k < 3; ++k) best = std::min(best, condition_number(final_stretch, triples[i].data() + 10 * k, 1.0));
+      // Every member of the triple is replaced by the same, best conditioned, cognate.
+      for (int k = 0; k < 3; ++k) {
+        const std::size_t at = 10 * (c * per_copy + 3 * i + static_cast<std::size_t>(k));
+        const Complex* x = points.data() + at;
+        // (each member's own maps give the cognate to the last bits only)
+        EXPECT_NEAR(condition_number(final_stretch, x, 1.0), best, 1e-6 * best) << "copy " << c << " orbit " << i << " member " << k;
+        moved += !std::equal(x, x + 10, before.data() + at);
+      }
     }
   }
-  EXPECT_GE(moved, 2 * triples.size());  // at least the two members of each triple that were not the best
+  EXPECT_GE(moved, copies * 2 * triples.size());  // at least the two members of each triple that were not the best
 }
 
 }  // namespace
