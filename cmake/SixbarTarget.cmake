@@ -39,9 +39,12 @@ function(sixbar_library name)
   sixbar_configure_target(sixbar_${name})
 endfunction()
 
-# sixbar_test(NAME SOURCES ... DEPS ...): one GoogleTest executable registered with ctest.
+# sixbar_test(NAME SOURCES ... DEPS ... [SLOW] [SLOW_TESTS FILTER] [TIMEOUT S]): one GoogleTest executable
+# registered with ctest. Each test is labelled `fast` or `slow` (`ctest -L fast`: the developer's loop, in
+# seconds): SLOW labels every test of the executable slow; SLOW_TESTS, a gtest filter ("A.B:C.*"), labels
+# those slow and the rest fast. A test that takes more than about a second is slow.
 function(sixbar_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "SLOW" "TIMEOUT;SLOW_TESTS" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   sixbar_configure_target(${name})
@@ -50,5 +53,14 @@ function(sixbar_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT})
+  if(ARG_SLOW)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS slow)
+  elseif(ARG_SLOW_TESTS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${ARG_SLOW_TESTS}"
+                         PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS slow)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${ARG_SLOW_TESTS}"
+                         PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS fast)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS fast)
+  endif()
 endfunction()

@@ -11,9 +11,11 @@ sixbar_test(solve_system_test
 # Monodromy, solution store and set files (issue 5).
 sixbar_test(monodromy_test
   SOURCES monodromy_test.cc solution_store_test.cc set_file_test.cc distinct_endpoints_test.cc
-  DEPS sixbar_homotopy)
+  DEPS sixbar_homotopy
+  SLOW_TESTS Monodromy.EveryUsableGraphShapeClosesAtTheSameCount)
 
 # The tracker, homotopies and batches (issue 3).
 sixbar_test(tracker_test
   SOURCES tracker_test.cc batch_lu_test.cc lane_group_test.cc lockstep_tracker_test.cc
-  DEPS sixbar_homotopy)
+  DEPS sixbar_homotopy
+  SLOW_TESTS Tracker.CyclicSevenHasAll924SolutionsFromItsTotalDegreeStart:Solve.PathsSideBySideEndWhereOnePathAtATimeEnds)

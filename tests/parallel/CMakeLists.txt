@@ -18,7 +18,7 @@ function(sixbar_mpi_test name filter)
     COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${MPIEXEC_PREFLAGS} $<TARGET_FILE:parallel_test>
             ${MPIEXEC_POSTFLAGS} --gtest_filter=${filter})
   set_tests_properties(${name} PROPERTIES
-    ENVIRONMENT "${SIXBAR_MPI_TEST_ENVIRONMENT}" PROCESSORS 2 TIMEOUT 120
+    ENVIRONMENT "${SIXBAR_MPI_TEST_ENVIRONMENT}" PROCESSORS 2 TIMEOUT 120 LABELS slow
     FAIL_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()
 
@@ -43,5 +43,5 @@ add_dependencies(parallel_cli_test sixbar)
 foreach(name SynthesizeUnderMpirunWritesTheThreadedResults SynthesizeFromATaskSpaceSetUnderMpirunWritesTheThreadedResults)
   add_test(NAME MpiCli.${name} COMMAND parallel_cli_test --gtest_filter=MpiCli.${name})
   set_tests_properties(MpiCli.${name} PROPERTIES
-    ENVIRONMENT "${SIXBAR_MPI_TEST_ENVIRONMENT}" PROCESSORS 2 TIMEOUT 120)
+    ENVIRONMENT "${SIXBAR_MPI_TEST_ENVIRONMENT}" PROCESSORS 2 TIMEOUT 120 LABELS slow)
 endforeach()

@@ -5,4 +5,5 @@ sixbar_test(report_test
 sixbar_test(report_browser_test
   SOURCES report_browser_test.cc synthetic_report.cc
   DEPS sixbar_report sixbar_mechanism sixbar_trajectory sixbar_io nlohmann_json::nlohmann_json
-  TIMEOUT 120)
+  TIMEOUT 120
+  SLOW)

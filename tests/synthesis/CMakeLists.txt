@@ -7,7 +7,8 @@ sixbar_test(planted_preimage_test
   DEPS sixbar_synthesis)
 sixbar_test(task_space_set_test
   SOURCES task_space_set_test.cc
-  DEPS sixbar_synthesis)
+  DEPS sixbar_synthesis
+  SLOW_TESTS TaskSpaceSet.ClosingKeepsEveryOrbitAndAddsSolutions)
 sixbar_test(route_pilot_test
   SOURCES route_pilot_test.cc
   DEPS sixbar_synthesis)
