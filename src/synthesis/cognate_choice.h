@@ -1,12 +1,9 @@
 #pragma once
 // The member of its orbit that a final-stretch path starts from. The group's maps carry a path to a path
 // (mechanism/symmetry.h), so every member of the cognate triple reaches the same orbit at the task, but
-// the maps are rational and the members' paths are not equally easy to track. On 2000 paths of planted
-// case 0 (seed 1) the quick final pass took 62.8 steps a path from the set's stored members, 55.3 from
-// the member of smallest condition number at the middle point (smallest |x| there: 63.5), and 48.1 from
-// the cheapest of the three, were it known. Synthesis and the route pilot start the final stretch from
-// the member of smallest condition number (SynthesisOptions::best_conditioned_start; docs/benchmarks.md,
-// "Thirteenth session").
+// the maps are rational and the members' paths are not equally easy to track: the member of smallest
+// condition number at the middle point takes fewer steps than the stored one (docs/benchmarks.md).
+// Synthesis and the route pilot start the final stretch from it (SynthesisOptions::best_conditioned_start).
 #include <cstddef>
 #include <vector>
 

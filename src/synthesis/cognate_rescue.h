@@ -4,14 +4,8 @@
 // The group's maps (mechanism/symmetry.h) act on x alone, so they carry a path of any parameter homotopy
 // to a path of it, and an orbit of isolated solutions is nonsingular in all its members or in none. But
 // they are rational maps (lambda = (C - G) / (H - G)), and at a real task the members of one orbit can end
-// very differently (docs/benchmarks.md, "Thirteenth session"):
-// - at planted case 0, a tracked member ended at condition 1.2e17, above max_condition (singular), and
-//   its cognate kappa1 x at 5.6e13;
-// - at planted case 10, a tracked member converged to C = G = H, a degenerate point where the maps are
-//   0/0 and the Jacobian has rank 3, while its two cognates, tracked from the middle point, ended at
-//   nonsingular solutions (condition 7.7e7 and 9.9e10).
-// Such paths lost 0.1% (case 0) and 1.5% (case 10) of the finite nonsingular orbits, a different share
-// along each route.
+// very differently: one above max_condition or at the degenerate C = G = H (where the maps are 0/0), its
+// cognates at nonsingular solutions (figures: docs/benchmarks.md).
 //
 // Each stopped path is tried in its two cognates kappa1 x and kappa2 x; the relabelled members sigma x are
 // the same geometries with their coordinates permuted, and equally conditioned. A path that ended at the

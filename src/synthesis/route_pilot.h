@@ -1,8 +1,7 @@
 #pragma once
 // The choice of the route's gamma by a pilot (synthesis/route.h). Every gamma off a finite set of real
-// curves gives a route along which the paths stay apart, but how far apart differs: on 500 paths of
-// planted case 0 the two stretches took from 146 to 188 steps a path over eight gammas (docs/
-// benchmarks.md, "Twelfth session"). The pilot tracks an evenly spaced sample of the set's paths along the
+// curves gives a route along which the paths stay apart, but how far apart differs, and with it the steps a
+// path (docs/benchmarks.md). The pilot tracks an evenly spaced sample of the set's paths along the
 // route of each candidate seed, over both stretches as synthesis tracks them (from a task-space set: the
 // quick final pass, then the careful one for the paths it did not end finite), and picks the seed whose
 // sample took the fewest steps (accepted and rejected; each path's at most twice the sample's median,

@@ -20,29 +20,17 @@ homotopy::TrackerOptions SynthesisOptions::first_tracker_options() {
   // Generic parameters to a generic point of the arc: as loose as monodromy's tracking
   // (GenericSetOptions::monodromy_tracker_options); a jump is caught as a duplicate endpoint.
   homotopy::TrackerOptions o;
-  // Every endpoint of the first stretch is a nonsingular solution at a generic point, one per orbit, so a
-  // path that jumps lands on another path's point (or on a member of its orbit) and both are retracked
-  // (first_retry_tracker): the step control can be loose. On 2000 paths of planted case 0 (one core,
-  // steps and rejections a path, paths ending elsewhere than at a 1000 times tighter predictor target):
-  // predictor 1e-3, update 0.05, corrector 1e-9: 110 steps (14 rejected), 0.72 ms, none elsewhere;
-  // 3e-3, 0.1, 1e-6: 90 steps (11 rejected), 0.53 ms, 7 elsewhere and 5 failed, all of them retracked.
-  // A corrector of 1e-9 rejected steps whose updates still contracted after 5 iterations
-  // (docs/benchmarks.md, "Tenth session").
+  // Every first-stretch endpoint is nonsingular at a generic point, so a jump shows as a duplicate and is
+  // retracked (first_retry_tracker): the step control can be loose (docs/benchmarks.md).
   o.predictor_target = 3e-3;
   o.max_first_correction = 0.1;
   o.newton_tolerance = 1e-6;
   o.endgame_start = 1e-6;
-  // Every endpoint there is nonsingular: kept straight, whatever its condition (refinement checks it), not
-  // circled (7% of the first stretch's time on 24,000 paths, the same endpoints).
+  // Every endpoint there is nonsingular: kept straight, whatever its condition (refinement checks it).
   o.finish_condition = std::numeric_limits<double>::infinity();
   o.double_double_resume = true;
-  // Near a real task, Newton updates in double stall at 1e-9..4e-9 (round-off of the degree-8 terms,
-  // condition 1e5..1e6), above newton_tolerance: 2% of the task-space paths then shrank their step to
-  // nothing and went to double-double, a third of the first stretch's time. Accepting such points below
-  // 1e-7 left 0.5% in double-double. Planted case 0 from the task-space set: first stretch 166.4 s ->
-  // 99.8 s, the same physical solutions; on 4000 paths every endpoint matched a tracking at a 1000 times
-  // tighter predictor target. Loosening newton_tolerance itself to 1e-7 instead made 7 of 3000 paths jump
-  // (docs/benchmarks.md, "Seventh session").
+  // Near a real task Newton updates in double stall at the round-off of the degree-8 terms, above
+  // newton_tolerance: accept them there rather than shrink the step to nothing (docs/benchmarks.md).
   o.accept_noise_below = 1e-7;
   return o;
 }
@@ -60,41 +48,26 @@ homotopy::TrackerOptions SynthesisOptions::first_tight_tracker_options() {
 
 homotopy::TrackerOptions SynthesisOptions::careful_tracker_options() {
   homotopy::TrackerOptions o;
-  // Measured on planted tasks (bench/synthesis/planted_synthesis_bench, docs/benchmarks.md): from 1e-7
-  // to 1e-5 the same endpoints, at half the steps. 1e-4 (0.7 of the steps again) lost one physical
-  // linkage of 20 planted tasks (2000 paths each).
+  // The loosest target that lost nothing on planted tasks (docs/benchmarks.md).
   o.predictor_target = 1e-5;
   o.max_first_correction = 1e-3;
   o.endgame_start = 1e-12;  // no endgame: see the note on SynthesisOptions
   // An endpoint tracked straight to the task is kept whatever its condition, for refinement to classify:
-  // the default (1e6) sent nearly every finite endpoint of a real task (condition 1e6..1e12) on to two
-  // Cauchy loops at |t| = 1e-12 and 1e-13, 60 to 80 steps more per path.
+  // a real task's finite endpoints (condition 1e6..1e12) would otherwise all go on to Cauchy loops.
   o.finish_condition = std::numeric_limits<double>::infinity();
-  // Paths to badly conditioned physical solutions (condition 1e11) were measured to need up to ~4000
-  // steps; diverging paths are stopped long before this by the valuation test.
+  // Paths to badly conditioned physical solutions need thousands of steps; diverging ones stop earlier.
   o.max_steps = 10000;
   o.double_double_pass = false;  // the retry below retracks the few paths that need it
   o.residual_refinement_below = 1e-6;
-  // A finite endpoint at |x| = 300 was measured to look divergent over one decade (30, 2 samples); with
-  // 100 and 3 samples none of 460 finite endpoints of 1000 paths was lost.
+  // Late and cautious enough that finite endpoints at |x| ~ 1e2 that grow for a decade are not lost.
   o.divergence_test_norm = 100;
   o.divergence_test_samples = 3;
-  // Sampling twice a decade (0.5) ends diverging paths ~0.6 decade earlier, but lost 9 finite orbits of
-  // 2000 paths at one planted task: finite endpoints at |x| ~ 1e2..1e3 grow like a power for a decade.
-  // Beyond |x| = large_norm = 100 a path gets 3000 more steps; where it then stands above large_norm it
-  // is counted at infinity (synthesize), not retried: of 68 such paths (1000 paths of a planted task),
-  // every one diverged when retracked in double-double (at up to 4 s each), while the one finite endpoint
-  // double-double ever rescued lay at |x| = 5. Diverging paths near a real task slow down to thousands
-  // of steps a decade there (close approaches of other paths in t, round-off of the degree-8 terms), and
-  // spent the rest of the 10,000-step budget: 80% of the final stretch's time. Finite endpoints at
-  // |x| ~ 1e3 exist (about 1% of them) and need up to ~2300 steps past |x| = 100: with 300 and 1000,
-  // 3 and 1 of them were lost on 3000 paths of 5 tasks, with 3000 none (docs/benchmarks.md).
+  // Past |x| = large_norm a path gets large_norm_steps more and is then counted at infinity, not retried:
+  // diverging paths crawl there, the rare finite endpoints at |x| ~ 1e3 need ~2300 (docs/benchmarks.md).
   o.large_norm = 100;
   o.large_norm_steps = 3000;
-  // Most paths that spent those 3000 steps stall on a power law: |x| ~ |t|^-1 with steps of 1e-4 |t|. On
-  // step traces of 40,000 paths of 20 planted tasks the stall test ends 1312 of the 1313, a median of 250
-  // steps past large_norm, and no path with a finite endpoint (1110 passed large_norm); on 40,000 other
-  // paths it lost no finite endpoint against the tracker without it (docs/benchmarks.md).
+  // Paths that crawl there on a power law |x| ~ |t|^-1 are ended by the stall test, which no finite
+  // endpoint trips (docs/benchmarks.md).
   o.stall_ratio = 0.5;
   o.stall_window = 200;
   o.stop_norm = 1e4;  // at infinity at once
@@ -102,41 +75,24 @@ homotopy::TrackerOptions SynthesisOptions::careful_tracker_options() {
 }
 
 homotopy::TrackerOptions SynthesisOptions::task_space_tracker_options() {
-  // From a task-space set nearly every path ends finite: 19,962 of the first 20,000 orbits at planted
-  // case 0, tracked one by one over the whole arc without tests for infinity (stop norm 1e8, 60,000 steps,
-  // double-double pass). 183 of those endpoints lay beyond what the careful tracker's tests let through:
-  // |x| from 1e1 to 1e7 (median 3e3), condition up to 1e13. With the tests beyond |x| = 1e6 and the stop
-  // norm at 1e8, synthesis found all but 6 (which it counted singular) in the same time
-  // (docs/benchmarks.md, "Sixth session").
+  // From a task-space set nearly every path ends finite, some far out: the tests for infinity start only
+  // at |x| = 1e6 (docs/benchmarks.md).
   homotopy::TrackerOptions o = careful_tracker_options();
   o.stop_norm = 1e8;
   o.divergence_test_norm = 1e6;
   o.large_norm = 1e6;
-  // The corrector stops at 1e-7 instead of 1e-9: 16% less time on 20 planted tasks (2000-orbit samples),
-  // every planted linkage found, one finite orbit fewer of 33,600; 1e-6 lost three.
+  // The loosest corrector that kept the planted linkages and (but for one orbit) the finite ones.
   o.newton_tolerance = 1e-7;
-  // 0.2% of the paths crawl at t ~ 1e-4..1e-2 of the final stretch (condition 1e7..1e10, |x| ~ 20..150):
-  // their chord iteration fails on a noisy double Jacobian every other step, at steps of 1e-9, for the
-  // whole budget, and they end finite only in the double-double retry (which then takes up to ~7000
-  // steps more: task_space_retry_max_steps). After 100 such rejections they go to that retry at once.
-  // Planted case 0 from the task-space set, with accept_noise_below in the first stretch: the 24,828
-  // physical solutions of the earlier runs (24,822 without the limit, one orbit lost in the retry), and a
-  // final stretch of 118.2 s against 150.7 s in the sixth session (docs/benchmarks.md).
+  // A path whose chord iteration keeps failing on a noisy double Jacobian ends finite only in the
+  // double-double retry: send it there after 100 such rejections instead of crawling (docs/benchmarks.md).
   o.max_noisy_rejections = 100;
   return o;
 }
 
 homotopy::TrackerOptions SynthesisOptions::task_space_quick_tracker_options() {
-  // The task-space final tracker with steps aimed 30 times looser (predictor target 3e-4, first updates up
-  // to 3e-2). Nothing it does not end finite is lost: a path that jumped onto a track to infinity or to a
-  // singular point ends there as the track's own path does, so every such path is tracked again with
-  // task_space_final_tracker (synthesize), and one that jumped onto a finite track ends on another path's
-  // point, a duplicate that the jump pass retracks. Measured on planted case 0 (docs/benchmarks.md):
-  // - 10 times looser (1e-4, 1e-2): 61 steps a path against 95 and 0.37 ms against 0.56 on 2000 paths,
-  //   the same finite endpoints (one duplicate);
-  // - 30 times (3e-4, 3e-2; "Fourteenth session"): 51.5 steps a path against 64.1 for 1e-4 on 2000 paths,
-  //   2 more left to the careful pass; on the first 40,000 orbits a final stretch of 48.6 steps a path
-  //   against 58.0 and 15% less time, the same counts.
+  // The task-space final tracker with steps aimed 30 times looser. Nothing it does not end finite is lost:
+  // such a path is tracked again with task_space_final_tracker, and a jump onto a finite track ends on
+  // another path's point, a duplicate that the jump pass retracks (docs/benchmarks.md).
   homotopy::TrackerOptions o = task_space_tracker_options();
   o.predictor_target = 3e-4;
   o.max_first_correction = 3e-2;
@@ -203,8 +159,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   // (synthesis/route.h). Every solution there is isolated and nonsingular, so two paths that arrive in one
   // orbit mean a jump (homotopy/distinct_endpoints.h): both are retracked, as are the (rare) failures,
   // with the tracker's defaults (first_retry_tracker), round by round until no two paths share an orbit.
-  // With the loose first tracker planted case 0 had 9 chains of jumps that one round left (docs/
-  // benchmarks.md, "Tenth session").
+  // One round is not enough: a loose tracker leaves chains of jumps (docs/benchmarks.md).
   const std::size_t num_paths = starts.size();
   std::vector<Complex> near(10 * num_paths);
   std::vector<std::uint8_t> arrived(num_paths, 0);
@@ -246,9 +201,8 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   const homotopy::RetrackRounds rounds =
       homotopy::retrack_until_distinct(10, retrack, near, arrived, &group, options.duplicate_tolerance, track_again);
   summary.first_retracked = rounds.paths;
-  // Paths the retry tracker too ended in one orbit (3 pairs in planted case 0), or failed on: once more
-  // with tight steps. A failure there is a solution at the middle point that no path reaches (planted
-  // case 16 lost an orbit so).
+  // Paths the retry tracker too ended in one orbit, or failed on: once more with tight steps, since a
+  // failure there is a solution at the middle point that no path reaches.
   std::vector<std::size_t> colliding = homotopy::colliding_paths(10, near, arrived, &group, options.duplicate_tolerance);
   std::vector<std::size_t> tight = colliding;
   for (std::size_t path = 0; path < num_paths; ++path)
@@ -261,10 +215,10 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
     summary.first_retracked += tight.size();
     colliding = homotopy::colliding_paths(10, near, arrived, &group, options.duplicate_tolerance);
   }
-  // Paths that failed even so lose an orbit at the middle point (two routes at planted case 0 lost 6 and 12
-  // so, counted singular or at infinity). The group acts along the whole arc, so the other members of the
-  // start's orbit reach members of the same orbit at the middle point, along other paths in x: they are
-  // tracked with tight steps, and the first to arrive, on an orbit no other path reached, stands for it.
+  // Paths that failed even so would lose an orbit at the middle point. The group acts along the whole arc,
+  // so the other members of the start's orbit reach members of the same orbit at the middle point, along
+  // other paths in x: they are tracked with tight steps, and the first to arrive, on an orbit no other
+  // path reached, stands for it.
   std::vector<std::size_t> unreached;
   for (std::size_t path = 0; path < num_paths; ++path)
     if (!homotopy::is_success(retrack_code[path])) unreached.push_back(path);
@@ -369,8 +323,7 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
       std::copy(x, x + 10, u.begin());
       if (!mechanism::is_physical(u, options.physical_tolerance)) {
         // The other members are the group's maps of the endpoint, rational maps that can magnify its
-        // rounding: one that is nearly physical is refined at the task before it is judged (planted case
-        // 10, 40,000 orbits: 12 physical solutions lost without, from ill-conditioned members).
+        // rounding: one that is nearly physical is refined at the task before it is judged (docs/benchmarks.md).
         if (k == 0 || !mechanism::is_physical(u, kNearlyPhysical * options.physical_tolerance)) continue;
         const homotopy::PathResult refined = member_refiner.refine(x, 0.0);
         if (!homotopy::is_success(refined.code)) continue;
