@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/wait.h>
 
 #include <chrono>
 #include <fstream>
@@ -48,17 +49,20 @@ TEST(GenericCli, KilledRunResumesWithoutLosingOrbits) {
   ASSERT_EQ(posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ), 0);
   posix_spawn_file_actions_destroy(&actions);
 
-  // Wait for a checkpoint with some orbits in it, then kill the run without warning.
+  // Wait for a checkpoint with some orbits in it, however long the machine takes (ctest's timeout bounds
+  // it), then kill the run without warning. A run that ends by itself first is a failure, not a wait.
   std::size_t before = 0;
-  for (int i = 0; i < 600 && before < 8; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  int status = 0;
+  bool exited = false;
+  while (before < 8 && !exited) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    exited = waitpid(pid, &status, WNOHANG) == pid;
     if (fs::exists(checkpoint)) before = checkpoint_orbits(checkpoint, nullptr);
   }
+  ASSERT_FALSE(exited) << "the run ended before its checkpoint held 8 orbits";
   kill(pid, SIGKILL);
-  int status = 0;
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status));
-  ASSERT_GE(before, 8u) << "no checkpoint appeared";
   std::vector<homotopy::Complex> saved;
   std::size_t at_kill = checkpoint_orbits(checkpoint, &saved);  // still readable after the kill
   EXPECT_FALSE(fs::exists(out));

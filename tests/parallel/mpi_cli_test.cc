@@ -57,6 +57,8 @@ void expect_mpi_matches_threaded(const fs::path& dir, const fs::path& set_path) 
   EXPECT_EQ(a["mpi_ranks"], 1);
   EXPECT_EQ(b["mpi_ranks"], 2);
   EXPECT_EQ(a["tracked_on_other_ranks"], 0);
+  // Not a race: track_paths claims each remote slot's first batch before any local thread starts
+  // (homotopy/solve.cc), so rank 1 tracks paths however fast rank 0's thread is.
   EXPECT_GT(b["tracked_on_other_ranks"].get<int>(), 0);
   for (const char* key : {"paths", "finite_nonsingular", "physical", "at_infinity", "singular", "failed", "double_double"})
     EXPECT_EQ(b[key], a[key]) << key;
