@@ -708,7 +708,8 @@ MonodromyResult Monodromy::run(const std::vector<Complex>& base, const std::vect
       save_checkpoint();
       last_checkpoint = now;
     }
-    if (options_.target_orbits > 0 && nodes_[0].store.size() >= options_.target_orbits) {
+    if (options_.target_orbits > 0 && nodes_[0].store.size() >= options_.target_orbits &&
+        probe_returns_.size() >= options_.target_probe_returns) {
       status = MonodromyStatus::target_reached;
       break;
     }

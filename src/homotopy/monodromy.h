@@ -54,6 +54,9 @@ struct MonodromyOptions {
   std::uint64_t seed = 1;         // node parameters and gammas derive from it
   double time_budget_seconds = std::numeric_limits<double>::infinity();
   std::size_t target_orbits = 0;  // stop once this many orbits are known at the base node (0: no target)
+  // With target_orbits and random_start_pair: stop there only once this many probe endpoints have
+  // returned too, so that how many the estimate rests on does not depend on the threads' timing (tests).
+  std::size_t target_probe_returns = 0;
   double duplicate_tolerance = 1e-7;  // relative, see SolutionStore
   double max_condition = 1e12;    // endpoints worse conditioned than this are not accepted as solutions
   TrackerOptions tracker;
