@@ -6,10 +6,8 @@
 //
 // The route is one arc p_task + tau(t) (p_set - p_task), tau the gamma trick of the seed's gamma, in the
 // tracking space's coordinates, split at t = final_stretch into two legs (the split keeps the arc): the
-// first stretch and the final stretch. Measured and not kept, for task-space sets: legs along the
-// geodesic of each u_k in C* (the straight arc passes u_k = 0 as close as |u_k| = 0.02 on planted tasks,
-// where the barred parameters blow up). Its first stretch took 130 steps a path instead of 100, as its
-// last leg approaches the real task along nearly real directions (docs/benchmarks.md, "Sixth session").
+// first stretch and the final stretch. Legs along the geodesic of each u_k in C*, which keep away from
+// u_k = 0, took more steps and were not kept (docs/benchmarks.md, "Tried and not kept").
 #include <vector>
 
 #include "homotopy/system.h"

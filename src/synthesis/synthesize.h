@@ -51,9 +51,7 @@ struct SynthesisOptions {
   // The final stretch from a task-space set (GenericSet::task_space), whose paths nearly all end finite:
   // the tests for infinity only beyond |x| = 1e6. Its retries of paths that stopped short get
   // task_space_retry_max_steps steps per pass (its double-double pass resumes where double stopped):
-  // planted linkages at condition 4e11 and 8e12 needed more than 3000 (bench/synthesis/
-  // planted_synthesis_bench, docs/benchmarks.md), and planted case 16's more than 10,000 once the final
-  // tracker hands crawling paths over early (TrackerOptions::max_noisy_rejections).
+  // badly conditioned planted linkages need more than the complete set's 3000 (docs/benchmarks.md).
   homotopy::TrackerOptions task_space_final_tracker = task_space_tracker_options();
   // The quick first pass over the final stretch from a task-space set; the paths it does not end finite
   // are tracked again with task_space_final_tracker (a path that jumped onto a track to infinity or to a
