@@ -41,8 +41,8 @@ struct MonodromyOptions {
   // The running estimate (MonodromyProgress::estimated_orbits), when random_start_pair is set: every
   // estimate_seconds while the set grows, estimate_sample fresh start pairs (x_i, p_i) are tracked to
   // the base. Their endpoints are random solutions drawn independently of the graph's exploration; each
-  // is already known with probability K/N for K known of N (Lincoln-Petersen capture-recapture, docs/equations.md §7), and the
-  // last 2000 of them give N. (Probes around fresh loops were measured to be biased: a loop moves
+  // is already known with probability K/N for K known of N (Lincoln-Petersen capture-recapture,
+  // docs/equations.md §7), and the last 2000 of them give N. (Probes around fresh loops were measured to be biased: a loop moves
   // solutions to nearby ones, and the graph's own loops explore by the same moves.) A probe endpoint
   // that is new joins the graph. Without random_start_pair, the estimate is the known fraction of recent
   // main-graph arrivals at the base, which runs high while the set grows.

@@ -77,8 +77,14 @@ TEST(CrankTurn, OpenBranchesPairUpAtTurningPoints) {
       EXPECT_NEAR(std::remainder(b.psi[k] - tp.psi, kTwoPi), 0, 1e-3) << "trial " << trial;
     };
     for (const Branch& b : turn.branches) {
-      if (b.start_turning_point >= 0) ++uses[std::size_t(b.start_turning_point)], expect_at(b, b.start_turning_point, 0);
-      if (b.end_turning_point >= 0) ++uses[std::size_t(b.end_turning_point)], expect_at(b, b.end_turning_point, b.phi.size() - 1);
+      if (b.start_turning_point >= 0) {
+        ++uses[std::size_t(b.start_turning_point)];
+        expect_at(b, b.start_turning_point, 0);
+      }
+      if (b.end_turning_point >= 0) {
+        ++uses[std::size_t(b.end_turning_point)];
+        expect_at(b, b.end_turning_point, b.phi.size() - 1);
+      }
     }
     for (int u : uses) EXPECT_EQ(u, 2) << "trial " << trial;  // two real configurations meet at each
   }

@@ -69,13 +69,15 @@ TEST(CognateChoice, PicksTheCognateOfSmallestConditionNumber) {
   for (std::size_t c = 0; c < copies; ++c) {
     for (std::size_t i = 0; i < triples.size(); ++i) {
       double best = 1e300;
-      for (int k = 0; k < 3; ++k) best = std::min(best, condition_number(final_stretch, triples[i].data() + 10 * k, 1.0));
+      for (int k = 0; k < 3; ++k)
+        best = std::min(best, condition_number(final_stretch, triples[i].data() + 10 * k, 1.0));
       // Every member of the triple is replaced by the same, best conditioned, cognate.
       for (int k = 0; k < 3; ++k) {
         const std::size_t at = 10 * (c * per_copy + 3 * i + static_cast<std::size_t>(k));
         const Complex* x = points.data() + at;
         // (each member's own maps give the cognate to the last bits only)
-        EXPECT_NEAR(condition_number(final_stretch, x, 1.0), best, 1e-6 * best) << "copy " << c << " orbit " << i << " member " << k;
+        EXPECT_NEAR(condition_number(final_stretch, x, 1.0), best, 1e-6 * best)
+            << "copy " << c << " orbit " << i << " member " << k;
         moved += !std::equal(x, x + 10, before.data() + at);
       }
     }
