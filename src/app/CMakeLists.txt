@@ -16,11 +16,17 @@ add_executable(sixbar
   candidates_command.cc
   candidate_figures.cc
   generator_command.cc
+  sweep_files.cc
+  monodromy_progress.cc
+  synthesis_set.cc
+  design_report.cc
+  design_pipeline.cc
+  design_command.cc
   device_command.cc
   simulate_command.cc
 )
 target_include_directories(sixbar PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(sixbar PRIVATE CLI11::CLI11 sixbar_io sixbar_trajectory sixbar_kinematics sixbar_homotopy sixbar_synthesis sixbar_candidates sixbar_mechanism sixbar_parallel sixbar_device sixbar_device_io)
+target_link_libraries(sixbar PRIVATE CLI11::CLI11 sixbar_io sixbar_trajectory sixbar_kinematics sixbar_homotopy sixbar_synthesis sixbar_candidates sixbar_mechanism sixbar_parallel sixbar_device sixbar_device_io sixbar_report)
 target_compile_definitions(sixbar PRIVATE
   SIXBAR_VERSION="${PROJECT_VERSION}" SIXBAR_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 sixbar_configure_target(sixbar)

@@ -1,7 +1,7 @@
 sixbar_library(io
   SOURCES json_file.cc svg.cc motion_file.cc functions_file.cc solutions_file.cc
     linkage_file.cc linkage_drawing.cc output_folder.cc
-    task_spec_file.cc candidates_file.cc linkages_csv.cc
+    task_spec_file.cc candidates_file.cc linkages_csv.cc stage_ledger.cc
   DEPS nlohmann_json::nlohmann_json sixbar_kinematics sixbar_trajectory sixbar_candidates)
 
 # The device stage's files (device.json, generator.json, DXF, dimension tables, simulation results,

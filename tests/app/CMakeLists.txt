@@ -31,3 +31,7 @@ sixbar_test(hostile_cli_test
   SOURCES hostile_cli_test.cc
   DEPS sixbar_synthesis nlohmann_json::nlohmann_json)
 add_dependencies(hostile_cli_test sixbar)
+sixbar_test(design_cli_test
+  SOURCES design_cli_test.cc
+  DEPS sixbar_io sixbar_device_io sixbar_mechanism nlohmann_json::nlohmann_json)
+add_dependencies(design_cli_test sixbar)
