@@ -23,10 +23,11 @@ namespace fs = std::filesystem;
 fs::path motion_file() { return fs::path(SIXBAR_SOURCE_DIR) / "data" / "magpie" / "motion.json"; }
 
 // DIR/generator_J/ as the sweep writes it, for a planted linkage that turns fully, and its ledger entry.
-void plant_sweeps(const fs::path& dir, const trajectory::JointFunctions& f) {
+void plant_sweeps(const fs::path& dir, const trajectory::JointFunctions& f, int joints = 4) {
   io::StageLedger ledger(dir);
   const std::string motion = io::file_fingerprint(motion_file());
   for (trajectory::Joint j : trajectory::kJoints) {
+    if (static_cast<int>(j) >= joints) break;
     // Drawn until both transmission angles stay 30 degrees from a lock: packaging refuses less than 20.
     std::mt19937_64 rng(100 + static_cast<int>(j));
     std::optional<mechanism::PlantedTask> planted;
@@ -105,6 +106,40 @@ TEST(DesignCli, AChangedSettingSweepsAgainInsteadOfReusing) {
   EXPECT_EQ(run.output.find("generator_A: reused"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("blocker"), std::string::npos) << run.output;
   EXPECT_FALSE(fs::exists(out / "report.html"));
+}
+
+std::string contents(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(DesignCli, ARunStoppedInTheSweepsKeepsTheJointsItFinishedAndEndsAsAnUninterruptedRun) {
+  const fs::path dir = test::scratch_dir("design_cli", "resume");
+  auto run = test::run_sixbar("fit --out '" + (dir / "fit").string() + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto f = io::read_functions_file(dir / "fit" / "functions.json");
+  // Stopped after the sweeps of A and B: C's sweep needs the generic set, which cannot be made here.
+  const fs::path stopped = dir / "stopped";
+  plant_sweeps(stopped, f, 2);
+  std::ofstream(dir / "blocker") << "x";
+  run = test::run_sixbar("design --out '" + stopped.string() + "' --no-progress",
+                         "SIXBAR_CACHE_DIR='" + (dir / "blocker" / "cache").string() + "' ");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("generator_B: reused"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("generator_C: reused"), std::string::npos) << run.output;
+  // The sweeps of C and D finish (planted here); the run goes on and ends as one that was never stopped.
+  plant_sweeps(stopped, f, 4);
+  const fs::path whole = dir / "whole";
+  plant_sweeps(whole, f, 4);
+  const std::string no_cache = "SIXBAR_CACHE_DIR='" + (dir / "no-cache").string() + "' ";
+  run = test::run_sixbar("design --out '" + stopped.string() + "' --no-progress", no_cache);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  run = test::run_sixbar("design --out '" + whole.string() + "' --no-progress", no_cache);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  for (const char* file : {"device/device.json", "simulation/simulation.csv", "simulation/errors.json"})
+    EXPECT_EQ(contents(stopped / file), contents(whole / file)) << file;
 }
 
 TEST(DesignCli, BadFlagsStopBeforeAnyWork) {
