@@ -52,7 +52,7 @@ void write_set_file(const std::filesystem::path& path, const SetFile& file) {
   std::string text = header.dump();
 
   std::filesystem::path tmp = path;
-  tmp += ".tmp";
+  tmp += ".tmp-" + std::to_string(static_cast<long long>(::getpid()));  // two runs never share one
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) throw io::InputError(path.string() + ": cannot write file");
   ChecksumWriter out(f);
@@ -75,7 +75,11 @@ void write_set_file(const std::filesystem::path& path, const SetFile& file) {
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw io::InputError(path.string() + ": cannot replace file: " + ec.message());
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);  // no temporary left behind (issue 26)
+    throw io::InputError(path.string() + ": cannot replace file: " + ec.message());
+  }
 }
 
 namespace {
@@ -157,7 +161,9 @@ SetFile parse_set_file(const std::vector<char>& bytes, const std::string& origin
     if (block.complex) {
       auto& data = file.complex_blocks[block.name];
       data.resize(block.count);
-      std::memcpy(data.data(), bytes.data() + offset, block.count * width);
+      // An empty block has no storage: memcpy from or to a null pointer is undefined even for 0 bytes
+      // (found by fuzz/fuzz_set_file; a set of 0 orbits has an empty block).
+      if (block.count > 0) std::memcpy(data.data(), bytes.data() + offset, block.count * width);
       // Every number sixbar stores is finite: a NaN or an infinity is corruption, whatever the checksum says.
       for (std::size_t i = 0; i < data.size(); ++i)
         if (!std::isfinite(data[i].real()) || !std::isfinite(data[i].imag()))
