@@ -1,5 +1,6 @@
 #include "candidates/generator_search.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <numbers>
@@ -83,9 +84,12 @@ SearchResult search_generator(trajectory::Joint joint, const trajectory::Fourier
     trial.table4 = e.table4;
     trial.synthesis = synthesized.summary;
     const bool hit = !e.ranked.empty() && meets(e.best_metrics(), options);
-    log_line(options, "set %d: %zu linkages, %zu candidates, best k = %d, structural error %.4g rad (%.1f s)", i + 1,
-             physical.size(), e.set.candidates.size(), e.ranked.empty() ? 0 : e.best_metrics().k,
-             e.ranked.empty() ? std::numbers::pi : e.best_metrics().structural_error, since(start));
+    // The sets left at the mean time a set took so far, within the budget.
+    const double elapsed = since(start), remaining = options.sets - i - 1;
+    const double eta = hit ? 0 : std::min(remaining * elapsed / (i + 1), std::max(0.0, options.budget_seconds - elapsed));
+    log_line(options, "set %d: %zu linkages, %zu candidates, best k = %d, structural error %.4g rad (%.1f s; ETA "
+             "%.0f s)", i + 1, physical.size(), e.set.candidates.size(), e.ranked.empty() ? 0 : e.best_metrics().k,
+             e.ranked.empty() ? std::numbers::pi : e.best_metrics().structural_error, elapsed, eta);
     add_trial(result, std::move(trial), e);
     if (hit) break;
   }
