@@ -59,7 +59,7 @@ void plant_sweeps(const fs::path& dir, const trajectory::JointFunctions& f, int 
     t.k_points(11) = 3;
     t.fully_rotating = 3;
     io::save_table4_file(folder / "table4.json", t);
-    ledger.finish(folder.filename().string(), io::sweep_key(motion, trajectory::joint_letter(j), 4, 600, 1, 0.02));
+    ledger.finish(folder.filename().string(), io::sweep_key(motion, trajectory::joint_letter(j), 2, 600, 1, 0.02));
   }
 }
 
