@@ -41,5 +41,6 @@ sixbar_test(hostile_cli_test
 add_dependencies(hostile_cli_test sixbar)
 sixbar_test(design_cli_test
   SOURCES design_cli_test.cc
-  DEPS sixbar_io sixbar_device_io sixbar_mechanism nlohmann_json::nlohmann_json)
+  DEPS sixbar_io sixbar_device_io sixbar_mechanism nlohmann_json::nlohmann_json
+  SLOW)
 add_dependencies(design_cli_test sixbar)
