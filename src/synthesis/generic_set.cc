@@ -171,7 +171,8 @@ GenericSet generic_set_from_file(const homotopy::SetFile& file, const std::strin
   if (set.task_space && !mechanism::on_task_space(set.parameters))
     throw io::InputError(where + "parameter_space is task_space, but Qb_j Q_j = Sb_j S_j = 1 does not hold");
   set.status = header_field(h, "status", &nlohmann::json::is_string, "a string", where).get<std::string>();
-  static const char* kStatuses[] = {"saturated", "target_reached", "budget_exhausted", "no_start"};
+  // "incomplete": a task-space set derived from a complete set where some path did not end clean.
+  static const char* kStatuses[] = {"saturated", "target_reached", "budget_exhausted", "no_start", "incomplete"};
   if (std::find(std::begin(kStatuses), std::end(kStatuses), set.status) == std::end(kStatuses))
     throw io::InputError(where + "header: status: unknown status '" + set.status + "'");
   if (h.contains("estimated_orbits")) {

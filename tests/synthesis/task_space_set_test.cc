@@ -53,6 +53,13 @@ TEST(TaskSpaceSet, DerivedSetSolvesTheSystemOnTheTaskSpace) {
   EXPECT_EQ(back.representatives, set.representatives);
   EXPECT_THROW(derive_task_space_set(back, options), std::invalid_argument);
   EXPECT_FALSE(full.task_space);
+  // A derived set some of whose paths did not end clean is "incomplete", and is read back as such.
+  GenericSet partial = set;
+  partial.status = "incomplete";
+  save_generic_set(path, partial);
+  const GenericSet partial_back = load_generic_set(path);
+  std::filesystem::remove(path);
+  EXPECT_EQ(partial_back.status, "incomplete");
 }
 
 // Closing under monodromy keeps every orbit and adds only solutions at the set's point. A set derived
