@@ -7,6 +7,10 @@
 #include <stdexcept>
 #include <thread>
 
+#include "candidates/cognate_motion.h"
+#include "candidates/motion_extent.h"
+#include "mechanism/linkage.h"
+
 namespace sixbar::candidates {
 
 namespace {
@@ -23,25 +27,14 @@ int tasks_on_branch(const mechanism::FunctionAnalysis& a, int branch) {
   return n;
 }
 
-}  // namespace
-
-double CandidateMetrics::transmission_margin() const {
-  return std::min(transmission.min, std::numbers::pi - transmission.max);
-}
-
-std::string BatchOptions::validate() const {
-  if (threads < 0) return "threads must be 0 (all cores) or more";
-  if (!(analysis.task_tolerance > 0)) return "the task tolerance must be positive";
-  return {};
-}
-
-CandidateMetrics analyze_candidate(const mechanism::Linkage& linkage, const TaskSpec& spec,
-                                   const mechanism::AnalysisOptions& options) {
-  CandidateMetrics m;
-  m.problem = mechanism::degeneracy(linkage);
-  if (!m.problem.empty()) return m;
+mechanism::FunctionAnalysis full_analysis(const mechanism::Linkage& linkage, const TaskSpec& spec,
+                                          const mechanism::AnalysisOptions& options) {
   const mechanism::TargetFunction target{[&spec](double phi) { return spec.target.value(phi); }, spec.phi_start};
-  const mechanism::FunctionAnalysis a = mechanism::analyze_function_generator(linkage, &spec.tasks, &target, options);
+  return mechanism::analyze_function_generator(linkage, &spec.tasks, &target, options);
+}
+
+CandidateMetrics reduce(const mechanism::FunctionAnalysis& a) {
+  CandidateMetrics m;
   m.analysed = true;
   m.crank_fully_rotates = a.crank_fully_rotates;
   m.k = a.task_points_reached;
@@ -60,21 +53,95 @@ CandidateMetrics analyze_candidate(const mechanism::Linkage& linkage, const Task
   return m;
 }
 
+// A cognate's metrics from the traced base: everything but the link lengths and what depends on where its
+// joints go is the base's (the same psi(phi) on every branch); those are taken along the base's working
+// branch through the cognate map (cognate_motion.h).
+CandidateMetrics cognate_metrics(const CandidateMetrics& base_metrics, const mechanism::FunctionAnalysis& a,
+                                 const mechanism::Linkage& base, const mechanism::Linkage& member, int element) {
+  CandidateMetrics m = base_metrics;
+  m.link_length_ratio = mechanism::link_lengths(member).ratio();
+  if (a.working_branch < 0) return m;
+  const mechanism::Branch& w = a.turn.branches[static_cast<std::size_t>(a.working_branch)];
+  const CognateMap map(base, element);
+  MotionExtent extent;
+  for (std::size_t k = 0; k < w.phi.size(); ++k) {
+    const mechanism::Configuration& c = w.configurations[k];
+    extent.add(map(mechanism::moved(base, std::polar(1.0, w.phi[k]), c.R, c.S)));
+  }
+  m.transmission = extent.transmission();
+  m.footprint = extent.footprint();
+  return m;
+}
+
+// Candidates [first, last) of one triple: the first sound member traced, the others derived from it where
+// they are its images.
+void analyze_triple(const CandidateSet& set, std::size_t first, std::size_t last, const TaskSpec& spec,
+                    const mechanism::AnalysisOptions& options, double tolerance, CandidateMetrics* metrics) {
+  std::size_t base = last;
+  for (std::size_t i = first; i < last; ++i) {
+    metrics[i].problem = mechanism::degeneracy(set.candidates[i].linkage);
+    if (metrics[i].problem.empty() && base == last) base = i;
+  }
+  if (base == last) return;
+  const mechanism::Linkage& L = set.candidates[base].linkage;
+  const mechanism::FunctionAnalysis a = full_analysis(L, spec, options);
+  metrics[base] = reduce(a);
+  for (std::size_t i = first; i < last; ++i) {
+    if (i == base || !metrics[i].problem.empty()) continue;
+    const mechanism::Linkage& member = set.candidates[i].linkage;
+    const int element = orbit_element(L, member, tolerance);
+    metrics[i] = element >= 0 ? cognate_metrics(metrics[base], a, L, member, element)
+                              : reduce(full_analysis(member, spec, options));
+  }
+}
+
+// The units of work: runs of consecutive candidates of one triple, or single candidates.
+std::vector<std::size_t> unit_starts(const CandidateSet& set, bool by_triple) {
+  std::vector<std::size_t> starts;
+  for (std::size_t i = 0; i < set.candidates.size(); ++i)
+    if (!by_triple || i == 0 || set.candidates[i].triple != set.candidates[i - 1].triple) starts.push_back(i);
+  starts.push_back(set.candidates.size());
+  return starts;
+}
+
+}  // namespace
+
+double CandidateMetrics::transmission_margin() const {
+  return std::min(transmission.min, std::numbers::pi - transmission.max);
+}
+
+std::string BatchOptions::validate() const {
+  if (threads < 0) return "threads must be 0 (all cores) or more";
+  if (!(analysis.task_tolerance > 0)) return "the task tolerance must be positive";
+  if (!(cognate_tolerance >= 0 && cognate_tolerance < 1e-2)) return "the cognate tolerance must lie in [0, 1e-2)";
+  return {};
+}
+
+CandidateMetrics analyze_candidate(const mechanism::Linkage& linkage, const TaskSpec& spec,
+                                   const mechanism::AnalysisOptions& options) {
+  CandidateMetrics m;
+  m.problem = mechanism::degeneracy(linkage);
+  if (!m.problem.empty()) return m;
+  return reduce(full_analysis(linkage, spec, options));
+}
+
 std::vector<CandidateMetrics> analyze_candidates(const CandidateSet& set, const TaskSpec& spec,
                                                  const BatchOptions& options) {
   if (const std::string why = options.validate(); !why.empty()) throw std::invalid_argument(why);
   const std::size_t n = set.candidates.size();
   std::vector<CandidateMetrics> metrics(n);
+  const std::vector<std::size_t> starts = unit_starts(set, options.share_cognates);
+  const std::size_t units = starts.size() - 1;
   std::atomic<std::size_t> next{0}, done{0};
   auto work = [&] {
-    for (std::size_t i = next++; i < n; i = next++) {
-      metrics[i] = analyze_candidate(set.candidates[i].linkage, spec, options.analysis);
-      ++done;
+    for (std::size_t u = next++; u < units; u = next++) {
+      analyze_triple(set, starts[u], starts[u + 1], spec, options.analysis, options.cognate_tolerance, metrics.data());
+      done += starts[u + 1] - starts[u];
     }
   };
   {
     std::vector<std::jthread> workers;
-    const int threads = worker_count(options.threads, n);
+    const int threads = worker_count(options.threads, units);
     for (int t = 1; t < threads; ++t) workers.emplace_back(work);
     if (options.progress) {
       // The calling thread reports while the workers run, then joins the work.

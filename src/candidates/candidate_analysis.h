@@ -37,12 +37,18 @@ struct CandidateMetrics {
 struct BatchOptions {
   int threads = 0;  // 0: all cores
   mechanism::AnalysisOptions analysis;
+  // Trace one member of each cognate triple and take the others' transmission angles and footprint along
+  // its working branch (they share psi(phi) on every branch); a member that is no image of the traced one
+  // to within `cognate_tolerance` (relative, per coordinate) is traced itself.
+  bool share_cognates = true;
+  double cognate_tolerance = 1e-8;
   // Called now and then from one thread with (analysed so far, total).
   std::function<void(std::size_t, std::size_t)> progress;
   std::string validate() const;
 };
 
-// metrics[i] belongs to set.candidates[i].
+// metrics[i] belongs to set.candidates[i]. Consecutive candidates with the same `triple` are analysed
+// together (BatchOptions::share_cognates).
 std::vector<CandidateMetrics> analyze_candidates(const CandidateSet& set, const TaskSpec& spec,
                                                  const BatchOptions& options = {});
 

@@ -5,4 +5,5 @@ sixbar_test(candidates_test
     candidate_set_test.cc
     evaluation_test.cc
     generator_search_test.cc
+    cognate_analysis_test.cc
   DEPS sixbar_candidates)
