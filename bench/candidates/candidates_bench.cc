@@ -1,8 +1,11 @@
 // Throughput of the candidates stage (docs/candidates.md): design candidates analysed per second.
 //   candidates_bench [COUNT [THREADS]]                 random linkages against a planted task and target
 //   candidates_bench --synthesis DIR --tasks TASKS.json [THREADS]   a real synthesis (linkages.csv)
-// Prints the candidates, the seconds and the rate for the given thread count and for one thread.
+// Prints, with the cognates of a triple sharing one trace (the default) and with every candidate traced
+// alone: the wall and CPU seconds on the given threads and on one, the CPU time a candidate, and the wall
+// time 30,000 candidates would take at that rate (the goal: 10 s on 2 cores).
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -36,14 +39,26 @@ candidates::TaskSpec planted_spec(std::vector<mechanism::Linkage>* linkages, int
   return spec;
 }
 
-double run(const std::vector<mechanism::Linkage>& linkages, const candidates::TaskSpec& spec, int threads,
-           std::size_t* candidates_out) {
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+void run(const std::vector<mechanism::Linkage>& linkages, const candidates::TaskSpec& spec, int threads, bool share) {
   candidates::EvaluationOptions o;
   o.batch.threads = threads;
+  o.batch.share_cognates = share;
+  const double cpu0 = cpu_seconds();
   const auto start = std::chrono::steady_clock::now();
   const candidates::Evaluation e = candidates::evaluate_candidates(linkages, spec, o);
-  *candidates_out = e.set.candidates.size();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpu = cpu_seconds() - cpu0;
+  const double n = static_cast<double>(e.set.candidates.size());
+  std::printf("%-11s %zu linkages -> %zu candidates, %d thread%s: wall %.3f s (%.0f candidates/s), CPU %.3f s, "
+              "%.3f ms CPU a candidate, 30,000 candidates in %.1f s wall (%.1f s CPU / %d)\n",
+              share ? "shared" : "independent", linkages.size(), e.set.candidates.size(), threads, threads == 1 ? "" : "s",
+              wall, n / wall, cpu, 1e3 * cpu / n, 3e4 * wall / n, 3e4 * cpu / n, threads);
 }
 
 }  // namespace
@@ -61,13 +76,9 @@ int main(int argc, char** argv) {
     if (argc >= 3) threads = std::atoi(argv[2]);
     spec = planted_spec(&linkages, count);
   }
-  std::size_t n = 0;
-  const double t = run(linkages, spec, threads, &n);
-  std::printf("%zu linkages -> %zu candidates: %.3f s on %d threads, %.0f candidates/s, %.3f ms a candidate-thread\n",
-              linkages.size(), n, t, threads, static_cast<double>(n) / t, 1e3 * t * threads / static_cast<double>(n));
-  if (threads != 1) {
-    const double t1 = run(linkages, spec, 1, &n);
-    std::printf("one thread: %.3f s, %.0f candidates/s (speed-up %.2f)\n", t1, static_cast<double>(n) / t1, t1 / t);
+  for (bool share : {true, false}) {
+    run(linkages, spec, threads, share);
+    if (threads != 1) run(linkages, spec, 1, share);
   }
   return 0;
 }

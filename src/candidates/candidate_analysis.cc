@@ -9,6 +9,7 @@
 
 #include "candidates/cognate_motion.h"
 #include "candidates/motion_extent.h"
+#include "candidates/rotation_series.h"
 #include "mechanism/linkage.h"
 
 namespace sixbar::candidates {
@@ -29,7 +30,8 @@ int tasks_on_branch(const mechanism::FunctionAnalysis& a, int branch) {
 
 mechanism::FunctionAnalysis full_analysis(const mechanism::Linkage& linkage, const TaskSpec& spec,
                                           const mechanism::AnalysisOptions& options) {
-  const mechanism::TargetFunction target{[&spec](double phi) { return spec.target.value(phi); }, spec.phi_start};
+  const mechanism::TargetFunction target{[&spec](double phi) { return rotation_series_value(spec.target, phi); },
+                                        spec.phi_start};
   return mechanism::analyze_function_generator(linkage, &spec.tasks, &target, options);
 }
 

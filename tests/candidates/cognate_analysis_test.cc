@@ -8,6 +8,7 @@
 #include "candidates/candidate_analysis.h"
 #include "candidates/cognate_motion.h"
 #include "candidates/motion_extent.h"
+#include "candidates/rotation_series.h"
 #include "candidates_test_support.h"
 #include "mechanism/planting.h"
 #include "mechanism/position_analysis.h"
@@ -22,6 +23,17 @@ using mechanism::Linkage;
 Linkage swapped(const Linkage& L) { return mechanism::linkage_from_unknowns(mechanism::sigma(L.unknowns())); }
 
 double rel(Complex a, Complex b) { return std::abs(a - b) / (1 + std::abs(a) + std::abs(b)); }
+
+TEST(RotationSeries, AgreesWithTheSeriesTermByTerm) {
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int order : {0, 1, 2, 5, 40, 80}) {
+    std::vector<double> a(static_cast<std::size_t>(order)), b(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) a[i] = u(rng), b[i] = u(rng);
+    const trajectory::FourierSeries f(u(rng), a, b);
+    for (double phi = -7; phi < 14; phi += 0.173) EXPECT_NEAR(rotation_series_value(f, phi), f.value(phi), 1e-12);
+  }
+}
 
 // The image of a moved base is the member in a configuration at the same Q and S: C on the crank, D and F
 // on the output link turned by S about B, G and H on one rigid coupler, and DG, FH of constant length.
