@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "candidates/cognate_motion.h"
 #include "candidates/evaluation.h"
 #include "io/linkages_csv.h"
 #include "io/task_spec_file.h"
@@ -55,10 +56,23 @@ void run(const std::vector<mechanism::Linkage>& linkages, const candidates::Task
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double cpu = cpu_seconds() - cpu0;
   const double n = static_cast<double>(e.set.candidates.size());
+  if (share) {  // how many members were derived from a traced one (the rest were traced themselves)
+    std::size_t derived = 0;
+    for (std::size_t t = 0; t < e.set.triples(); ++t) {
+      std::size_t base = 3 * t;
+      while (base < 3 * t + 3 && !mechanism::degeneracy(e.set.candidates[base].linkage).empty()) ++base;
+      for (std::size_t i = base + 1; i < 3 * t + 3; ++i)
+        derived += mechanism::degeneracy(e.set.candidates[i].linkage).empty() &&
+                   candidates::orbit_element(e.set.candidates[base].linkage, e.set.candidates[i].linkage,
+                                             o.batch.cognate_tolerance) >= 0;
+    }
+    std::printf("%zu triples: %zu members derived from the traced one, %zu traced\n", e.set.triples(), derived,
+                e.set.candidates.size() - derived);
+  }
   std::printf("%-11s %zu linkages -> %zu candidates, %d thread%s: wall %.3f s (%.0f candidates/s), CPU %.3f s, "
-              "%.3f ms CPU a candidate, 30,000 candidates in %.1f s wall (%.1f s CPU / %d)\n",
+              "%.3f ms CPU a candidate; 30,000 candidates: %.1f s at this wall rate, %.1f s on %d free core%s\n",
               share ? "shared" : "independent", linkages.size(), e.set.candidates.size(), threads, threads == 1 ? "" : "s",
-              wall, n / wall, cpu, 1e3 * cpu / n, 3e4 * wall / n, 3e4 * cpu / n, threads);
+              wall, n / wall, cpu, 1e3 * cpu / n, 3e4 * wall / n, 3e4 * cpu / n / threads, threads, threads == 1 ? "" : "s");
 }
 
 }  // namespace
