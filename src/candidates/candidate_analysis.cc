@@ -97,11 +97,12 @@ void analyze_triple(const CandidateSet& set, std::size_t first, std::size_t last
   }
 }
 
-// The units of work: runs of consecutive candidates of one triple, or single candidates.
+// The units of work: runs of up to 3 consecutive candidates of one triple, or single candidates.
 std::vector<std::size_t> unit_starts(const CandidateSet& set, bool by_triple) {
   std::vector<std::size_t> starts;
   for (std::size_t i = 0; i < set.candidates.size(); ++i)
-    if (!by_triple || i == 0 || set.candidates[i].triple != set.candidates[i - 1].triple) starts.push_back(i);
+    if (!by_triple || i == 0 || set.candidates[i].triple != set.candidates[i - 1].triple || i - starts.back() == 3)
+      starts.push_back(i);
   starts.push_back(set.candidates.size());
   return starts;
 }

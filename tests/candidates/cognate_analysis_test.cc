@@ -229,7 +229,7 @@ TEST(SharedCognateAnalysis, TracesMembersThatAreNoImageAndSkipsDegenerateOnes) {
   for (std::size_t i = 0; i < members.size(); ++i) {
     Candidate c;
     c.linkage = members[i];
-    c.triple = i / 3;
+    c.triple = 0;  // unset: runs of one triple index are still cut into units of 3
     c.member = static_cast<int>(i % 3);
     set.candidates.push_back(c);
   }
@@ -240,6 +240,28 @@ TEST(SharedCognateAnalysis, TracesMembersThatAreNoImageAndSkipsDegenerateOnes) {
   EXPECT_EQ(shared[2].k, 11);
   Agreement agreement;
   expect_same(shared, analyse(set, d.spec, false), &agreement);
+}
+
+// Each triple is one unit of work, whichever thread takes it: the results do not depend on the threads.
+TEST(SharedCognateAnalysis, TheSameOnOneThreadAsOnTwo) {
+  const auto d = testing::planted_design(7);
+  std::vector<Linkage> physical = {d.linkage};
+  std::mt19937_64 rng(12);
+  for (int i = 0; i < 12; ++i) physical.push_back(mechanism::random_linkage(rng));
+  const CandidateSet set = design_candidates(physical);
+  BatchOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const auto a = analyze_candidates(set, d.spec, one), b = analyze_candidates(set, d.spec, two);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].k, b[i].k);
+    EXPECT_EQ(a[i].branches, b[i].branches);
+    EXPECT_EQ(a[i].structural_error, b[i].structural_error);
+    EXPECT_EQ(a[i].transmission.min, b[i].transmission.min);
+    EXPECT_EQ(a[i].transmission.max, b[i].transmission.max);
+    EXPECT_EQ(a[i].footprint.width(), b[i].footprint.width());
+  }
 }
 
 }  // namespace
