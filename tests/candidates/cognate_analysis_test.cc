@@ -216,6 +216,22 @@ TEST(SharedCognateAnalysis, AgreesWithThreeIndependentAnalyses) {
   EXPECT_GT(checked, 10);
 }
 
+// Planted designs against their own task and target: 11-point triples whose crank turns fully.
+TEST(SharedCognateAnalysis, AgreesOnPlantedElevenPointTriples) {
+  Agreement agreement;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    SCOPED_TRACE(seed);
+    const auto d = testing::planted_design(seed);
+    const CandidateSet set = design_candidates({swapped(mechanism::cognates(d.linkage)[2]), d.linkage});
+    ASSERT_EQ(set.candidates.size(), 3u);
+    const auto shared = analyse(set, d.spec, true);
+    for (const auto& m : shared) EXPECT_EQ(m.k, 11);
+    expect_same(shared, analyse(set, d.spec, false), &agreement);
+    for (std::size_t m = 1; m < 3; ++m) expect_own_motion(set.candidates[0].linkage, set.candidates[m].linkage, d.spec, shared[m]);
+  }
+  EXPECT_GE(agreement.within_1e6, 0.9 * agreement.compared);
+}
+
 // A member that is no image of the traced one is traced itself; a degenerate first member hands the trace
 // to the next.
 TEST(SharedCognateAnalysis, TracesMembersThatAreNoImageAndSkipsDegenerateOnes) {
