@@ -7,6 +7,7 @@
 #include "homotopy/complex_lanes.h"
 #include "homotopy/double_double.h"
 #include "homotopy/linear_solver.h"
+#include "homotopy/path_result.h"
 
 namespace sixbar::homotopy {
 
@@ -33,6 +34,15 @@ class Homotopy {
   // construction. The default is dense LU with partial pivoting.
   virtual std::unique_ptr<LinearSolver> make_linear_solver() const;
   virtual std::unique_ptr<LinearSolverDD> make_linear_solver_dd() const;
+
+  // Projective homotopies (homotopy/projective_total_degree.h) track homogeneous coordinates on a patch:
+  // the index of the homogenizing coordinate x_0 (-1: affine). The endgame's tests for divergence then
+  // look at the affine coordinates x_i / x_0.
+  virtual int homogenizing_coordinate() const { return -1; }
+  // The coordinates an endpoint is reported in (the target's variables) and the conversion of a tracked
+  // endpoint to them, called by track_paths on every path before it is counted (default: no change).
+  virtual int num_target_variables() const { return num_variables(); }
+  virtual void finish_endpoint(PathResult& result) const { (void)result; }
 };
 
 }  // namespace sixbar::homotopy

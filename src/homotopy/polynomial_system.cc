@@ -45,6 +45,15 @@ PolynomialSystem::PolynomialSystem(ParsedSystem parsed) : parsed_(std::move(pars
           throw io::InputError(parsed_.origin + ": " + parsed_.functions[i] +
                                ": a coefficient of its expanded form overflows a double (it is not finite)");
 
+  if (expanded && m == 0) {
+    term_magnitudes_.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i)
+      for (const auto& [monomial, c] : (*expanded)[i]) {
+        const double a = std::hypot(double(c.re), double(c.im));
+        if (a > 0) term_magnitudes_[i].emplace_back(monomial, std::log10(a));
+      }
+  }
+
   // Degrees: from the expansion (exact, cancellations included); else with generic numbers (fixed seed)
   // substituted for the parameters, the degree of almost every parameter value; else the structural bound.
   if (polynomial) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "homotopy/bertini_parser.h"
@@ -42,6 +43,10 @@ class PolynomialSystem : public System {
   // Whether the programs were compiled from the expanded monomials (fewer instructions) rather than
   // from the expressions as written.
   bool uses_expanded_form() const { return expanded_form_; }
+  // The expanded equations' terms, each as (exponents, log10 |coefficient|), for the scaling of
+  // homotopy/scaling.h; empty when the system has parameters or is not expanded.
+  using TermMagnitudes = std::vector<std::vector<std::pair<std::vector<int>, double>>>;
+  const TermMagnitudes& term_magnitudes() const { return term_magnitudes_; }
 
  private:
   const StraightLineProgram& program(bool with_jx, bool with_jp) const {
@@ -55,6 +60,7 @@ class PolynomialSystem : public System {
   StraightLineProgram programs_[4];
   int max_registers_ = 0;
   bool expanded_form_ = false;
+  TermMagnitudes term_magnitudes_;
 };
 
 }  // namespace sixbar::homotopy

@@ -18,6 +18,9 @@
 #include "homotopy/lane_group.h"
 #include "homotopy/lockstep_tracker.h"
 #include "homotopy/parameter_homotopy.h"
+#include "homotopy/polynomial_system.h"
+#include "homotopy/projective_total_degree.h"
+#include "homotopy/scaling.h"
 #include "homotopy/scalar.h"
 #include "homotopy/total_degree.h"
 #include "homotopy/worker_threads.h"
@@ -123,7 +126,8 @@ int resolve_threads(int threads) {
 SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSolutionFn& start,
                          const SolveOptions& options, const EndpointSink& sink) {
   const auto t0 = std::chrono::steady_clock::now();
-  const int n = h.num_variables();
+  const int n = h.num_variables();             // tracked coordinates
+  const int n_target = h.num_target_variables();  // reported ones (Homotopy::finish_endpoint)
   const int num_threads = static_cast<int>(std::min<std::size_t>(resolve_threads(options.threads),
                                                                  std::max<std::size_t>(num_paths, 1)));
   // Remote slots take batches of consecutive paths (one round trip per batch); a batch is small enough
@@ -146,7 +150,7 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
   SolveSummary summary;
   summary.paths = num_paths;
   summary.threads = num_threads;
-  DistinctSet distinct(n, options.distinct_tolerance, options.seed);
+  DistinctSet distinct(n_target, options.distinct_tolerance, options.seed);
   auto last_print = t0;
 
   // Called with the lock held by the thread that owns `emitting`; releases it around the sink.
@@ -238,6 +242,7 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
     try {
       start(path, x0.data());
       done[0].result = tracker.track(x0.data(), options.start_time ? options.start_time(path) : Complex(1.0), 0.0);
+      h.finish_endpoint(done[0].result);
     } catch (...) {
       fail();
       return false;
@@ -334,6 +339,7 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
       try {
         start(path, x0.data());
         done[0].result = conclude_lockstep_path(*tracker, x, ended, x0.data());
+        h.finish_endpoint(done[0].result);
       } catch (...) {
         fail();
         failed = true;
@@ -418,6 +424,20 @@ SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSo
 
 SolveSummary solve_total_degree(const System& target, const std::vector<Complex>& params,
                                 const SolveOptions& options, const EndpointSink& sink) {
+  if (options.projective) {
+    // A polynomial system is tracked scaled by its coefficients (homotopy/scaling.h), reported unscaled.
+    const auto* polynomial = dynamic_cast<const PolynomialSystem*>(&target);
+    SystemScaling scaling;
+    if (polynomial && options.scale_coefficients)
+      scaling = scaling_from_coefficients(polynomial->term_magnitudes(), polynomial->num_variables());
+    const bool scaled = !scaling.equation.empty() && !scaling.is_identity();
+    const ScaledSystem scaled_target(target, scaling);
+    ProjectiveTotalDegreeHomotopy h(scaled ? static_cast<const System&>(scaled_target) : target, params,
+                                    gamma_from_seed(options.seed), options.seed);
+    if (scaled) h.report_unscaled(target, scaling.variable);
+    return track_paths(
+        h, h.num_paths(), [&](std::size_t path, Complex* x) { h.start_solution(path, x); }, options, sink);
+  }
   const TotalDegreeHomotopy h(target, params, gamma_from_seed(options.seed));
   return track_paths(
       h, h.num_paths(), [&](std::size_t path, Complex* x) { h.start_solution(path, x); }, options, sink);

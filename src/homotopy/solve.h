@@ -34,6 +34,12 @@ struct SolveOptions {
   // path order); a worker that finds the buffer full waits for that path.
   std::size_t reorder_window = 256;
   std::uint64_t seed = 1;  // gamma is drawn from it
+  // solve_total_degree tracks in projective space on a random patch (homotopy/projective_total_degree.h),
+  // so that large finite roots are reached like small ones; false: the affine total-degree homotopy.
+  bool projective = true;
+  // With projective: a PolynomialSystem's equations and variables scaled by powers of ten from its
+  // coefficients (homotopy/scaling.h); endpoints are reported in the original variables.
+  bool scale_coefficients = true;
   TrackerOptions tracker;
   bool progress = false;  // paths done, rate and ETA on stderr, about once a second
   double distinct_tolerance = 1e-8;  // weighted distance below which two finite endpoints coincide

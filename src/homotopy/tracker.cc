@@ -24,6 +24,7 @@ struct Tracker::Core {
   const Homotopy& H;
   const TrackerOptions& o;
   const int n;
+  const int hc;  // the homogenizing coordinate of a projective homotopy, -1 if affine
   std::unique_ptr<LinearSolverT<S>> lin;
   DenseLU<S> dense;  // for condition numbers, whatever solver the homotopy supplies
   std::vector<S> x, xp, xtry, k1, k2, k3, k4, dx, h, ht, hx, est, est_prev, xdot, candidate;
@@ -54,7 +55,7 @@ struct Tracker::Core {
   int cycle = 1;
 
   Core(const Homotopy& hom, const TrackerOptions& opt, std::unique_ptr<LinearSolverT<S>> solver = nullptr)
-      : H(hom), o(opt), n(hom.num_variables()), lin(std::move(solver)), dense(n) {
+      : H(hom), o(opt), n(hom.num_variables()), hc(hom.homogenizing_coordinate()), lin(std::move(solver)), dense(n) {
     if (!lin) {
       if constexpr (std::is_same_v<S, Complex>)
         lin = hom.make_linear_solver();
@@ -369,7 +370,23 @@ struct Tracker::Core {
       const double a2 = abs2(x[i]);
       out[i] = a2 < 1e-300 ? 1.0 : real_part(dt * xdot[i] * conj_of(x[i])) / a2;
     }
+    if (hc >= 0) {  // of the affine coordinates x_i / x_0 (Homotopy::homogenizing_coordinate)
+      const double w0 = out[hc];
+      for (int i = 0; i < n; ++i) out[i] -= w0;
+    }
     return true;
+  }
+
+  // |x_i|^2 in the coordinates the tests for divergence judge: affine ones x_i / x_0 when the homotopy is
+  // projective (x_0 itself counts as 1, never divergent).
+  double test_abs2(int i) const {
+    if (hc < 0) return abs2(x[i]);
+    return i == hc ? 1.0 : abs2(x[i]) / abs2(x[hc]);
+  }
+  double test_max_abs() const {
+    double m = 0;
+    for (int i = 0; i < n; ++i) m = std::max(m, test_abs2(i));
+    return std::sqrt(m);
   }
 
   // max_i |H_i(v, t)| and the condition number of J = dH/dx (homotopy::condition_number: the 1-norm one,
@@ -420,7 +437,7 @@ struct Tracker::Core {
     for (int i = 0; i < n; ++i) diverging[i] = 0;
     for (;;) {
       const S t = t_end + S(rel) * D;
-      if (max_abs() > o.max_norm) return Outcome::infinite;
+      if (test_max_abs() > o.max_norm) return Outcome::infinite;
       if (!valuations(t, t_end, valuation.data())) {
         code = PathCode::newton_failed;
         return Outcome::failed;
@@ -434,12 +451,13 @@ struct Tracker::Core {
       for (int i = 0; i < n; ++i) {
         const double v = valuation[i];
         finite_looking = finite_looking && v > o.valuation_infinity;
+        const double a2 = test_abs2(i);
         const bool d = have_previous && abs_previous[i] > 0 &&
-                       looks_divergent(v, valuation_previous[i], abs2(x[i]), abs_previous[i], log_ratio);
+                       looks_divergent(v, valuation_previous[i], a2, abs_previous[i], log_ratio);
         diverging[i] = d ? diverging[i] + 1 : 0;
         infinite = infinite || diverging[i] >= 2;
         valuation_previous[i] = v;
-        abs_previous[i] = abs2(x[i]);
+        abs_previous[i] = a2;
       }
       have_previous = true;
       const bool decide = rel <= o.endgame_decision_radius;
@@ -497,7 +515,7 @@ struct Tracker::Core {
           t_reached = t_end;
           return Outcome::finite;
         }
-        if (max_abs() > std::sqrt(o.max_norm)) return Outcome::infinite;
+        if (test_max_abs() > std::sqrt(o.max_norm)) return Outcome::infinite;
         code = seg;
         return Outcome::failed;
       }
