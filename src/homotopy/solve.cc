@@ -106,6 +106,9 @@ void print_progress(std::size_t done, std::size_t total, double seconds, bool fi
   std::fflush(stderr);
 }
 
+// The projective endgame's radii (SolveOptions::projective).
+constexpr double kProjectiveDecisionRadius = 1e-24, kProjectiveMinRadius = 1e-34, kProjectiveMinStep = 1e-40;
+
 }  // namespace
 
 std::uint64_t path_seed(std::uint64_t seed, std::size_t path) {
@@ -435,8 +438,16 @@ SolveSummary solve_total_degree(const System& target, const std::vector<Complex>
     ProjectiveTotalDegreeHomotopy h(scaled ? static_cast<const System&>(scaled_target) : target, params,
                                     gamma_from_seed(options.seed), options.seed);
     if (scaled) h.report_unscaled(target, scaling.variable);
+    // On the patch a path to infinity converges, so the endgame can wait far longer before it decides: the
+    // large roots of cassou are reached only below |t| = 1e-15 (docs/homotopy.md, "Projective total degree").
+    SolveOptions deep = options;
+    if (options.deep_endgame) {
+      deep.tracker.endgame_decision_radius = std::min(options.tracker.endgame_decision_radius, kProjectiveDecisionRadius);
+      deep.tracker.endgame_min_radius = std::min(options.tracker.endgame_min_radius, kProjectiveMinRadius);
+      deep.tracker.min_step = std::min(options.tracker.min_step, kProjectiveMinStep);
+    }
     return track_paths(
-        h, h.num_paths(), [&](std::size_t path, Complex* x) { h.start_solution(path, x); }, options, sink);
+        h, h.num_paths(), [&](std::size_t path, Complex* x) { h.start_solution(path, x); }, deep, sink);
   }
   const TotalDegreeHomotopy h(target, params, gamma_from_seed(options.seed));
   return track_paths(

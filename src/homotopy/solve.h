@@ -40,6 +40,12 @@ struct SolveOptions {
   // With projective: a PolynomialSystem's equations and variables scaled by powers of ten from its
   // coefficients (homotopy/scaling.h); endpoints are reported in the original variables.
   bool scale_coefficients = true;
+  // With projective: the endgame decides at |t| = 1e-24 instead of endgame_decision_radius and gives up at
+  // 1e-34 (steps down to 1e-40). It reaches roots that the homotopy approaches only below |t| = 1e-15
+  // (cassou's six roots with |x| ~ 1e4: 16 of 16 instead of 10), but follows every path to a positive-
+  // dimensional set at infinity that far (cyclic-6: 11 s instead of 0.12 s), and accepts wrong points
+  // on pb601, hence off by default (docs/homotopy.md, "Projective total degree").
+  bool deep_endgame = false;
   TrackerOptions tracker;
   bool progress = false;  // paths done, rate and ETA on stderr, about once a second
   double distinct_tolerance = 1e-8;  // weighted distance below which two finite endpoints coincide

@@ -396,7 +396,21 @@ struct Tracker::Core {
     residual = 0;
     for (int i = 0; i < n; ++i) residual = std::max(residual, abs2(h[i]));
     residual = std::sqrt(residual);
+    if (hc >= 0) equilibrate_rows();
     condition = condition_number(dense, hx.data(), dx.data());
+  }
+
+  // Divides each row of hx by its largest entry: on a projective patch row i carries a factor x_0^{d_i - 1}
+  // that says nothing about singularity (a root with |x| ~ 1e4 read as condition 1e20), and the patch row is
+  // of order 1. The condition number of a projective homotopy is that of the equilibrated Jacobian.
+  void equilibrate_rows() {
+    for (int i = 0; i < n; ++i) {
+      double m = 0;
+      for (int k = 0; k < n; ++k) m = std::max(m, abs2(hx[i + static_cast<std::size_t>(n) * k]));
+      if (!(m > 0) || !std::isfinite(m)) continue;
+      const S inv(1.0 / std::sqrt(m));
+      for (int k = 0; k < n; ++k) hx[i + static_cast<std::size_t>(n) * k] *= inv;
+    }
   }
 
   double max_abs(const S* v) const {
