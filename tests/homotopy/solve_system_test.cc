@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -182,6 +183,56 @@ INSTANTIATE_TEST_SUITE_P(Systems, PhcpackCrossCheck, ::testing::Values("katsura-
                              if (c == '-') c = '_';
                            return n;
                          });
+
+
+// Badly scaled systems of PHCpack's demo collection (issue 27): every reported root is checked by its
+// residual relative to the size of its terms, and the counts against the 60-digit Newton count (16 each).
+std::vector<std::vector<Complex>> solve_badly_scaled(const std::string& name, bool deep, SolveSummary& summary) {
+  PolynomialSystem system = PolynomialSystem::from_file(kSystems / (name + ".input"));
+  SolveOptions options;
+  options.threads = 2;
+  options.deep_endgame = deep;
+  std::vector<std::vector<Complex>> found;
+  summary = solve_total_degree(system, {}, options, [&](const Endpoint& e) {
+    if (e.result.code == PathCode::success && !e.duplicate) found.push_back(e.result.x);
+  });
+  // |F_i(x)| against the sum of its terms' magnitudes |c| |x|^m (the size of the cancellation).
+  std::vector<Complex> f(system.num_variables());
+  for (const auto& x : found) {
+    system.evaluate(x.data(), nullptr, f.data(), nullptr, nullptr);
+    for (int i = 0; i < system.num_variables(); ++i) {
+      double size = 0;
+      for (const auto& [m, magnitude] : system.term_magnitudes()[i]) {
+        double term = std::pow(10.0, magnitude);
+        for (std::size_t j = 0; j < m.size(); ++j) term *= std::pow(std::abs(x[j]), m[j]);
+        size += term;
+      }
+      EXPECT_LT(std::abs(f[i]), 1e-10 * size) << name << " equation " << i;
+    }
+  }
+  return found;
+}
+
+TEST(SolveSystemBadlyScaled, CassouAllSixteenWithTheDeepEndgame) {
+  SolveSummary summary;
+  const auto found = solve_badly_scaled("cassou", true, summary);
+  EXPECT_EQ(summary.paths, 1344u);
+  EXPECT_EQ(found.size(), 16u);
+  EXPECT_EQ(summary.at_infinity, 1328u);
+  double largest = 0;  // the six roots with |x| ~ 1e4 are among them
+  for (const auto& x : found)
+    for (Complex v : x) largest = std::max(largest, std::abs(v));
+  EXPECT_GT(largest, 5e3);
+}
+
+TEST(SolveSystemBadlyScaled, Pb601FifteenOfSixteenAfterScaling) {
+  SolveSummary summary;
+  const auto found = solve_badly_scaled("pb601", false, summary);
+  EXPECT_EQ(summary.paths, 60u);
+  EXPECT_EQ(summary.failed, 0u);
+  EXPECT_GE(found.size(), 15u);  // unscaled: 0, every path step_too_small at t = 1
+  EXPECT_LE(found.size(), 16u);
+}
 
 }  // namespace
 }  // namespace sixbar::homotopy
