@@ -43,6 +43,12 @@ class Homotopy {
   // endpoint to them, called by track_paths on every path before it is counted (default: no change).
   virtual int num_target_variables() const { return num_variables(); }
   virtual void finish_endpoint(PathResult& result) const { (void)result; }
+  // Where an endpoint's condition number is not that of dH/dx (projective: the target's affine Jacobian in
+  // its own variables, as for an affine homotopy), sets `condition` and returns true.
+  virtual bool endpoint_condition(const Complex* x, double& condition) const {
+    (void)x, (void)condition;
+    return false;
+  }
 };
 
 }  // namespace sixbar::homotopy

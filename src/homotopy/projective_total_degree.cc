@@ -1,6 +1,7 @@
 #include "homotopy/projective_total_degree.h"
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <type_traits>
 #include <utility>
@@ -90,6 +91,21 @@ void ProjectiveTotalDegreeHomotopy::evaluate(const Complex* x, Complex t, Comple
 void ProjectiveTotalDegreeHomotopy::evaluate(const ComplexDD* x, ComplexDD t, ComplexDD* h, ComplexDD* hx,
                                              ComplexDD* ht) const {
   evaluate_impl(x, t, h, hx, ht);
+}
+
+bool ProjectiveTotalDegreeHomotopy::endpoint_condition(const Complex* X, double& condition) const {
+  const std::size_t n = static_cast<std::size_t>(n_);
+  thread_local std::vector<Complex> scratch;  // no allocation after warm-up
+  thread_local std::unique_ptr<DenseLU<Complex>> lu;
+  if (scratch.size() < n * (n + 3)) scratch.resize(n * (n + 3));
+  if (!lu || lu->size() != n_) lu = std::make_unique<DenseLU<Complex>>(n_);
+  Complex *x = scratch.data(), *f = x + n, *column = f + n, *jx = column + n;
+  const Complex x0 = X[n];
+  if (x0 == Complex(0.0)) return false;
+  for (std::size_t i = 0; i < n; ++i) x[i] = X[i] / x0 * (original_ ? variable_scale_[i] : 1.0);
+  (original_ ? original_ : &target_)->evaluate(x, params_.data(), f, jx, nullptr);
+  condition = condition_number(*lu, jx, column);
+  return true;
 }
 
 void ProjectiveTotalDegreeHomotopy::report_unscaled(const System& original, std::vector<double> variable_scale) {

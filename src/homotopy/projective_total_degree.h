@@ -33,9 +33,11 @@ class ProjectiveTotalDegreeHomotopy : public Homotopy {
   int homogenizing_coordinate() const override { return n_; }
   int num_target_variables() const override { return n_; }
   // x = X / x_0; an endpoint with max |x_i| above max_norm (or x_0 = 0) is at infinity. A finite endpoint's
-  // residual becomes max_i |F_i(x)|; its condition number stays that of the projective Jacobian (patch
-  // row included), which does not grow with |x| as the affine one does.
+  // residual becomes max_i |F_i(x)| (condition: endpoint_condition).
   void finish_endpoint(PathResult& result) const override;
+  // The 1-norm condition number of dF/dx at x = X / x_0 in the reported variables: the patch's own
+  // Jacobian carries factors x_0^{d_i - 1} and reads cassou's roots at |x| ~ 47 as condition 1e15-1e20.
+  bool endpoint_condition(const Complex* x, double& condition) const override;
 
   // Endpoints reported as x_j = variable_scale[j] y_j, residuals of `original` (the target is its
   // homotopy/scaling.h ScaledSystem); the at-infinity test stays on y. `original` must outlive this.

@@ -438,9 +438,10 @@ SolveSummary solve_total_degree(const System& target, const std::vector<Complex>
     ProjectiveTotalDegreeHomotopy h(scaled ? static_cast<const System&>(scaled_target) : target, params,
                                     gamma_from_seed(options.seed), options.seed);
     if (scaled) h.report_unscaled(target, scaling.variable);
-    // On the patch a path to infinity converges, so the endgame can wait far longer before it decides: the
-    // large roots of cassou are reached only below |t| = 1e-15 (docs/homotopy.md, "Projective total degree").
+    // Roots the patch reaches only below |t| = 1e-15 (cassou's with |x| ~ 1e4) end singular at the usual
+    // decision radius; those paths are tracked once more with a deep endgame (TrackerOptions::deep_*).
     SolveOptions deep = options;
+    if (!(deep.tracker.deep_decision_radius > 0)) deep.tracker.deep_decision_radius = kProjectiveDecisionRadius;
     if (options.deep_endgame) {
       deep.tracker.endgame_decision_radius = std::min(options.tracker.endgame_decision_radius, kProjectiveDecisionRadius);
       deep.tracker.endgame_min_radius = std::min(options.tracker.endgame_min_radius, kProjectiveMinRadius);

@@ -36,6 +36,9 @@ struct SolveOptions {
   std::uint64_t seed = 1;  // gamma is drawn from it
   // solve_total_degree tracks in projective space on a random patch (homotopy/projective_total_degree.h),
   // so that large finite roots are reached like small ones; false: the affine total-degree homotopy.
+  // The tests for divergence while tracking (TrackerOptions::stop_norm, divergence_test_norm, large_norm,
+  // stall_ratio) judge the tracked coordinates: they are for affine homotopies (the synthesis' parameter
+  // homotopies); the endgame's tests judge the affine coordinates either way.
   bool projective = true;
   // With projective: a PolynomialSystem's equations and variables scaled by powers of ten from its
   // coefficients (homotopy/scaling.h); endpoints are reported in the original variables.

@@ -396,21 +396,9 @@ struct Tracker::Core {
     residual = 0;
     for (int i = 0; i < n; ++i) residual = std::max(residual, abs2(h[i]));
     residual = std::sqrt(residual);
-    if (hc >= 0) equilibrate_rows();
     condition = condition_number(dense, hx.data(), dx.data());
-  }
-
-  // Divides each row of hx by its largest entry: on a projective patch row i carries a factor x_0^{d_i - 1}
-  // that says nothing about singularity (a root with |x| ~ 1e4 read as condition 1e20), and the patch row is
-  // of order 1. The condition number of a projective homotopy is that of the equilibrated Jacobian.
-  void equilibrate_rows() {
-    for (int i = 0; i < n; ++i) {
-      double m = 0;
-      for (int k = 0; k < n; ++k) m = std::max(m, abs2(hx[i + static_cast<std::size_t>(n) * k]));
-      if (!(m > 0) || !std::isfinite(m)) continue;
-      const S inv(1.0 / std::sqrt(m));
-      for (int k = 0; k < n; ++k) hx[i + static_cast<std::size_t>(n) * k] *= inv;
-    }
+    if constexpr (kIsDouble)
+      if (hc >= 0) H.endpoint_condition(v, condition);  // Homotopy::endpoint_condition
   }
 
   double max_abs(const S* v) const {
@@ -600,8 +588,26 @@ PathResult Tracker::track(const Complex* x_start, Complex t_start, Complex t_end
   std::copy(x_start, x_start + n, c.x.begin());
   PathCode code = PathCode::success;
   const Outcome out = c.run(t_start, t_end, code);
-  return conclude(static_cast<int>(out), code, c.x.data(), c.t_reached, c.steps, c.rejected, c.cycle, x_start,
-                  t_start, t_end);
+  PathResult r = conclude(static_cast<int>(out), code, c.x.data(), c.t_reached, c.steps, c.rejected, c.cycle,
+                          x_start, t_start, t_end);
+  if (r.code != PathCode::singular || !(options_.deep_decision_radius > 0)) return r;
+  // Once more with the deep endgame (TrackerOptions::deep_decision_radius); the cores read options_.
+  const TrackerOptions saved = options_;
+  options_.endgame_decision_radius = std::min(options_.endgame_decision_radius, options_.deep_decision_radius);
+  options_.endgame_min_radius = std::min(options_.endgame_min_radius, options_.deep_min_radius);
+  options_.min_step = std::min(options_.min_step, options_.deep_min_step);
+  std::copy(x_start, x_start + n, c.x.begin());
+  code = PathCode::success;
+  const Outcome deep = c.run(t_start, t_end, code);
+  PathResult again = conclude(static_cast<int>(deep), code, c.x.data(), c.t_reached, c.steps, c.rejected, c.cycle,
+                              x_start, t_start, t_end);
+  options_ = saved;
+  again.steps += r.steps;
+  again.rejected_steps += r.rejected_steps;
+  if (is_success(again.code)) return again;
+  r.steps = again.steps;
+  r.rejected_steps = again.rejected_steps;
+  return r;
 }
 
 PathResult Tracker::resume(const Complex* x, Complex t_start, Complex t_end, double step, bool noisy) {

@@ -82,6 +82,7 @@ int infinite_steps(const Collected& c) {
 // `budget` beyond |x| = 10 (large_norm).
 SolveOptions late_with_large_norm(int budget) {
   SolveOptions o;
+  o.projective = false;  // the tests for divergence while tracking judge affine coordinates
   o.tracker.endgame_start = 1e-8;
   o.tracker.double_double_pass = false;
   o.tracker.large_norm = 10;
@@ -459,6 +460,7 @@ TEST(Tracker, RefinementAcceptsNonsingularRootsAtItsNoiseFloor) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     SolveOptions floor, no_floor;
     floor.seed = no_floor.seed = seed;
+    floor.projective = no_floor.projective = false;  // the noise is injected into the affine residual
     no_floor.tracker.refine_noise_below = 0;
     const Collected with = solve_all(f, {}, floor), without = solve_all(f, {}, no_floor);
     kept += with.summary.nonsingular_finite;
@@ -544,6 +546,7 @@ TEST(Tracker, NoisyRejectionLimitHandsAPathToDoubleDouble) {
 TEST(Tracker, DivergenceTestWhileTrackingStopsDivergingPathsAndKeepsTheFiniteOne) {
   const OneFiniteThreeAtInfinity f;
   SolveOptions late;
+  late.projective = false;  // the tests for divergence while tracking judge affine coordinates
   late.tracker.endgame_start = 1e-8;  // the endgame's own valuation test comes late
   const Collected reference = solve_all(f, {}, late);
   SolveOptions early = late;
