@@ -106,8 +106,8 @@ void print_progress(std::size_t done, std::size_t total, double seconds, bool fi
   std::fflush(stderr);
 }
 
-// The projective endgame's radii (SolveOptions::projective).
-constexpr double kProjectiveDecisionRadius = 1e-24, kProjectiveMinRadius = 1e-34, kProjectiveMinStep = 1e-40;
+// Where the projective total degree's deep endgame decides (TrackerOptions::deep_decision_radius).
+constexpr double kProjectiveDecisionRadius = 1e-24;
 
 }  // namespace
 
@@ -438,15 +438,12 @@ SolveSummary solve_total_degree(const System& target, const std::vector<Complex>
     ProjectiveTotalDegreeHomotopy h(scaled ? static_cast<const System&>(scaled_target) : target, params,
                                     gamma_from_seed(options.seed), options.seed);
     if (scaled) h.report_unscaled(target, scaling.variable);
-    // Roots the patch reaches only below |t| = 1e-15 (cassou's with |x| ~ 1e4) end singular at the usual
-    // decision radius; those paths are tracked once more with a deep endgame (TrackerOptions::deep_*).
+    // Roots the patch reaches only below |t| = 1e-15 (cassou's with |x| ~ 1e4) end singular or at
+    // infinity at the usual decision radius; such paths are tracked once more with a deep endgame
+    // (TrackerOptions::deep_*): the singular ones always, those at infinity with deep_endgame.
     SolveOptions deep = options;
     if (!(deep.tracker.deep_decision_radius > 0)) deep.tracker.deep_decision_radius = kProjectiveDecisionRadius;
-    if (options.deep_endgame) {
-      deep.tracker.endgame_decision_radius = std::min(options.tracker.endgame_decision_radius, kProjectiveDecisionRadius);
-      deep.tracker.endgame_min_radius = std::min(options.tracker.endgame_min_radius, kProjectiveMinRadius);
-      deep.tracker.min_step = std::min(options.tracker.min_step, kProjectiveMinStep);
-    }
+    if (options.deep_endgame) deep.tracker.deep_at_infinity = true;
     return track_paths(
         h, h.num_paths(), [&](std::size_t path, Complex* x) { h.start_solution(path, x); }, deep, sink);
   }

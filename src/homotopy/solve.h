@@ -43,11 +43,11 @@ struct SolveOptions {
   // With projective: a PolynomialSystem's equations and variables scaled by powers of ten from its
   // coefficients (homotopy/scaling.h); endpoints are reported in the original variables.
   bool scale_coefficients = true;
-  // With projective: the endgame decides at |t| = 1e-24 instead of endgame_decision_radius and gives up at
-  // 1e-34 (steps down to 1e-40). It reaches roots that the homotopy approaches only below |t| = 1e-15
-  // (cassou's six roots with |x| ~ 1e4: 16 of 16 instead of 10), but follows every path to a positive-
-  // dimensional set at infinity that far (cyclic-6: 11 s instead of 0.12 s), and accepts wrong points
-  // on pb601, hence off by default (docs/homotopy.md, "Projective total degree").
+  // With projective: paths at infinity, not only the singular ones, are tracked once more with the deep
+  // endgame (TrackerOptions::deep_at_infinity). It reaches the roots that the homotopy approaches only
+  // below |t| = 1e-15 (cassou: 16 of 16 instead of 6; pb601: 18 of 18 instead of 15), at the price of
+  // following every path to infinity down to |t| = 1e-24 (cyclic-6: 13 s instead of 0.2 s, cyclic-7: 99 s
+  // instead of 10 s), hence off by default (docs/homotopy.md, "Projective total degree and scaling").
   bool deep_endgame = false;
   TrackerOptions tracker;
   bool progress = false;  // paths done, rate and ETA on stderr, about once a second

@@ -590,12 +590,14 @@ PathResult Tracker::track(const Complex* x_start, Complex t_start, Complex t_end
   const Outcome out = c.run(t_start, t_end, code);
   PathResult r = conclude(static_cast<int>(out), code, c.x.data(), c.t_reached, c.steps, c.rejected, c.cycle,
                           x_start, t_start, t_end);
-  if (r.code != PathCode::singular || !(options_.deep_decision_radius > 0)) return r;
+  const bool again_too = r.code == PathCode::singular || (r.code == PathCode::at_infinity && options_.deep_at_infinity);
+  if (!again_too || !(options_.deep_decision_radius > 0)) return r;
   // Once more with the deep endgame (TrackerOptions::deep_decision_radius); the cores read options_.
   const TrackerOptions saved = options_;
   options_.endgame_decision_radius = std::min(options_.endgame_decision_radius, options_.deep_decision_radius);
   options_.endgame_min_radius = std::min(options_.endgame_min_radius, options_.deep_min_radius);
   options_.min_step = std::min(options_.min_step, options_.deep_min_step);
+  options_.double_double_pass = false;  // a deep path that fails keeps its first result
   std::copy(x_start, x_start + n, c.x.begin());
   code = PathCode::success;
   const Outcome deep = c.run(t_start, t_end, code);

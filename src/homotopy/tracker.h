@@ -106,13 +106,14 @@ struct TrackerOptions {
   // 1e-14 of a singular root has a condition number above max_condition. 0: off.
   double refine_noise_below = 1e-14;
   // A path that ends singular is tracked once more from its start with the endgame deciding at this
-  // relative radius, giving up at deep_min_radius, steps down to deep_min_step; its new endpoint is
-  // kept if that is nonsingular. For roots the homotopy approaches only very close to t_end: in the
+  // relative radius, giving up at deep_min_radius, steps down to deep_min_step, without the double-double
+  // pass; its new endpoint is kept if that is nonsingular. For roots the homotopy approaches only very close to t_end: in the
   // projective total-degree homotopy, cassou's roots with |x| ~ 1e4 are reached below |t| = 1e-15, and
   // at 1e-8 the Cauchy endgame circles a cluster of them (cycle 4). 0: off.
   double deep_decision_radius = 0;
   double deep_min_radius = 1e-34;
   double deep_min_step = 1e-40;
+  bool deep_at_infinity = false;  // paths at infinity too (each followed to deep_decision_radius: costly)
   bool double_double_pass = true;  // retrack failed paths in double-double
   // The double-double pass starts where the double pass stopped (its last accepted point), not at t_start:
   // on the task-space first stretch, whose double failures (2% of paths, step too small) come anywhere
