@@ -20,7 +20,7 @@ find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS context)
 find_package(MPI REQUIRED COMPONENTS CXX)
 
-# Libraries, in dependency order (DESIGN.md §4).
+# Libraries, in dependency order (README.md, "Layout").
 add_subdirectory(src/io)
 add_subdirectory(src/kinematics)
 add_subdirectory(src/trajectory)

@@ -1,5 +1,5 @@
 #pragma once
-// Batches of paths on all cores (DESIGN.md §3): std::thread workers pull path indices, every path is
+// Batches of paths on all cores (docs/equations.md §7): std::thread workers pull path indices, every path is
 // tracked independently of which thread takes it, and the endpoints reach the sink in path order through
 // a bounded reorder buffer, so millions of paths stream without being held in memory and the output is
 // identical for a fixed seed whatever the thread count. Paths of a parameter homotopy may also go to

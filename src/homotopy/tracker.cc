@@ -81,7 +81,7 @@ struct Tracker::Core {
   void update_weights(const S* v) {
     for (int i = 0; i < n; ++i) w2[i] = std::max(1.0, abs2(v[i]));
   }
-  // The scaled norm max_i |v_i| / max(1, |x_i|) (DESIGN.md §3: a projective or scaled norm).
+  // The scaled norm max_i |v_i| / max(1, |x_i|) (docs/equations.md §7: a scaled norm).
   double wnorm(const S* v) const {
     double m = 0;
     for (int i = 0; i < n; ++i) m = std::max(m, abs2(v[i]) / w2[i]);
@@ -557,7 +557,7 @@ PathResult Tracker::refine(const Complex* x, Complex t) {
   c.measure(r.x.data(), t, r.residual, r.condition);
   if (!converged || r.condition > options_.verify_condition) {
     // Ill-conditioned, or a residual that vanished in double by luck (near a multiple root): Newton in
-    // double-double decides, converging quadratically at a nonsingular root only (DESIGN.md §3). It starts
+    // double-double decides, converging quadratically at a nonsingular root only (docs/equations.md §7). It starts
     // from iterative refinement (residuals in double-double, the double LU that measure left: a tenth of
     // the cost of a double-double Jacobian and its LU an iteration), so that at a nonsingular root its first
     // update is already below the tolerance. The double LU cannot judge: at a solution on a degenerate

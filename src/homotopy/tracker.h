@@ -1,5 +1,5 @@
 #pragma once
-// The path tracker (DESIGN.md §3): adaptive RK4 predictor, Newton corrector in a weighted (scaled) norm,
+// The path tracker (docs/equations.md §7): adaptive RK4 predictor, Newton corrector in a weighted (scaled) norm,
 // step-size control from the corrector's first update, an endgame near t_end (valuation test for paths
 // that diverge, Cauchy integral for singular endpoints), a second pass in double-double for paths that fail
 // in double, and a final Newton refinement that reports residual and condition number for every endpoint.
