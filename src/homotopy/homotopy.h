@@ -1,12 +1,13 @@
 #pragma once
 // A homotopy H(x, t): C^n x C -> C^n, tracked from t = 1 (start) to t = 0 (target). t is complex because
-// the Cauchy endgame circles t = 0 (DESIGN.md §3).
+// the Cauchy endgame circles t = 0 (Morgan, Sommese & Wampler 1992; docs/equations.md §7).
 #include <complex>
 #include <memory>
 
 #include "homotopy/complex_lanes.h"
 #include "homotopy/double_double.h"
 #include "homotopy/linear_solver.h"
+#include "homotopy/path_result.h"
 
 namespace sixbar::homotopy {
 
@@ -33,6 +34,21 @@ class Homotopy {
   // construction. The default is dense LU with partial pivoting.
   virtual std::unique_ptr<LinearSolver> make_linear_solver() const;
   virtual std::unique_ptr<LinearSolverDD> make_linear_solver_dd() const;
+
+  // Projective homotopies (homotopy/projective_total_degree.h) track homogeneous coordinates on a patch:
+  // the index of the homogenizing coordinate x_0 (-1: affine). The endgame's tests for divergence then
+  // look at the affine coordinates x_i / x_0.
+  virtual int homogenizing_coordinate() const { return -1; }
+  // The coordinates an endpoint is reported in (the target's variables) and the conversion of a tracked
+  // endpoint to them, called by track_paths on every path before it is counted (default: no change).
+  virtual int num_target_variables() const { return num_variables(); }
+  virtual void finish_endpoint(PathResult& result) const { (void)result; }
+  // Where an endpoint's condition number is not that of dH/dx (projective: the target's affine Jacobian in
+  // its own variables, as for an affine homotopy), sets `condition` and returns true.
+  virtual bool endpoint_condition(const Complex* x, double& condition) const {
+    (void)x, (void)condition;
+    return false;
+  }
 };
 
 }  // namespace sixbar::homotopy

@@ -1,5 +1,5 @@
 #pragma once
-// Batches of paths on all cores (DESIGN.md §3): std::thread workers pull path indices, every path is
+// Batches of paths on all cores (docs/equations.md §7): std::thread workers pull path indices, every path is
 // tracked independently of which thread takes it, and the endpoints reach the sink in path order through
 // a bounded reorder buffer, so millions of paths stream without being held in memory and the output is
 // identical for a fixed seed whatever the thread count. Paths of a parameter homotopy may also go to
@@ -34,6 +34,21 @@ struct SolveOptions {
   // path order); a worker that finds the buffer full waits for that path.
   std::size_t reorder_window = 256;
   std::uint64_t seed = 1;  // gamma is drawn from it
+  // solve_total_degree tracks in projective space on a random patch (homotopy/projective_total_degree.h),
+  // so that large finite roots are reached like small ones; false: the affine total-degree homotopy.
+  // The tests for divergence while tracking (TrackerOptions::stop_norm, divergence_test_norm, large_norm,
+  // stall_ratio) judge the tracked coordinates: they are for affine homotopies (the synthesis' parameter
+  // homotopies); the endgame's tests judge the affine coordinates either way.
+  bool projective = true;
+  // With projective: a PolynomialSystem's equations and variables scaled by powers of ten from its
+  // coefficients (homotopy/scaling.h); endpoints are reported in the original variables.
+  bool scale_coefficients = true;
+  // With projective: paths at infinity, not only the singular ones, are tracked once more with the deep
+  // endgame (TrackerOptions::deep_at_infinity). It reaches the roots that the homotopy approaches only
+  // below |t| = 1e-15 (cassou: 16 of 16 instead of 6; pb601: 18 of 18 instead of 15), at the price of
+  // following every path to infinity down to |t| = 1e-24 (cyclic-6: 13 s instead of 0.2 s, cyclic-7: 99 s
+  // instead of 10 s), hence off by default (docs/homotopy.md, "Projective total degree and scaling").
+  bool deep_endgame = false;
   TrackerOptions tracker;
   bool progress = false;  // paths done, rate and ETA on stderr, about once a second
   double distinct_tolerance = 1e-8;  // weighted distance below which two finite endpoints coincide

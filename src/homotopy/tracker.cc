@@ -24,6 +24,7 @@ struct Tracker::Core {
   const Homotopy& H;
   const TrackerOptions& o;
   const int n;
+  const int hc;  // the homogenizing coordinate of a projective homotopy, -1 if affine
   std::unique_ptr<LinearSolverT<S>> lin;
   DenseLU<S> dense;  // for condition numbers, whatever solver the homotopy supplies
   std::vector<S> x, xp, xtry, k1, k2, k3, k4, dx, h, ht, hx, est, est_prev, xdot, candidate;
@@ -54,7 +55,7 @@ struct Tracker::Core {
   int cycle = 1;
 
   Core(const Homotopy& hom, const TrackerOptions& opt, std::unique_ptr<LinearSolverT<S>> solver = nullptr)
-      : H(hom), o(opt), n(hom.num_variables()), lin(std::move(solver)), dense(n) {
+      : H(hom), o(opt), n(hom.num_variables()), hc(hom.homogenizing_coordinate()), lin(std::move(solver)), dense(n) {
     if (!lin) {
       if constexpr (std::is_same_v<S, Complex>)
         lin = hom.make_linear_solver();
@@ -80,7 +81,7 @@ struct Tracker::Core {
   void update_weights(const S* v) {
     for (int i = 0; i < n; ++i) w2[i] = std::max(1.0, abs2(v[i]));
   }
-  // The scaled norm max_i |v_i| / max(1, |x_i|) (DESIGN.md §3: a projective or scaled norm).
+  // The scaled norm max_i |v_i| / max(1, |x_i|) (docs/equations.md §7: a scaled norm).
   double wnorm(const S* v) const {
     double m = 0;
     for (int i = 0; i < n; ++i) m = std::max(m, abs2(v[i]) / w2[i]);
@@ -369,7 +370,23 @@ struct Tracker::Core {
       const double a2 = abs2(x[i]);
       out[i] = a2 < 1e-300 ? 1.0 : real_part(dt * xdot[i] * conj_of(x[i])) / a2;
     }
+    if (hc >= 0) {  // of the affine coordinates x_i / x_0 (Homotopy::homogenizing_coordinate)
+      const double w0 = out[hc];
+      for (int i = 0; i < n; ++i) out[i] -= w0;
+    }
     return true;
+  }
+
+  // |x_i|^2 in the coordinates the tests for divergence judge: affine ones x_i / x_0 when the homotopy is
+  // projective (x_0 itself counts as 1, never divergent).
+  double test_abs2(int i) const {
+    if (hc < 0) return abs2(x[i]);
+    return i == hc ? 1.0 : abs2(x[i]) / abs2(x[hc]);
+  }
+  double test_max_abs() const {
+    double m = 0;
+    for (int i = 0; i < n; ++i) m = std::max(m, test_abs2(i));
+    return std::sqrt(m);
   }
 
   // max_i |H_i(v, t)| and the condition number of J = dH/dx (homotopy::condition_number: the 1-norm one,
@@ -380,6 +397,8 @@ struct Tracker::Core {
     for (int i = 0; i < n; ++i) residual = std::max(residual, abs2(h[i]));
     residual = std::sqrt(residual);
     condition = condition_number(dense, hx.data(), dx.data());
+    if constexpr (kIsDouble)
+      if (hc >= 0) H.endpoint_condition(v, condition);  // Homotopy::endpoint_condition
   }
 
   double max_abs(const S* v) const {
@@ -420,7 +439,7 @@ struct Tracker::Core {
     for (int i = 0; i < n; ++i) diverging[i] = 0;
     for (;;) {
       const S t = t_end + S(rel) * D;
-      if (max_abs() > o.max_norm) return Outcome::infinite;
+      if (test_max_abs() > o.max_norm) return Outcome::infinite;
       if (!valuations(t, t_end, valuation.data())) {
         code = PathCode::newton_failed;
         return Outcome::failed;
@@ -434,12 +453,13 @@ struct Tracker::Core {
       for (int i = 0; i < n; ++i) {
         const double v = valuation[i];
         finite_looking = finite_looking && v > o.valuation_infinity;
+        const double a2 = test_abs2(i);
         const bool d = have_previous && abs_previous[i] > 0 &&
-                       looks_divergent(v, valuation_previous[i], abs2(x[i]), abs_previous[i], log_ratio);
+                       looks_divergent(v, valuation_previous[i], a2, abs_previous[i], log_ratio);
         diverging[i] = d ? diverging[i] + 1 : 0;
         infinite = infinite || diverging[i] >= 2;
         valuation_previous[i] = v;
-        abs_previous[i] = abs2(x[i]);
+        abs_previous[i] = a2;
       }
       have_previous = true;
       const bool decide = rel <= o.endgame_decision_radius;
@@ -497,7 +517,7 @@ struct Tracker::Core {
           t_reached = t_end;
           return Outcome::finite;
         }
-        if (max_abs() > std::sqrt(o.max_norm)) return Outcome::infinite;
+        if (test_max_abs() > std::sqrt(o.max_norm)) return Outcome::infinite;
         code = seg;
         return Outcome::failed;
       }
@@ -537,7 +557,7 @@ PathResult Tracker::refine(const Complex* x, Complex t) {
   c.measure(r.x.data(), t, r.residual, r.condition);
   if (!converged || r.condition > options_.verify_condition) {
     // Ill-conditioned, or a residual that vanished in double by luck (near a multiple root): Newton in
-    // double-double decides, converging quadratically at a nonsingular root only (DESIGN.md §3). It starts
+    // double-double decides, converging quadratically at a nonsingular root only (docs/equations.md §7). It starts
     // from iterative refinement (residuals in double-double, the double LU that measure left: a tenth of
     // the cost of a double-double Jacobian and its LU an iteration), so that at a nonsingular root its first
     // update is already below the tolerance. The double LU cannot judge: at a solution on a degenerate
@@ -568,8 +588,28 @@ PathResult Tracker::track(const Complex* x_start, Complex t_start, Complex t_end
   std::copy(x_start, x_start + n, c.x.begin());
   PathCode code = PathCode::success;
   const Outcome out = c.run(t_start, t_end, code);
-  return conclude(static_cast<int>(out), code, c.x.data(), c.t_reached, c.steps, c.rejected, c.cycle, x_start,
-                  t_start, t_end);
+  PathResult r = conclude(static_cast<int>(out), code, c.x.data(), c.t_reached, c.steps, c.rejected, c.cycle,
+                          x_start, t_start, t_end);
+  const bool again_too = r.code == PathCode::singular || (r.code == PathCode::at_infinity && options_.deep_at_infinity);
+  if (!again_too || !(options_.deep_decision_radius > 0)) return r;
+  // Once more with the deep endgame (TrackerOptions::deep_decision_radius); the cores read options_.
+  const TrackerOptions saved = options_;
+  options_.endgame_decision_radius = std::min(options_.endgame_decision_radius, options_.deep_decision_radius);
+  options_.endgame_min_radius = std::min(options_.endgame_min_radius, options_.deep_min_radius);
+  options_.min_step = std::min(options_.min_step, options_.deep_min_step);
+  options_.double_double_pass = false;  // a deep path that fails keeps its first result
+  std::copy(x_start, x_start + n, c.x.begin());
+  code = PathCode::success;
+  const Outcome deep = c.run(t_start, t_end, code);
+  PathResult again = conclude(static_cast<int>(deep), code, c.x.data(), c.t_reached, c.steps, c.rejected, c.cycle,
+                              x_start, t_start, t_end);
+  options_ = saved;
+  again.steps += r.steps;
+  again.rejected_steps += r.rejected_steps;
+  if (is_success(again.code)) return again;
+  r.steps = again.steps;
+  r.rejected_steps = again.rejected_steps;
+  return r;
 }
 
 PathResult Tracker::resume(const Complex* x, Complex t_start, Complex t_end, double step, bool noisy) {

@@ -1,7 +1,7 @@
 #pragma once
 // Synthesis of a task from the generic set (paper §8): the gamma-trick parameter homotopy from the generic
 // parameters to the task's, one path per orbit representative, endpoints expanded by the group (the maps
-// commute with the homotopy, DESIGN.md §2.4), then the physical solutions (xb = conj(x)) as linkages. From
+// commute with the homotopy, docs/equations.md §3), then the physical solutions (xb = conj(x)) as linkages. From
 // a task-space set (GenericSet::task_space, synthesis/task_space_set.h) the homotopy runs within the task
 // space (synthesis/tracking_space.h, synthesis/route.h) and nearly every path ends finite.
 #include <cstdint>
@@ -51,9 +51,7 @@ struct SynthesisOptions {
   // The final stretch from a task-space set (GenericSet::task_space), whose paths nearly all end finite:
   // the tests for infinity only beyond |x| = 1e6. Its retries of paths that stopped short get
   // task_space_retry_max_steps steps per pass (its double-double pass resumes where double stopped):
-  // planted linkages at condition 4e11 and 8e12 needed more than 3000 (bench/synthesis/
-  // planted_synthesis_bench, docs/benchmarks.md), and planted case 16's more than 10,000 once the final
-  // tracker hands crawling paths over early (TrackerOptions::max_noisy_rejections).
+  // badly conditioned planted linkages need more than the complete set's 3000 (docs/benchmarks.md).
   homotopy::TrackerOptions task_space_final_tracker = task_space_tracker_options();
   // The quick first pass over the final stretch from a task-space set; the paths it does not end finite
   // are tracked again with task_space_final_tracker (a path that jumped onto a track to infinity or to a
