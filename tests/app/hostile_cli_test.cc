@@ -73,7 +73,9 @@ TEST(HostileCli, FlagErrorsFollowTheConvention) {
   const fs::path dir = scratch("flags");
   const fs::path system = write_file(dir / "square.input", kSquare);
   const std::string cores = std::to_string(std::max(1u, std::thread::hardware_concurrency()));
-  expect_bad_input(run_sixbar("frobnicate"), "frobnicate: unknown command (the commands: fit");
+  const CommandRun unknown = run_sixbar("frobnicate");
+  expect_bad_input(unknown, "frobnicate: unknown command (the commands: ");
+  EXPECT_TRUE(contains(unknown.output, "fit, ") && contains(unknown.output, "solve-system")) << unknown.output;
   expect_bad_input(run_sixbar("fit --bogus"), "--bogus");
   expect_bad_input(run_sixbar("solve-system"), "FILE is required");
   expect_bad_input(run_sixbar("fit --motion ''"), "--motion: an empty value");
