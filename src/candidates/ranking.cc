@@ -11,6 +11,7 @@ const char* tier_name(Tier tier) {
     case Tier::usable: return "usable";
     case Tier::working_k: return "working_branch";
     case Tier::fully_rotating: return "fully_rotating";
+    case Tier::poor_transmission: return "poor_transmission";
     case Tier::not_rotating: return "not_rotating";
     case Tier::not_analysed: break;
   }
@@ -25,10 +26,10 @@ std::string RankingOptions::validate() const {
 Tier tier_of(const CandidateMetrics& m, const RankingOptions& options) {
   if (!m.analysed) return Tier::not_analysed;
   if (!m.crank_fully_rotates) return Tier::not_rotating;
+  if (m.transmission_margin() < options.min_transmission_margin) return Tier::poor_transmission;
   if (!m.k_on_working_branch) return Tier::fully_rotating;
   const bool no_defect = !m.defects.circuit && !m.defects.branch && !m.defects.order && m.defects.unreached == 0;
-  if (m.k == 11 && no_defect && m.transmission_margin() >= options.min_transmission_margin) return Tier::usable;
-  return Tier::working_k;
+  return m.k == 11 && no_defect ? Tier::usable : Tier::working_k;
 }
 
 bool rank_before(const CandidateMetrics& a, const CandidateMetrics& b, const RankingOptions& options) {

@@ -10,18 +10,21 @@
 namespace sixbar::candidates {
 
 struct RankingOptions {
-  // A candidate is usable when its crank turns fully, the working branch carries all 11 task positions in
-  // order, no defect, and both transmission angles stay at least this far from 0 and 180 degrees.
-  double min_transmission_margin = 0.35;  // radians (20 degrees)
+  // Both transmission angles must stay at least this far from 0 and 180 degrees for every tier above
+  // poor_transmission. A degree above the device's packaging minimum (20 degrees, docs/device.md), whose
+  // check turn samples the crank angles differently.
+  double min_transmission_margin = 0.366;  // radians (21 degrees)
   std::string validate() const;
 };
 
 enum class Tier {
-  usable = 0,            // the definition above
-  working_k = 1,         // crank turns fully and the best k is on the working branch, but not usable
-  fully_rotating = 2,    // crank turns fully, the best k on another branch
-  not_rotating = 3,      // the working branch ends at turning points
-  not_analysed = 4,      // degenerate
+  usable = 0,             // crank turns fully, all 11 task positions in order on the working branch, no
+                          // defect, transmission margin kept
+  working_k = 1,          // crank turns fully, the best k on the working branch, transmission margin kept
+  fully_rotating = 2,     // crank turns fully, transmission margin kept, the best k on another branch
+  poor_transmission = 3,  // crank turns fully, but a dyad comes within the margin of a lock
+  not_rotating = 4,       // the working branch ends at turning points
+  not_analysed = 5,       // degenerate
 };
 
 const char* tier_name(Tier tier);

@@ -5,3 +5,4 @@ sixbar_library(homotopy
           system.cc expression.cc expanded_polynomial.cc straight_line_program.cc polynomial_system.cc bertini_parser.cc
           monodromy.cc set_file.cc solution_store.cc distinct_endpoints.cc
   DEPS Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json Boost::context)
+sixbar_eigen_sources(scaling.cc)

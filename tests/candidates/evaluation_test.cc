@@ -47,8 +47,12 @@ TEST(Evaluation, APlantedLinkageComesBackFirstWithItsCognates) {
     EXPECT_LT(mechanism::relative_residual(c.linkage.unknowns(), mechanism::task_parameters(d.spec.tasks)), 1e-10);
   }
   EXPECT_EQ(cognates, 2);
-  // The three are ranked above every linkage of other tasks.
-  for (int r = 0; r < 3; ++r) EXPECT_EQ(e.set.candidates[e.ranked[static_cast<std::size_t>(r)]].triple, 0u);
+  // Those of the three whose dyads keep away from a lock are ranked above every linkage of other tasks.
+  std::size_t kept = 0;
+  for (int member = 0; member < 3; ++member)
+    kept += tier_of(e.metrics[static_cast<std::size_t>(member)]) != Tier::poor_transmission;
+  ASSERT_GE(kept, 1u);
+  for (std::size_t r = 0; r < kept; ++r) EXPECT_EQ(e.set.candidates[e.ranked[r]].triple, 0u);
 }
 
 TEST(Evaluation, Table4CountsAgreeWithOneLinkageAtATime) {
