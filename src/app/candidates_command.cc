@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app/command.h"
+#include "app/flag_checks.h"
 #include "app/progress_line.h"
 #include "candidates/evaluation.h"
 #include "io/candidates_file.h"
@@ -93,8 +94,8 @@ const CommandRegistration registration({"candidates", 55, [](CLI::App& app) {
   auto* command = app.add_subcommand("candidates", "Design candidates of a synthesis, analysed and ranked (Table 4)");
   command->add_option("TASKS", flags->tasks, "TASKS.json with its target, as `sixbar tasks` writes it")->required();
   command->add_option("--synthesis", flags->synthesis, "The folder `sixbar synthesize` wrote for these tasks")->required();
-  command->add_option("--out", flags->out, "Output folder")->capture_default_str();
-  command->add_option("--threads", flags->threads, "Worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  command->add_option("--out", flags->out, "Output folder")->capture_default_str()->check(non_empty());
+  command->add_option("--threads", flags->threads, "Worker threads (0: all cores)")->check(thread_count());
   command->add_option("--draw", flags->draw, "Drawings of this many best candidates")->capture_default_str()->check(CLI::Range(0, 100));
   command->add_flag("!--no-progress", flags->progress, "No progress line on stderr");
   command->callback([flags] { run_candidates(*flags); });

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "app/command.h"
+#include "app/flag_checks.h"
 #include "app/design_pipeline.h"
 #include "app/duration.h"
 #include "app/mpi_context.h"
@@ -21,14 +22,14 @@ const CommandRegistration registration({"design", 5, [](CLI::App& app) {
   auto flags = std::make_shared<DesignFlags>();
   auto* command = app.add_subcommand("design", "The whole pipeline: motion -> joint functions -> generators -> device "
                                                "-> simulation -> report.html (resumable)");
-  command->add_option("--motion", flags->motion, "motion file (docs/motion-file.md); default: the built-in magpie");
-  command->add_option("--out", flags->out, "output folder")->capture_default_str();
+  command->add_option("--motion", flags->motion, "motion file (docs/motion-file.md); default: the built-in magpie")->check(non_empty());
+  command->add_option("--out", flags->out, "output folder")->capture_default_str()->check(non_empty());
   command->add_option("--sets", flags->sets, "task-position sets a joint at most")->capture_default_str();
   command->add_option("--budget", flags->budget, "per joint: no new set is started after this")->capture_default_str();
-  command->add_option("--seed", flags->seed, "seed of the sets' phases")->capture_default_str();
+  command->add_option("--seed", flags->seed, "seed of the sets' phases")->capture_default_str()->check(unsigned_integer());
   command->add_option("--tolerance", flags->tolerance, "structural error over the turn that meets the target (rad)")
       ->capture_default_str();
-  command->add_option("--threads", flags->threads, "worker threads (0: all cores)");
+  command->add_option("--threads", flags->threads, "worker threads (0: all cores)")->check(thread_count());
   command->add_option("--steps", flags->steps, "simulation steps a crank turn")->capture_default_str();
   command->add_flag("!--no-progress", flags->progress, "no progress lines on stderr");
   command->callback([flags] { run_design(*flags); });

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/command.h"
+#include "app/flag_checks.h"
 #include "device/dimension_table.h"
 #include "device/fabrication_outline.h"
 #include "device/packaging.h"
@@ -128,7 +129,7 @@ const CommandRegistration registration({"device", 60, [](CLI::App& app) {
   auto* command = app.add_subcommand("device", "Package four chosen generators on one crank (paper §9): device.json, "
                                                "dimension tables, DXF outlines");
   auto o = std::make_shared<DeviceOptions>();
-  command->add_option("--motion", o->motion, "motion file (docs/motion-file.md); default: the built-in magpie");
+  command->add_option("--motion", o->motion, "motion file (docs/motion-file.md); default: the built-in magpie")->check(non_empty());
   command->add_option("--generators", o->generators, "A.json,B.json,C.json,D.json: one generator file per joint "
                                                      "(docs/generator-file.md), any order")->required();
   command->add_option("--envelope", o->envelope, "side of the square each generator sweeps within (motion's units); "
@@ -136,7 +137,7 @@ const CommandRegistration registration({"device", 60, [](CLI::App& app) {
   command->add_option("--min-transmission", o->min_transmission_degrees,
                       "smallest allowed transmission angle, degrees (default 20; strict preset 30)");
   command->add_option("--preset", o->preset, "packaging checks: default or strict")->capture_default_str();
-  command->add_option("--out", o->out, "output folder")->capture_default_str();
+  command->add_option("--out", o->out, "output folder")->capture_default_str()->check(non_empty());
   command->callback([o] { run_device(*o); });
 }});
 

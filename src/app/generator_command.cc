@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app/command.h"
+#include "app/flag_checks.h"
 #include "app/duration.h"
 #include "app/mpi_context.h"
 #include "app/sweep_files.h"
@@ -92,12 +93,12 @@ const CommandRegistration registration({"generator", 57, [](CLI::App& app) {
   command->add_option("--joint", flags->joint, "A, B, C or D")->required();
   command->add_option("--sets", flags->sets, "Task-position sets at most")->capture_default_str();
   command->add_option("--budget", flags->budget, "No new set is started after this (90s, 15m, 1h)")->capture_default_str();
-  command->add_option("--seed", flags->seed, "Seed of the sets' phases")->capture_default_str();
+  command->add_option("--seed", flags->seed, "Seed of the sets' phases")->capture_default_str()->check(unsigned_integer());
   command->add_option("--tolerance", flags->tolerance, "Structural error over the turn that meets the target (rad)")
       ->capture_default_str();
   command->add_option("--generic", flags->generic, "Generic or task-space set (default: the cached one)");
-  command->add_option("--threads", flags->threads, "Worker threads (0: all cores)");
-  command->add_option("--out", flags->out, "Output folder")->capture_default_str();
+  command->add_option("--threads", flags->threads, "Worker threads (0: all cores)")->check(thread_count());
+  command->add_option("--out", flags->out, "Output folder")->capture_default_str()->check(non_empty());
   command->add_flag("!--no-progress", flags->progress, "No progress lines on stderr");
   command->callback([flags] { run_generator(*flags); });
 }});

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/command.h"
+#include "app/flag_checks.h"
 #include "device/simulation.h"
 #include "io/device_figures.h"
 #include "io/device_file.h"
@@ -85,7 +86,7 @@ const CommandRegistration registration({"simulate", 61, [](CLI::App& app) {
   command->add_option("device", o->device, "device.json (sixbar device)")->required();
   command->add_option("--steps", o->steps, "crank steps a turn")->capture_default_str();
   command->add_option("--turns", o->turns, "crank turns")->capture_default_str();
-  command->add_option("--out", o->out, "output folder")->capture_default_str();
+  command->add_option("--out", o->out, "output folder")->capture_default_str()->check(non_empty());
   command->callback([o] { run_simulate(*o); });
 }});
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/command.h"
+#include "app/flag_checks.h"
 #include "candidates/task_selection.h"
 #include "io/functions_file.h"
 #include "io/input_error.h"
@@ -67,7 +68,7 @@ const CommandRegistration registration({"tasks", 45, [](CLI::App& app) {
   command->add_option("--phi", flags->phi, "The crank angles of positions 1..10 from phi_start, increasing, below 2 pi")
       ->delimiter(',')
       ->excludes("--spacing");
-  command->add_option("--out", flags->out, "The tasks file to write")->capture_default_str();
+  command->add_option("--out", flags->out, "The tasks file to write")->capture_default_str()->check(non_empty());
   command->callback([flags] { run_tasks(*flags); });
 }});
 
