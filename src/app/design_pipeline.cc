@@ -80,7 +80,8 @@ JointDesign generator_stage(Run& run, io::StageLedger& ledger, Joint joint) {
   const std::string name = std::string("generator_") + trajectory::joint_letter(joint);
   const auto& s = run.search;
   const std::string key =
-      io::sweep_key(run.motion_key, trajectory::joint_letter(joint), s.sets, s.budget_seconds, s.seed, s.tolerance);
+      io::sweep_key(run.motion_key, trajectory::joint_letter(joint), s.sets, s.budget_seconds, s.seed, s.tolerance,
+                    s.evaluation.ranking.min_transmission_margin);
   const fs::path folder = run.dir / name;
   if (ledger.done(name, key)) {
     say("%s: reused from %s", name.c_str(), folder.string().c_str());

@@ -14,9 +14,10 @@ std::string fingerprint(const std::string& text);
 // The fingerprint of a file's bytes; throws io::InputError naming the file when it cannot be read.
 std::string file_fingerprint(const std::filesystem::path& path);
 
-// The key of one joint's generator sweep: the motion file's fingerprint and the sweep's settings.
+// The key of one joint's generator sweep: the motion file's fingerprint, the sweep's settings and the rank
+// order's transmission margin (which decides the choice).
 std::string sweep_key(const std::string& motion_fingerprint, char joint, int sets, double budget_seconds,
-                      std::uint64_t seed, double tolerance);
+                      std::uint64_t seed, double tolerance, double transmission_margin);
 
 class StageLedger {
  public:

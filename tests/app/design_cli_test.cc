@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_support.h"
+#include "candidates/ranking.h"
 #include "io/candidates_file.h"
 #include "io/functions_file.h"
 #include "io/generator_file.h"
@@ -59,7 +60,8 @@ void plant_sweeps(const fs::path& dir, const trajectory::JointFunctions& f, int 
     t.k_points(11) = 3;
     t.fully_rotating = 3;
     io::save_table4_file(folder / "table4.json", t);
-    ledger.finish(folder.filename().string(), io::sweep_key(motion, trajectory::joint_letter(j), 2, 600, 1, 0.02));
+    ledger.finish(folder.filename().string(), io::sweep_key(motion, trajectory::joint_letter(j), 2, 600, 1, 0.02,
+                                                                candidates::RankingOptions{}.min_transmission_margin));
   }
 }
 
