@@ -200,7 +200,9 @@ TEST(HostileCli, AMachineThatRefusesThreadsOrMemoryGivesAnErrorNotAnAbort) {
     if (run.exit_code == 1) {
       ++refused;
       EXPECT_TRUE(contains(run.output, "sixbar: internal error: ")) << run.output;
-      if (fs::exists(out)) EXPECT_TRUE(entries(out).empty()) << kb << " KB left " << entries(out).size() << " files";
+      if (fs::exists(out)) {
+        EXPECT_TRUE(entries(out).empty()) << kb << " KB left " << entries(out).size() << " files";
+      }
     }
   }
   EXPECT_GT(refused, 0) << "no limit was tight enough to test anything";
