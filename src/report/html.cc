@@ -1,26 +1,14 @@
 #include "report/html.h"
 
+#include "io/svg.h"
+
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 
 namespace sixbar::report {
 
-std::string html_escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string html_escape(const std::string& text) { return io::svg_escape(text); }
 
 std::string fixed(double value, int decimals) {
   if (std::isnan(value)) return "nan";
