@@ -1,5 +1,6 @@
 #include "app/flag_checks.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -67,16 +68,18 @@ CLI::Validator unsigned_integer() {
       "UINT64");
 }
 
+int max_threads() { return std::max(kMinThreadCeiling, kThreadsPerCore * available_cores()); }
+
 CLI::Validator thread_count() {
   return CLI::Validator(
       [](std::string& s) {
         std::uint64_t v;
-        const std::uint64_t cores = static_cast<std::uint64_t>(available_cores());
-        if (!parse_unsigned(s, v)) return "'" + s + "' is not a thread count (0: all cores, else 1 to " +
-                                          std::to_string(cores) + ")";
-        if (v > cores)
-          return s + " threads is more than the " + std::to_string(cores) +
-                 " cores of this machine (0 uses them all; more threads than cores only slow tracking down)";
+        const std::uint64_t ceiling = static_cast<std::uint64_t>(max_threads());
+        if (!parse_unsigned(s, v))
+          return "'" + s + "' is not a thread count (0: all cores, else 1 to " + std::to_string(ceiling) + ")";
+        if (v > ceiling)
+          return s + " threads is more than " + std::to_string(ceiling) + ", the most allowed on the " +
+                 std::to_string(available_cores()) + " cores of this machine (0 uses every core)";
         return std::string();
       },
       "THREADS");

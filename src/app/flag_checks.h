@@ -17,11 +17,16 @@ CLI::Validator positive_number();
 CLI::Validator finite_number();
 // An unsigned 64-bit decimal integer (a seed): no sign, no overflow.
 CLI::Validator unsigned_integer();
-// 0 (all cores) up to the cores of this machine: more threads than cores only slow the lockstep
-// trackers down, and 100000 of them exhaust the machine before any work is done.
+// 0 (all cores), else 1 up to max_threads(). A few threads more than cores are allowed, so that a result
+// can be checked to be the same on 2 threads on a 1-core machine; 100000 of them would exhaust the machine
+// before any work is done (docs/robustness.md, "Threads").
 CLI::Validator thread_count();
 
-// The cores the thread count is bounded by (std::thread::hardware_concurrency, at least 1).
+// The cores of this machine (std::thread::hardware_concurrency, at least 1).
 int available_cores();
+// The most threads a --threads flag accepts: kThreadsPerCore a core, and never fewer than kMinThreadCeiling.
+inline constexpr int kThreadsPerCore = 4;
+inline constexpr int kMinThreadCeiling = 16;
+int max_threads();
 
 }  // namespace sixbar::app

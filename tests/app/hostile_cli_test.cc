@@ -72,7 +72,9 @@ std::string deep_system(int depth) {
 TEST(HostileCli, FlagErrorsFollowTheConvention) {
   const fs::path dir = scratch("flags");
   const fs::path system = write_file(dir / "square.input", kSquare);
-  const std::string cores = std::to_string(std::max(1u, std::thread::hardware_concurrency()));
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const std::string cores = std::to_string(hw);
+  const std::string ceiling = std::to_string(std::max(16u, 4 * hw));  // app/flag_checks.h, max_threads()
   const CommandRun unknown = run_sixbar("frobnicate");
   expect_bad_input(unknown, "frobnicate: unknown command (the commands: ");
   EXPECT_TRUE(contains(unknown.output, "fit, ") && contains(unknown.output, "solve-system")) << unknown.output;
@@ -84,7 +86,7 @@ TEST(HostileCli, FlagErrorsFollowTheConvention) {
   expect_bad_input(run_sixbar("solve-system " + shell_quoted(system) + " --seed 99999999999999999999"),
                    "--seed: '99999999999999999999' is not an integer");
   expect_bad_input(run_sixbar("solve-system " + shell_quoted(system) + " --threads 100000"),
-                   "--threads: 100000 threads is more than the " + cores + " cores");
+                   "--threads: 100000 threads is more than " + ceiling + ", the most allowed on the " + cores + " cores");
   expect_bad_input(run_sixbar("generic --threads 100000 --out " + shell_quoted(dir / "x.sxs")), "--threads: 100000");
   expect_bad_input(run_sixbar("synthesize " + kTasks + " --threads 100000"), "--threads: 100000");
   expect_bad_input(run_sixbar("generic --out " + shell_quoted(dir / "x.sxs") + " --budget 5m-4m"), "--budget: '5m-4m'");
@@ -192,7 +194,7 @@ TEST(HostileCli, AMachineThatRefusesThreadsOrMemoryGivesAnErrorNotAnAbort) {
   for (int kb : {12000, 16000, 20000, 25000, 30000, 40000}) {
     const fs::path out = dir / std::to_string(kb);
     const CommandRun run = run_sixbar("solve-system " + shell_quoted(system) + " --out " + shell_quoted(out) +
-                                          " --threads " + std::to_string(std::min(2u, std::thread::hardware_concurrency())),
+                                          " --threads 16",  // more than cores is allowed up to max_threads()
                                       "ulimit -v " + std::to_string(kb) + "; ");
     if (contains(run.output, "error while loading shared libraries")) continue;  // sixbar never started
     EXPECT_TRUE(run.exit_code == 0 || run.exit_code == 1) << kb << " KB: " << run.output;
