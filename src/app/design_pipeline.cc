@@ -81,7 +81,7 @@ JointDesign generator_stage(Run& run, io::StageLedger& ledger, Joint joint) {
   const auto& s = run.search;
   const std::string key =
       io::sweep_key(run.motion_key, trajectory::joint_letter(joint), s.sets, s.budget_seconds, s.seed, s.tolerance,
-                    s.evaluation.ranking.min_transmission_margin);
+                    s.evaluation.ranking.min_transmission_margin, candidates::kChoiceRevision);
   const fs::path folder = run.dir / name;
   if (ledger.done(name, key)) {
     say("%s: reused from %s", name.c_str(), folder.string().c_str());
@@ -164,6 +164,7 @@ void run_design(const DesignFlags& flags) {
   fit_stage(run);
   DesignRecord record;
   record.motion_path = run.motion_path;
+  record.motion_fingerprint = run.motion_key;
   record.builtin_magpie = flags.motion.empty();
   record.motion = run.motion;
   record.fit = run.fit;

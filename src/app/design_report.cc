@@ -172,7 +172,11 @@ JointDesign read_joint_design(const fs::path& folder, Joint joint) {
 void write_design_report(const fs::path& path, const DesignRecord& r) {
   report::ReportInput in;
   in.title = "sixbar design: " + r.motion_path.filename().string();
-  in.notes.push_back("motion: " + r.motion_path.string());
+  // The file's name and fingerprint, not its path: the page names nothing of the machine it was made on.
+  in.notes.push_back(r.builtin_magpie ? "motion: the built-in magpie (data/magpie/motion.json, fingerprint " +
+                                            r.motion_fingerprint + ")"
+                                      : "motion: " + r.motion_path.filename().string() + " (fingerprint " +
+                                            r.motion_fingerprint + ")");
   in.table2 = report::CoefficientTable{};
   in.table4 = report::CountsTable{};
   for (Joint j : trajectory::kJoints) {

@@ -3,6 +3,7 @@
 #include <array>
 #include <filesystem>
 #include <optional>
+#include <string>
 
 #include "candidates/table4.h"
 #include "device/packaging.h"
@@ -24,6 +25,7 @@ JointDesign read_joint_design(const std::filesystem::path& folder, trajectory::J
 
 struct DesignRecord {
   std::filesystem::path motion_path;
+  std::string motion_fingerprint;  // io::file_fingerprint of the motion file
   bool builtin_magpie = false;  // the paper's own numbers are shown beside sixbar's
   trajectory::Motion motion;
   trajectory::JointFunctionFit fit;

@@ -14,6 +14,10 @@
 
 namespace sixbar::candidates {
 
+// The revision of the analysis, rank order and sweep that choose a generator. Raise it with any change to
+// them that can change a choice: `sixbar design` then sweeps again instead of reusing an older folder.
+inline constexpr int kChoiceRevision = 1;
+
 struct SearchOptions {
   int sets = 6;                   // task-position sets at most
   double budget_seconds = 900;    // no new set is started past this (wall clock)

@@ -26,10 +26,10 @@ std::string file_fingerprint(const std::filesystem::path& path) {
 }
 
 std::string sweep_key(const std::string& motion_fingerprint, char joint, int sets, double budget_seconds,
-                      std::uint64_t seed, double tolerance, double transmission_margin) {
-  char settings[240];
-  std::snprintf(settings, sizeof settings, " %c %d %.17g %llu %.17g %.17g", joint, sets, budget_seconds,
-                static_cast<unsigned long long>(seed), tolerance, transmission_margin);
+                      std::uint64_t seed, double tolerance, double transmission_margin, int choice_revision) {
+  char settings[260];
+  std::snprintf(settings, sizeof settings, " %c %d %.17g %llu %.17g %.17g r%d", joint, sets, budget_seconds,
+                static_cast<unsigned long long>(seed), tolerance, transmission_margin, choice_revision);
   return fingerprint(motion_fingerprint + settings);
 }
 

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_support.h"
+#include "candidates/generator_search.h"
 #include "candidates/ranking.h"
 #include "io/candidates_file.h"
 #include "io/functions_file.h"
@@ -61,7 +62,8 @@ void plant_sweeps(const fs::path& dir, const trajectory::JointFunctions& f, int 
     t.fully_rotating = 3;
     io::save_table4_file(folder / "table4.json", t);
     ledger.finish(folder.filename().string(), io::sweep_key(motion, trajectory::joint_letter(j), 2, 600, 1, 0.02,
-                                                                candidates::RankingOptions{}.min_transmission_margin));
+                                                                candidates::RankingOptions{}.min_transmission_margin,
+                                                                candidates::kChoiceRevision));
   }
 }
 
@@ -92,6 +94,10 @@ TEST(DesignCli, RecordedSweepsAreReusedThenPackagedSimulatedAndReported) {
   for (const char* external : {"src=\"http", "href=\"http", "<link", "@import"})  // offline: nothing fetched
     EXPECT_EQ(page.find(external), std::string::npos) << external;
   EXPECT_NE(page.find("generated wingtip"), std::string::npos);  // Fig. 9 from the simulation
+  // The motion is named by its file and fingerprint, never by a path of the machine that made the page.
+  EXPECT_NE(page.find("motion: the built-in magpie (data/magpie/motion.json, fingerprint "), std::string::npos);
+  EXPECT_EQ(page.find(SIXBAR_SOURCE_DIR), std::string::npos);
+  EXPECT_EQ(page.find(fs::absolute(dir).string()), std::string::npos);
 }
 
 TEST(DesignCli, AChangedSettingSweepsAgainInsteadOfReusing) {
