@@ -7,3 +7,8 @@ sixbar_configure_target(monodromy_path_bench)
 add_executable(planted_synthesis_bench planted_synthesis_bench.cc)
 target_link_libraries(planted_synthesis_bench PRIVATE sixbar_synthesis sixbar_mechanism sixbar_homotopy)
 sixbar_configure_target(planted_synthesis_bench)
+
+# Synthesis of planted cases read from a file (any planting), with misses followed back to their paths.
+add_executable(planted_case_bench planted_case_bench.cc)
+target_link_libraries(planted_case_bench PRIVATE sixbar_synthesis sixbar_mechanism sixbar_homotopy sixbar_io)
+sixbar_configure_target(planted_case_bench)

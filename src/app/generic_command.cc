@@ -1,5 +1,6 @@
 // `sixbar generic` computes the generic solution set of the Stephenson II system by monodromy (with
-// --task-space, derives the task-space set from it), and
+// --task-space, the task-space set: by monodromy within the task space, or derived from the complete set
+// with --derive), and
 // `sixbar export` writes a stored set as CSV and Bertini-style text (issue 5, docs/solution-set-format.md).
 #include <cstdio>
 #include <filesystem>
@@ -23,7 +24,7 @@ namespace fs = std::filesystem;
 
 struct GenericFlags {
   std::string out, checkpoint, budget, from;
-  bool task_space = false, close = false;
+  bool task_space = false, close = false, derive = false;
   int threads = 0, nodes = 2, edges_per_pair = 3;
   std::uint64_t seed = 1;
   std::size_t target_orbits = 0;
@@ -184,10 +185,10 @@ void run_task_space(const GenericFlags& flags) {
               st["duplicate_paths"].dump().c_str(), st["seconds"].get<double>(), out.c_str());
 }
 
-void run_generic(const GenericFlags& flags) {
-  if (flags.task_space) return run_task_space(flags);
+// The options of a monodromy run (the complete set, or the task-space set computed directly), checked
+// before its work begins.
+synthesis::GenericSetOptions monodromy_run_options(const GenericFlags& flags, const fs::path& out) {
   synthesis::GenericSetOptions options;
-  fs::path out = flags.out.empty() ? synthesis::default_generic_set_path() : fs::path(flags.out);
   options.threads = local_threads(flags.threads);
   options.seed = flags.seed;
   options.target_orbits = flags.target_orbits;
@@ -203,7 +204,44 @@ void run_generic(const GenericFlags& flags) {
     throw io::InputError("--resume: no checkpoint at " + options.checkpoint.string());
   check_before_run(flags, out, options.checkpoint);
   if (!flags.quiet) options.progress = print_progress;
+  return options;
+}
 
+void print_monodromy_result(const GenericFlags& flags, const synthesis::GenericSet& set, const fs::path& out,
+                            const char* command) {
+  std::printf("status: %s\norbits: %zu\nsolutions: %zu\nestimated orbits: %.0f\npaths tracked: %s\npaths failed: %s\n"
+              "seconds: %.1f\nwritten: %s\n",
+              set.status.c_str(), set.orbits(), set.solutions(), set.estimated_orbits,
+              set.statistics["paths_tracked"].dump().c_str(), set.statistics["paths_failed"].dump().c_str(),
+              set.statistics["seconds"].get<double>(), out.c_str());
+  if (set.status == "budget_exhausted")
+    std::printf("the budget ran out before saturation: continue with `%s --resume%s`\n", command,
+                resume_arguments(flags).c_str());
+}
+
+// `sixbar generic --task-space` without --derive, --from or --close: monodromy within the task space from
+// start pairs on it, no complete set needed (synthesis::compute_task_space_set).
+void run_task_space_direct(const GenericFlags& flags) {
+  const fs::path out = flags.out.empty() ? synthesis::default_task_space_set_path() : fs::path(flags.out);
+  synthesis::GenericSetOptions options = monodromy_run_options(flags, out);
+  std::fprintf(stderr, "sixbar generic: monodromy within the task space, checkpoints in %s\n",
+               options.checkpoint.c_str());
+  const auto remote = stephenson_remote_tracking(flags.threads, /*task_space=*/true);
+  options.remote = remote.get();
+  const synthesis::GenericSet set = synthesis::compute_task_space_set(options);
+  if (!flags.quiet) std::fputc('\n', stderr);
+  save_unless_less_complete(flags, out, options.checkpoint, set);
+  print_monodromy_result(flags, set, out, "sixbar generic --task-space");
+}
+
+void run_generic(const GenericFlags& flags) {
+  if (flags.task_space) {
+    if (flags.derive || flags.close || !flags.from.empty()) return run_task_space(flags);
+    return run_task_space_direct(flags);
+  }
+  if (flags.derive) throw io::InputError("--derive: only with --task-space");
+  const fs::path out = flags.out.empty() ? synthesis::default_generic_set_path() : fs::path(flags.out);
+  synthesis::GenericSetOptions options = monodromy_run_options(flags, out);
   std::fprintf(stderr, "sixbar generic: monodromy on the Stephenson II system, checkpoints in %s\n",
                options.checkpoint.c_str());
   const auto remote = stephenson_remote_tracking(flags.threads);  // under mpirun: the other ranks' workers
@@ -214,15 +252,8 @@ void run_generic(const GenericFlags& flags) {
   synthesis::GenericSet set = synthesis::compute_generic_set(options);
   if (!flags.quiet) std::fputc('\n', stderr);
   save_unless_less_complete(flags, out, options.checkpoint, set);
-  std::printf("status: %s\norbits: %zu\nsolutions: %zu\nestimated orbits: %.0f\npaths tracked: %s\npaths failed: %s\n"
-              "seconds: %.1f\nwritten: %s\n",
-              set.status.c_str(), set.orbits(), set.solutions(), set.estimated_orbits,
-              set.statistics["paths_tracked"].dump().c_str(), set.statistics["paths_failed"].dump().c_str(),
-              set.statistics["seconds"].get<double>(), out.c_str());
+  print_monodromy_result(flags, set, out, "sixbar generic");
   if (remote) std::printf("paths tracked on other ranks: %zu\n", remote->paths_tracked());
-  if (set.status == "budget_exhausted")
-    std::printf("the budget ran out before saturation: continue with `sixbar generic --resume%s`\n",
-                resume_arguments(flags).c_str());
 }
 
 const CommandRegistration generic_registration({"generic", 40, [](CLI::App& app) {
@@ -253,7 +284,10 @@ const CommandRegistration generic_registration({"generic", 40, [](CLI::App& app)
       ->check(unsigned_integer());
   command->add_flag("--quiet", flags->quiet, "No progress line on stderr");
   command->add_flag("--task-space", flags->task_space,
-                    "Derive the task-space set from the complete set (default --out: the cache, see docs/generic-set.md)");
+                    "The task-space set, by monodromy within the task space (default --out: the cache, see "
+                    "docs/generic-set.md)");
+  command->add_flag("--derive", flags->derive,
+                    "With --task-space: derive it from the complete set instead (at --from, default the cache)");
   command->add_option("--from", flags->from, "With --task-space: the complete set, or a task-space set to close (default: the cache; with --resume, OUT)")
       ->check(non_empty());
   command->add_flag("--close", flags->close,

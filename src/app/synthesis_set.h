@@ -1,7 +1,7 @@
 #pragma once
-// The solution set that synthesis starts from, provided for `sixbar design`: the cached task-space set;
-// else the task-space set derived from the cached complete set and closed; else the complete set computed
-// first. Every long step shows progress and keeps checkpoints in the cache, so a killed run resumes.
+// The solution set that synthesis starts from, provided for `sixbar design`: the cached task-space set, else
+// the task-space set computed by monodromy within the task space (no complete set needed), with progress
+// and checkpoints in the cache, so a killed run resumes.
 #include "synthesis/generic_set.h"
 
 namespace sixbar::app {

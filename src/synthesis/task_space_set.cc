@@ -7,9 +7,47 @@
 #include "homotopy/monodromy.h"
 #include "mechanism/symmetry.h"
 #include "mechanism/task_space_system.h"
+#include "homotopy/parameter_homotopy.h"
+#include "homotopy/solve.h"
+#include "homotopy/tracker.h"
 #include "synthesis/start_pair.h"
+#include "synthesis/task_space_start.h"
 
 namespace sixbar::synthesis {
+namespace {
+
+// The monodromy within the task space: the graph's other nodes are random points of the task space (e = 0),
+// drawn as the base point is.
+homotopy::MonodromyOptions task_space_monodromy_options(const GenericSetOptions& options) {
+  homotopy::MonodromyOptions mono = monodromy_options(options);
+  mono.random_parameters = [](std::mt19937_64& rng) {
+    std::vector<Complex> w = random_task_space_point(rng());
+    w.resize(mechanism::kNumParameters, Complex(0.0));
+    return w;
+  };
+  return mono;
+}
+
+// The first solutions at the base point w: start pairs of their own points of the task space, each tracked
+// there with the tracker's defaults (careful steps) until kStartPaths of them arrive. The monodromy
+// dedupes them modulo the group.
+constexpr int kStartPaths = 4, kStartAttempts = 32;
+std::vector<std::vector<Complex>> starts_at_base(const mechanism::TaskSpaceSystem& system, const std::vector<Complex>& w,
+                                                 std::uint64_t seed) {
+  std::vector<std::vector<Complex>> starts;
+  std::mt19937_64 rng(seed ^ 0x7a5c5e7ULL);
+  for (int attempt = 0; attempt < kStartAttempts && static_cast<int>(starts.size()) < kStartPaths; ++attempt) {
+    const StartPair pair = random_task_space_start_pair(rng());
+    const homotopy::ParameterHomotopy h(system, pair.parameters, w, homotopy::gamma_from_seed(rng()));
+    homotopy::Tracker tracker(h);
+    const homotopy::PathResult r = tracker.track(pair.x.data());
+    if (homotopy::is_success(r.code)) starts.push_back(r.x);
+  }
+  if (starts.empty()) throw std::runtime_error("no start pair of the task space reached its base point");
+  return starts;
+}
+
+}  // namespace
 
 std::vector<Complex> random_task_space_point(std::uint64_t seed) {
   std::mt19937_64 rng(seed);
@@ -53,19 +91,51 @@ GenericSet derive_task_space_set(const GenericSet& full, const TaskSpaceSetOptio
   return set;
 }
 
+GenericSet compute_task_space_set(const GenericSetOptions& options) {
+  const mechanism::TaskSpaceSystem system;
+  const mechanism::StephensonGroupAction group;
+  homotopy::MonodromyOptions mono = task_space_monodromy_options(options);
+  // Probes for the capture-recapture estimate: solutions drawn independently of the graph, any of which
+  // that is new joins it (so a second monodromy component would be entered too; docs/generic-set.md).
+  mono.random_start_pair = [](std::mt19937_64& rng, std::vector<Complex>& x, std::vector<Complex>& w) {
+    StartPair pair = random_task_space_start_pair(rng());
+    x = std::move(pair.x);
+    w = std::move(pair.parameters);
+  };
+  // The base point of derive_task_space_set for the same seed.
+  const std::vector<Complex> u = random_task_space_point(options.seed);
+  const std::vector<Complex> p = mechanism::embed_task_space(u.data());
+  const std::vector<Complex> w = mechanism::task_space_coordinates(p);
+  const std::vector<std::vector<Complex>> starts =
+      options.resume ? std::vector<std::vector<Complex>>{} : starts_at_base(system, w, options.seed);
+  const homotopy::MonodromyResult result = homotopy::solve_monodromy(system, w, starts, &group, mono, options.resume);
+  GenericSet set;
+  set.parameters = p;
+  set.task_space = true;
+  set.representatives = result.representatives;
+  set.status = homotopy::to_string(result.status);
+  set.estimated_orbits = result.statistics.estimated_orbits;
+  set.statistics = {{"direct", true},
+                    {"start_paths", starts.size()},
+                    {"paths_tracked", result.statistics.paths_tracked},
+                    {"paths_failed", result.statistics.paths_failed},
+                    {"seconds", result.statistics.seconds},
+                    {"paths_per_second", result.statistics.paths_per_second},
+                    {"orbits_per_node", result.statistics.orbits_per_node},
+                    {"verification_loops", result.statistics.verification_loops_done},
+                    {"estimate_probes", result.statistics.estimate_returns},
+                    {"threads", homotopy::resolve_threads(options.threads)},
+                    {"seed", options.seed}};
+  return set;
+}
+
 GenericSet close_task_space_set(const GenericSet& set, const GenericSetOptions& options) {
   if (!set.task_space) throw std::invalid_argument("close_task_space_set: not a task-space set");
   const mechanism::TaskSpaceSystem system;
   const mechanism::StephensonGroupAction group;
   GenericSetOptions used = options;
   used.target_orbits = 0;
-  homotopy::MonodromyOptions mono = monodromy_options(used);
-  // The graph's other nodes: random points of the task space (e = 0), as the set's own point was drawn.
-  mono.random_parameters = [](std::mt19937_64& rng) {
-    std::vector<Complex> w = random_task_space_point(rng());
-    w.resize(mechanism::kNumParameters, Complex(0.0));
-    return w;
-  };
+  homotopy::MonodromyOptions mono = task_space_monodromy_options(used);
   // Resumed, the checkpoint holds the orbits, and its base point must be the set's.
   const std::vector<std::vector<Complex>> starts =
       options.resume ? std::vector<std::vector<Complex>>{} : set.representative_rows();

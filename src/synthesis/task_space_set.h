@@ -32,6 +32,13 @@ std::vector<Complex> random_task_space_point(std::uint64_t seed);
 // when `full` is a task-space set.
 GenericSet derive_task_space_set(const GenericSet& full, const TaskSpaceSetOptions& options);
 
+// The task-space set without the complete set: monodromy within the task space (as close_task_space_set)
+// from start pairs on the task space (synthesis/task_space_start.h) tracked to the base point that
+// derive_task_space_set uses for options.seed, with task-space start pairs as the estimate's probes.
+// Checkpoints, resume, budget and target_orbits as compute_generic_set. Same seed, same base point, and
+// (once saturated) the same orbits as the derived and closed set (docs/generic-set.md).
+GenericSet compute_task_space_set(const GenericSetOptions& options);
+
 // Closes a task-space set under monodromy within the task space: its orbits are carried around the loops
 // of a graph of random task-space points (homotopy::solve_monodromy with mechanism::TaskSpaceSystem, the
 // options' graph and tracker, GenericSetOptions::remote serving TaskSpaceSystem) until no loop finds a new

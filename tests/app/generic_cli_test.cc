@@ -87,17 +87,61 @@ TEST(GenericCli, KilledRunResumesWithoutLosingOrbits) {
   EXPECT_EQ(rows, 1 + 6 * set.orbits());
 }
 
-// `generic --task-space` derives the task-space set from a (small) complete set, and `synthesize` finds it
-// in the cache before the complete set and says which it used.
+// `generic --task-space` without a complete set: monodromy within the task space, into the cache, with
+// checkpoints that a stopped run resumes from; at the base point a derivation with the same seed uses.
+TEST(GenericCli, TaskSpaceSetIsComputedWithoutTheCompleteSet) {
+  fs::path dir = test::scratch_dir("generic_cli_test", "task_space_direct");
+  const std::string cache = "SIXBAR_CACHE_DIR='" + dir.string() + "' ";
+  auto r = run_sixbar("generic --task-space --threads 2 --quiet --target-orbits 20", cache);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const fs::path direct = dir / "stephenson2-task-space.sxs";
+  ASSERT_TRUE(fs::exists(direct)) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "stephenson2-generic.sxs")) << "no complete set is computed";
+  const synthesis::GenericSet set = synthesis::load_generic_set(direct);
+  EXPECT_TRUE(set.task_space);
+  EXPECT_EQ(set.status, "target_reached");
+  EXPECT_GE(set.orbits(), 20u);
+  EXPECT_NE(r.output.find("orbits: " + std::to_string(set.orbits())), std::string::npos) << r.output;
+  // Stopped by its budget, a run leaves its checkpoint, and --resume goes on from it.
+  const fs::path stopped = dir / "stopped.sxs";
+  r = run_sixbar("generic --task-space --threads 2 --quiet --budget 2s --out '" + stopped.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_TRUE(fs::exists(stopped.string() + ".checkpoint")) << r.output;
+  const synthesis::GenericSet first = synthesis::load_generic_set(stopped);
+  EXPECT_NE(r.output.find("continue with `sixbar generic --task-space --resume --out " + stopped.string()),
+            std::string::npos)
+      << r.output;
+  r = run_sixbar("generic --task-space --threads 2 --quiet --resume --target-orbits " +
+                 std::to_string(first.orbits() + 50) + " --out '" + stopped.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const synthesis::GenericSet resumed = synthesis::load_generic_set(stopped);
+  EXPECT_EQ(resumed.parameters, first.parameters);
+  EXPECT_GT(resumed.orbits(), first.orbits());
+  EXPECT_GT(resumed.statistics["paths_tracked"].get<std::size_t>(), first.statistics["paths_tracked"].get<std::size_t>());
+  // The same base point as a derivation with the same seed (here from a small complete set).
+  r = run_sixbar("generic --threads 2 --seed 3 --quiet --target-orbits 4", cache);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const fs::path derived = dir / "derived.sxs";
+  r = run_sixbar("generic --task-space --derive --threads 2 --quiet --out '" + derived.string() + "'", cache);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(synthesis::load_generic_set(derived).parameters, set.parameters);
+  r = run_sixbar("generic --derive --quiet --out '" + (dir / "x.sxs").string() + "'", cache);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--derive: only with --task-space"), std::string::npos) << r.output;
+  fs::remove_all(dir);
+}
+
+// `generic --task-space --derive` derives the task-space set from a (small) complete set, and `synthesize`
+// finds it in the cache before the complete set and says which it used.
 TEST(GenericCli, TaskSpaceSetIsDerivedCachedAndUsed) {
   fs::path dir = test::scratch_dir("generic_cli_test", "task_space");
   const std::string cache = "SIXBAR_CACHE_DIR='" + dir.string() + "' ";
-  auto r = run_sixbar("generic --task-space --quiet", cache);
+  auto r = run_sixbar("generic --task-space --derive --quiet", cache);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("no complete generic set"), std::string::npos) << r.output;
   r = run_sixbar("generic --threads 2 --seed 3 --quiet --target-orbits 12", cache);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  r = run_sixbar("generic --task-space --threads 2 --quiet", cache);
+  r = run_sixbar("generic --task-space --derive --threads 2 --quiet", cache);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const fs::path derived = dir / "stephenson2-task-space.sxs";
   ASSERT_TRUE(fs::exists(derived)) << r.output;
@@ -124,7 +168,7 @@ TEST(GenericCli, TaskSpaceSetIsDerivedCachedAndUsed) {
               std::string::npos)
         << r.output;
   }
-  r = run_sixbar("generic --task-space --resume --quiet --out '" + closed.string() + "'");
+  r = run_sixbar("generic --task-space --derive --resume --quiet --out '" + closed.string() + "'");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("only closing"), std::string::npos) << r.output;
   r = run_sixbar("generic --task-space --close --resume --budget 3s --threads 2 --quiet --out '" + closed.string() +
@@ -140,7 +184,7 @@ TEST(GenericCli, TaskSpaceSetIsDerivedCachedAndUsed) {
             stopped.statistics["closed"]["paths_tracked"].get<std::size_t>());
   // A checkpoint is refused for a set at other parameters (another seed's derivation).
   const fs::path other = dir / "other.sxs";
-  r = run_sixbar("generic --task-space --seed 9 --threads 2 --quiet --out '" + other.string() + "'", cache);
+  r = run_sixbar("generic --task-space --derive --seed 9 --threads 2 --quiet --out '" + other.string() + "'", cache);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   fs::copy_file(closing, other.string() + ".checkpoint");
   r = run_sixbar("generic --task-space --close --resume --quiet --out '" + other.string() + "'");

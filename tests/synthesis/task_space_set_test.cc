@@ -15,6 +15,7 @@
 #include "mechanism/task_positions.h"
 #include "mechanism/task_space_system.h"
 #include "synthesis/planted_preimage.h"
+#include "synthesis/task_space_start.h"
 #include "test_support.h"
 
 namespace sixbar::synthesis {
@@ -89,6 +90,53 @@ TEST(TaskSpaceSet, ClosingKeepsEveryOrbitAndAddsSolutions) {
     EXPECT_NE(kept.find(&set.representatives[10 * i]), homotopy::SolutionStore::npos) << "orbit " << i << " lost";
   EXPECT_EQ(closed.statistics["closed"]["orbits_before"].get<std::size_t>(), set.orbits());
   EXPECT_THROW(close_task_space_set(small_generic_set(2), close), std::invalid_argument);
+}
+
+// A start pair of the task space: x solves the system at its point w, which lies on the task space exactly
+// (e = 0), and the seed decides both.
+TEST(TaskSpaceSet, StartPairSolvesTheSystemOnTheTaskSpace) {
+  for (std::uint64_t seed : {1u, 2u, 3u, 99u}) {
+    const StartPair pair = random_task_space_start_pair(seed);
+    ASSERT_EQ(pair.x.size(), 10u);
+    ASSERT_EQ(pair.parameters.size(), static_cast<std::size_t>(mechanism::kNumParameters));
+    for (int k = mechanism::kTaskSpaceDimension; k < mechanism::kNumParameters; ++k)
+      EXPECT_EQ(pair.parameters[static_cast<std::size_t>(k)], Complex(0.0)) << k;
+    mechanism::Unknowns x;
+    std::copy_n(pair.x.begin(), 10, x.begin());
+    const mechanism::Parameters p = as_parameters(mechanism::from_task_space_coordinates(pair.parameters));
+    EXPECT_LT(mechanism::relative_residual(x, p), 1e-10) << "seed " << seed;
+    const StartPair again = random_task_space_start_pair(seed);
+    EXPECT_EQ(again.x, pair.x);
+    EXPECT_EQ(again.parameters, pair.parameters);
+  }
+  EXPECT_NE(random_task_space_start_pair(1).parameters, random_task_space_start_pair(2).parameters);
+}
+
+// The direct set sits at the derived set's base point for the same seed, and holds solutions there, in
+// distinct orbits, without any complete set.
+TEST(TaskSpaceSet, DirectSetIsAtTheDerivedBasePointAndSolvesTheSystem) {
+  GenericSetOptions options;
+  options.threads = 2;
+  options.seed = 5;
+  options.target_orbits = 30;
+  const GenericSet direct = compute_task_space_set(options);
+  TaskSpaceSetOptions derive;
+  derive.threads = 2;
+  derive.seed = 5;
+  EXPECT_EQ(direct.parameters, derive_task_space_set(small_generic_set(2), derive).parameters);
+  EXPECT_TRUE(direct.task_space);
+  ASSERT_GE(direct.orbits(), 30u);
+  const mechanism::Parameters p = as_parameters(direct.parameters);
+  const mechanism::StephensonGroupAction group;
+  homotopy::SolutionStore members(10, 1e-7);
+  std::vector<Complex> orbit(60);
+  for (std::size_t i = 0; i < direct.orbits(); ++i) {
+    mechanism::Unknowns x;
+    std::copy_n(&direct.representatives[10 * i], 10, x.begin());
+    EXPECT_LT(mechanism::relative_residual(x, p), 1e-8) << "orbit " << i;
+    ASSERT_TRUE(group.orbit(x.data(), orbit.data()));
+    for (int k = 0; k < 6; ++k) EXPECT_TRUE(members.insert(orbit.data() + 10 * k).second) << "orbit " << i << " twice";
+  }
 }
 
 // Synthesis from a task-space set tracks within the task space and ends at the task itself: the planted

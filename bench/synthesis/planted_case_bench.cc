@@ -1,0 +1,171 @@
+// Synthesis of planted cases given as files (issue 27): linkages planted by any implementation, with the
+// task positions they generate, so that a case outside the project's own planting can be replayed, and a
+// miss followed back to the path that lost it.
+//
+// Usage: planted_case_bench SET CASES.jsonl [--threads T] [--seed S] [--only K]
+// Each line of CASES.jsonl: {"linkage": {"C": [re, im], ..., "H": [re, im]}, "phi": [11], "psi": [11]}
+// (the files of `sixbar analyze` and `sixbar synthesize`, joined). Per case it prints the path counts, found
+// or MISSED, the nearest physical solution to the planted linkage's orbit, every duplicate arrival, and for
+// a miss the planted solution's preimage at the set's parameters (its path), tracked back along the
+// route synthesis took, and what became of that path.
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "homotopy/solution_store.h"
+#include "io/linkage_file.h"
+#include "mechanism/symmetry.h"
+#include "mechanism/task_positions.h"
+#include "synthesis/generic_set.h"
+#include "synthesis/planted_preimage.h"
+#include "synthesis/route_pilot.h"
+#include "synthesis/synthesize.h"
+
+namespace {
+
+namespace synthesis = sixbar::synthesis;
+namespace mechanism = sixbar::mechanism;
+namespace homotopy = sixbar::homotopy;
+namespace io = sixbar::io;
+using homotopy::Complex;
+
+struct Case {
+  mechanism::Linkage linkage;
+  mechanism::TaskPositions tasks;
+};
+
+std::vector<Case> read_cases(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot read");
+  std::vector<Case> cases;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string where = path + ":" + std::to_string(number);
+    const nlohmann::json json = nlohmann::json::parse(line);
+    const io::LinkageJoints j = io::parse_linkage(json.at("linkage"), where + ": linkage");
+    nlohmann::json tasks = {{"phi", json.at("phi")}, {"psi", json.at("psi")}};
+    const io::TaskList list = io::parse_tasks(tasks, where);
+    Case c;
+    c.linkage = {j.C, j.D, j.F, j.G, j.H};
+    std::copy(list.phi.begin(), list.phi.end(), c.tasks.phi.begin());
+    std::copy(list.psi.begin(), list.psi.end(), c.tasks.psi.begin());
+    cases.push_back(c);
+  }
+  return cases;
+}
+
+double joint_distance(const mechanism::Linkage& a, const mechanism::Linkage& b) {
+  return std::max({std::abs(a.C - b.C), std::abs(a.D - b.D), std::abs(a.F - b.F), std::abs(a.G - b.G),
+                   std::abs(a.H - b.H)});
+}
+
+// The nearest physical solution to any physical member of the planted solution's orbit.
+double nearest_to_orbit(const synthesis::SynthesisResult& result, const mechanism::Unknowns& planted) {
+  double best = 1e300;
+  for (const mechanism::Unknowns& member : mechanism::orbit(planted)) {
+    if (!mechanism::is_physical(member, 1e-6)) continue;
+    const mechanism::Linkage l = mechanism::linkage_from_unknowns(member);
+    for (const auto& s : result.linkages) best = std::min(best, joint_distance(s.linkage, l));
+  }
+  return best;
+}
+
+// Which representative of the set holds `x` in its orbit (npos: none).
+std::size_t orbit_holding(const synthesis::GenericSet& set, const std::vector<Complex>& x) {
+  homotopy::SolutionStore store(10, 1e-6);
+  for (const mechanism::Unknowns& m : mechanism::orbit([&] {
+         mechanism::Unknowns u;
+         std::copy_n(x.begin(), 10, u.begin());
+         return u;
+       }()))
+    store.insert(m.data());
+  for (std::size_t i = 0; i < set.orbits(); ++i)
+    if (store.find(&set.representatives[10 * i]) != homotopy::SolutionStore::npos) return i;
+  return homotopy::SolutionStore::npos;
+}
+
+void follow_back(const synthesis::SynthesisResult& result, const synthesis::GenericSet& set,
+                 const synthesis::PlantedPreimage& path) {
+  if (!homotopy::is_success(path.preimage.code)) {
+    std::printf("     preimage: tracking back failed (%s)\n", homotopy::to_string(path.preimage.code));
+    return;
+  }
+  const std::size_t p = orbit_holding(set, path.preimage.x);
+  if (p == homotopy::SolutionStore::npos) {
+    std::printf("     preimage: not an orbit of the set (the track back jumped, or the set lacks it)\n");
+    return;
+  }
+  std::printf("     preimage: the orbit of path %zu\n", p);
+  for (const auto& d : result.duplicates)
+    if (d.path == p || d.other_path == p)
+      std::printf("     path %zu is in a duplicate arrival: %zu on %zu, distance %.1e, condition %.1e\n", p, d.path,
+                  d.other_path, d.distance, d.condition);
+  for (const auto& s : result.linkages)
+    if (s.path == p)
+      std::printf("     path %zu ended at a physical linkage %.1e from the planted one (condition %.1e)\n", p,
+                  joint_distance(s.linkage, path.linkage()), s.condition);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: %s SET CASES.jsonl [--threads T] [--seed S] [--only K]\n", argv[0]);
+    return 2;
+  }
+  int threads = 2, only = -1;
+  std::uint64_t seed = 1;
+  for (int i = 3; i < argc; ++i) {
+    const bool has_value = i + 1 < argc;
+    if (!std::strcmp(argv[i], "--threads") && has_value) threads = std::stoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--seed") && has_value) seed = std::stoull(argv[++i]);
+    else if (!std::strcmp(argv[i], "--only") && has_value) only = std::stoi(argv[++i]);
+    else {
+      std::fprintf(stderr, "unknown argument %s\n", argv[i]);
+      return 2;
+    }
+  }
+  const synthesis::GenericSet set = synthesis::load_generic_set(argv[1]);
+  const std::vector<Case> cases = read_cases(argv[2]);
+  std::printf("set %s: %zu orbits; %zu cases, seed %llu, %d threads\n", argv[1], set.orbits(), cases.size(),
+              static_cast<unsigned long long>(seed), threads);
+  std::printf("%4s %9s %8s %6s %6s %6s %5s %6s %8s %8s  %s\n", "case", "finite", "physical", "inf", "sing", "failed",
+              "dup", "rescue", "dd", "seconds", "planted (condition, nearest)");
+  int found = 0;
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    if (only >= 0 && static_cast<int>(c) != only) continue;
+    const mechanism::Parameters task = mechanism::task_parameters(cases[c].tasks);
+    synthesis::SynthesisOptions options;
+    options.threads = threads;
+    options.seed = seed;
+    // The route first, so that the planted solution is followed back along the arc synthesis takes.
+    const synthesis::RoutePilot pilot = synthesis::pilot_route(task, set, options);
+    options.seed = pilot.seed;
+    options.route_candidates = 1;
+    const synthesis::PlantedPreimage exact = synthesis::planted_preimage(task, cases[c].linkage, set, options.seed, false);
+    const mechanism::Unknowns planted =
+        homotopy::is_success(exact.at_task.code) ? exact.linkage().unknowns() : cases[c].linkage.unknowns();
+    const synthesis::SynthesisResult result = synthesis::synthesize(task, set, options);
+    const double nearest = nearest_to_orbit(result, planted);
+    const bool hit = nearest < 1e-8;
+    found += hit;
+    const auto& s = result.summary;
+    std::printf("%4zu %9zu %8zu %6zu %6zu %6zu %5zu %6zu %8zu %8.1f  %s (%.1e, %.1e)\n", c, s.finite_nonsingular,
+                s.physical, s.at_infinity, s.singular, s.failed, s.duplicate_paths, s.cognate_rescued, s.double_double,
+                s.seconds + pilot.seconds, hit ? "found" : "MISSED", exact.at_task.condition, nearest);
+    for (const auto& d : result.duplicates)
+      std::printf("     duplicate: path %zu on the point of path %zu, distance %.1e, condition %.1e\n", d.path,
+                  d.other_path, d.distance, d.condition);
+    if (!hit) follow_back(result, set, synthesis::planted_preimage(task, cases[c].linkage, set, options.seed, true));
+    std::fflush(stdout);
+  }
+  std::printf("found %d of %zu\n", found, only >= 0 ? std::size_t{1} : cases.size());
+  return 0;
+}
