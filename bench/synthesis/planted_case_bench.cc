@@ -136,6 +136,7 @@ int main(int argc, char** argv) {
   const std::vector<Case> cases = read_cases(argv[2]);
   std::printf("set %s: %zu orbits; %zu cases, seed %llu, %d threads\n", argv[1], set.orbits(), cases.size(),
               static_cast<unsigned long long>(seed), threads);
+  std::fflush(stdout);
   std::printf("%4s %9s %8s %6s %6s %6s %5s %6s %8s %8s  %s\n", "case", "finite", "physical", "inf", "sing", "failed",
               "dup", "rescue", "dd", "seconds", "planted (condition, nearest)");
   int found = 0;
@@ -160,6 +161,7 @@ int main(int argc, char** argv) {
     std::printf("%4zu %9zu %8zu %6zu %6zu %6zu %5zu %6zu %8zu %8.1f  %s (%.1e, %.1e)\n", c, s.finite_nonsingular,
                 s.physical, s.at_infinity, s.singular, s.failed, s.duplicate_paths, s.cognate_rescued, s.double_double,
                 s.seconds + pilot.seconds, hit ? "found" : "MISSED", exact.at_task.condition, nearest);
+    std::printf("     %zu duplicates retracked, %zu twins found by deflation\n", s.jump_retracked, s.twins_found);
     for (const auto& d : result.duplicates)
       std::printf("     duplicate: path %zu on the point of path %zu, distance %.1e, condition %.1e\n", d.path,
                   d.other_path, d.distance, d.condition);

@@ -87,6 +87,7 @@ void run_synthesize(const SynthesizeFlags& flags) {
                       {"double_double", s.double_double},
                       {"duplicate_paths", s.duplicate_paths},
                       {"jump_retracked", s.jump_retracked},
+                      {"twins_found", s.twins_found},
                       {"cognate_rescued", s.cognate_rescued},
                       {"first_retracked", s.first_retracked},
                       {"first_colliding", s.first_colliding},

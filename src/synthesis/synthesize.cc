@@ -4,6 +4,7 @@
 #include <chrono>
 #include <limits>
 
+#include "homotopy/deflated_newton.h"
 #include "homotopy/distinct_endpoints.h"
 #include "homotopy/parameter_homotopy.h"
 #include "homotopy/solution_store.h"
@@ -511,6 +512,14 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
       final_stretch, jumped.size(), start_at(jumped), solve,
       [&](const homotopy::Endpoint& e) { retracked[e.path] = e.result; });
   std::vector<std::size_t> arrivals;  // retracked paths per orbit number
+  // A path that still arrives on a stored orbit may be the twin of a near-double pair that it missed:
+  // deflated Newton at the task searches next to the point it reached (homotopy/deflated_newton.h).
+  auto twin_of = [&](const homotopy::PathResult& r, std::size_t path) {
+    const auto root = homotopy::deflated_root_near(system, route.final_stretch.to, {r.x});
+    if (!root) return false;
+    const homotopy::PathResult refined = member_refiner.refine(root->data(), 0.0);
+    return homotopy::is_success(refined.code) && store(refined, path).inserted;
+  };
   for (std::size_t i = 0; i < jumped.size(); ++i) {
     const auto& r = retracked[i];
     if (r.code != homotopy::PathCode::success) {
@@ -521,7 +530,11 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
     if (arrivals.size() <= id) arrivals.resize(id + 1, 0);
     const bool retracked_owner = std::binary_search(jumped.begin(), jumped.end(), orbit_path[id]);
     if (arrivals[id]++ > 0 || !retracked_owner) {
-      ++summary.duplicate_paths;
+      if (twin_of(r, jumped[i])) {
+        ++summary.twins_found;
+      } else {
+        ++summary.duplicate_paths;
+      }
     } else {
       orbit_path[id] = jumped[i];  // the owner may have been the path that jumped
     }

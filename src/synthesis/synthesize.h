@@ -101,6 +101,9 @@ struct SynthesisSummary {
   // control (jump_retracked of them): each is a path that jumped, and a solution missed.
   std::size_t duplicate_paths = 0;
   std::size_t jump_retracked = 0;
+  // Duplicates resolved by deflated Newton at the task (homotopy/deflated_newton.h): the second solution
+  // of a near-double pair found next to the point both paths reached; not counted in duplicate_paths.
+  std::size_t twins_found = 0;
   // Paths that ended singular or stopped short of the task (or at infinity, from a task-space set) in the
   // member of their orbit that they tracked, and finite nonsingular in one of its cognates
   // (synthesis/cognate_rescue.h); counted in finite_nonsingular.

@@ -7,6 +7,9 @@ sixbar_test(homotopy_input_test
 sixbar_test(solve_system_test
   SOURCES solve_system_test.cc
   DEPS sixbar_homotopy)
+sixbar_test(deflated_newton_test
+  SOURCES deflated_newton_test.cc
+  DEPS sixbar_homotopy)
 
 # Monodromy, solution store and set files (issue 5).
 sixbar_test(monodromy_test
