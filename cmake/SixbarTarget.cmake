@@ -30,11 +30,45 @@ function(sixbar_eigen_sources)
   endif()
 endfunction()
 
-# sixbar_library(NAME SOURCES ... DEPS ...): a library folder under src/.
+# sixbar_include_root(ROOT FOLDER [HEADERS ...]): a build-tree include root under which `FOLDER/x.h` names
+# the file x.h of the current source folder, and nothing else does. Without HEADERS the root holds one link
+# FOLDER -> the source folder; with HEADERS it holds a folder FOLDER of links to those headers alone (for
+# several libraries sharing one source folder). A target that uses the root as its include directory can
+# then include another library's headers only by linking that library (README.md, "Layout").
+function(sixbar_include_root root folder)
+  cmake_parse_arguments(ARG "" "" "HEADERS" ${ARGN})
+  set(at ${root}/${folder})
+  # Clear what an earlier configure left, removing links and never what they point to.
+  if(IS_SYMLINK ${at})
+    file(REMOVE ${at})
+  elseif(IS_DIRECTORY ${at})
+    file(GLOB stale LIST_DIRECTORIES true ${at}/*)
+    foreach(link ${stale})
+      file(REMOVE ${link})
+    endforeach()
+    file(REMOVE ${at})
+  endif()
+  if(ARG_HEADERS)
+    file(MAKE_DIRECTORY ${at})
+    foreach(header ${ARG_HEADERS})
+      file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${header} ${at}/${header} SYMBOLIC)
+    endforeach()
+  else()
+    file(MAKE_DIRECTORY ${root})
+    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${at} SYMBOLIC)
+  endif()
+endfunction()
+
+# sixbar_library(NAME SOURCES ... DEPS ... [HEADERS ...]): a library of a folder under src/. Its headers are
+# visible, as "FOLDER/x.h", only to itself and to what links it: each library has its own include root
+# (sixbar_include_root; HEADERS: the headers it owns, where several libraries share the folder).
 function(sixbar_library name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;HEADERS" ${ARGN})
   add_library(sixbar_${name} STATIC ${ARG_SOURCES})
-  target_include_directories(sixbar_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  get_filename_component(folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  set(root ${PROJECT_BINARY_DIR}/include/${name})
+  sixbar_include_root(${root} ${folder} HEADERS ${ARG_HEADERS})
+  target_include_directories(sixbar_${name} PUBLIC ${root})
   target_link_libraries(sixbar_${name} PUBLIC ${ARG_DEPS})
   sixbar_configure_target(sixbar_${name})
 endfunction()

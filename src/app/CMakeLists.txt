@@ -25,7 +25,9 @@ add_executable(sixbar
   device_command.cc
   simulate_command.cc
 )
-target_include_directories(sixbar PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# Its own headers as "app/x.h"; the libraries' headers come with linking them (README.md, "Layout").
+sixbar_include_root(${PROJECT_BINARY_DIR}/include/app app)
+target_include_directories(sixbar PRIVATE ${PROJECT_BINARY_DIR}/include/app)
 target_link_libraries(sixbar PRIVATE CLI11::CLI11 sixbar_io sixbar_trajectory sixbar_kinematics sixbar_homotopy sixbar_synthesis sixbar_candidates sixbar_mechanism sixbar_parallel sixbar_device sixbar_device_io sixbar_report)
 target_compile_definitions(sixbar PRIVATE
   SIXBAR_VERSION="${PROJECT_VERSION}" SIXBAR_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -4,5 +4,5 @@ sixbar_library(homotopy
           projective_total_degree.cc scaling.cc tracker.cc lane_group.cc lockstep_tracker.cc solve.cc
           system.cc expression.cc expanded_polynomial.cc straight_line_program.cc polynomial_system.cc bertini_parser.cc
           monodromy.cc set_file.cc solution_store.cc distinct_endpoints.cc
-  DEPS Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json Boost::context)
+  DEPS sixbar_io_base Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json Boost::context)
 sixbar_eigen_sources(scaling.cc)

@@ -4,5 +4,5 @@ sixbar_library(synthesis
   SOURCES start_pair.cc generic_set.cc synthesize.cc verify_generic_set.cc planted_preimage.cc
     task_space_set.cc
     route.cc route_pilot.cc cognate_rescue.cc cognate_choice.cc
-  DEPS sixbar_mechanism sixbar_homotopy sixbar_io Eigen3::Eigen)
+  DEPS sixbar_mechanism sixbar_homotopy sixbar_io_base Eigen3::Eigen)
 sixbar_eigen_sources(start_pair.cc)
