@@ -8,7 +8,6 @@
 #include <numbers>
 #include <set>
 
-#include "kinematics/tr_inverse_kinematics.h"
 #include "trajectory/closed_polygon.h"
 
 namespace sixbar::io {
@@ -92,15 +91,6 @@ void check_wrist_points(const Motion& m, const std::string& origin) {
                        point_text(m.wrist[i]) + "; consecutive points must differ (a zero-length segment" +
                        (next == 0 ? ", the path closes by itself: do not repeat the first point at the end)"
                                   : ")"));
-  }
-  for (std::size_t i = 0; i < N; ++i) {
-    const kinematics::TrIkSolutions ik = kinematics::solve_tr_inverse_kinematics(m.chain, m.wrist[i]);
-    const std::string where = origin + ": " + item("wrist", i) + ": point " + point_text(m.wrist[i]);
-    if (ik.status == kinematics::IkStatus::kOnYAxis)
-      throw InputError(where + " lies on the y-axis (x = z = 0), where psi_A is undefined (paper eq. 12)");
-    if (ik.status == kinematics::IkStatus::kOutOfReach)
-      throw InputError(where + " is out of reach: its distance from the shoulder is " + num(ik.distance) +
-                       ", the chain reaches [|l1 - l2|, l1 + l2] = " + reach_text(m.chain));
   }
 }
 
@@ -259,6 +249,14 @@ void throw_if_failed(const trajectory::JointFunctionFit& fit, const Motion& m, c
           break;
       }
       break;
+    case StageStatus::kWristPointFailed: {
+      const std::size_t i = fit.bad_vertex;
+      const std::string where = origin + ": " + item("wrist", i) + ": point " + point_text(m.wrist[i]);
+      if (fit.ik_status == kinematics::IkStatus::kOnYAxis)
+        throw InputError(where + " lies on the y-axis (x = z = 0), where psi_A is undefined (paper eq. 12)");
+      throw InputError(where + " is out of reach: its distance from the shoulder is " + num(fit.bad_distance) +
+                       ", the chain reaches [|l1 - l2|, l1 + l2] = " + reach_text(m.chain));
+    }
     case StageStatus::kInverseKinematicsFailed: {
       const std::size_t i = fit.bad_edge, next = (i + 1) % m.wrist.size();
       const std::string where = origin + ": wrist: the segment from " + item("wrist", i) + " to " +

@@ -27,6 +27,17 @@ JointFunctionFit fit_joint_functions(const Motion& motion) {
     out.bad_vertex = polygon.bad_vertex;
     return out;
   }
+  // The given points first, so that an unreachable one is named as the user wrote it (paper eq. 12, 19).
+  for (std::size_t i = 0; i < motion.wrist.size(); ++i) {
+    const kinematics::TrIkSolutions ik = kinematics::solve_tr_inverse_kinematics(motion.chain, motion.wrist[i]);
+    if (!ik.is_success()) {
+      out.status = StageStatus::kWristPointFailed;
+      out.ik_status = ik.status;
+      out.bad_vertex = i;
+      out.bad_distance = ik.distance;
+      return out;
+    }
+  }
   JointSamples& s = out.samples;
   s.points = std::move(polygon.points);
   s.vertex_index = std::move(polygon.vertex_index);

@@ -27,6 +27,8 @@ struct JointSamples {
 enum class StageStatus {
   kSuccess,
   kPolygonFailed,
+  // A given wrist point W_i is out of reach or on the y-axis (checked before the points between them).
+  kWristPointFailed,
   kInverseKinematicsFailed,
   // A joint angle turns by more than kMaxJointStep between consecutive points P_k (or between P_n and
   // P_1, closing the period): the path passes too close to the y-axis, where psi_A flips by pi, or winds
@@ -41,11 +43,11 @@ struct JointFunctionFit {
   StageStatus status = StageStatus::kSuccess;
   // Details of a failure, for the stage that failed.
   PolygonStatus polygon_status = PolygonStatus::kSuccess;
-  std::size_t bad_vertex = 0;  // kPolygonFailed with kDuplicatePoint: W_{i+1} = W_i
-  kinematics::IkStatus ik_status = kinematics::IkStatus::kSuccess;
+  std::size_t bad_vertex = 0;  // kPolygonFailed with kDuplicatePoint: W_{i+1} = W_i; kWristPointFailed: W_i
+  kinematics::IkStatus ik_status = kinematics::IkStatus::kSuccess;  // kWristPointFailed, kInverseKinematicsFailed
   std::size_t bad_point = 0;   // kInverseKinematicsFailed, kDiscontinuous: the 0-based k of P_k
   std::size_t bad_edge = 0;    // ... and the 0-based i of the edge W_i -> W_{i+1} it lies on
-  double bad_distance = 0;     // ... and |P_k|
+  double bad_distance = 0;     // ... and |P_k| (kWristPointFailed: |W_i|)
   FitStatus fit_status = FitStatus::kSuccess;
   Joint bad_joint = Joint::A;  // kFitFailed, kDiscontinuous
   double bad_step = 0;         // kDiscontinuous: psi(P_k) - psi(P_{k-1}), or psi(P_1) - psi(P_n) for k = 0

@@ -33,6 +33,12 @@ std::string motion_error(const Json& json) {
   return error_of([&] { parse_motion(json, "m.json"); });
 }
 
+// The message of the first stage on `json`, a valid motion file named "m.json" (the reach of its points).
+std::string first_stage_error(const Json& json) {
+  const trajectory::Motion m = parse_motion(json, "m.json");
+  return error_of([&] { throw_if_failed(trajectory::fit_joint_functions(m), m, "m.json"); });
+}
+
 // Removes this process's scratch folder when the suite ends.
 class ScratchCleanup : public ::testing::Environment {
  public:
@@ -166,17 +172,17 @@ TEST(MotionFile, ConsecutiveDuplicatePointsAreRefused) {
 TEST(MotionFile, WristPointOutOfReachSaysWhereAndWhatTheChainReaches) {
   Json j = magpie_json();
   j["wrist"][2] = {3, 0, 4};
-  EXPECT_EQ(motion_error(j),
+  EXPECT_EQ(first_stage_error(j),
             "m.json: wrist[2]: point (3, 0, 4) is out of reach: its distance from the shoulder is 5, the chain "
             "reaches [|l1 - l2|, l1 + l2] = [0.5, 4.1]");
   j["wrist"][2] = {0.2, 0.1, 0};  // inside the inner sphere
-  EXPECT_TRUE(contains(motion_error(j), "wrist[2]: point (0.2, 0.1, 0) is out of reach")) << motion_error(j);
+  EXPECT_TRUE(contains(first_stage_error(j), "wrist[2]: point (0.2, 0.1, 0) is out of reach")) << first_stage_error(j);
 }
 
 TEST(MotionFile, WristPointOnTheYAxisIsRefused) {
   Json j = magpie_json();
   j["wrist"][5] = {0, 2, 0};
-  EXPECT_EQ(motion_error(j),
+  EXPECT_EQ(first_stage_error(j),
             "m.json: wrist[5]: point (0, 2, 0) lies on the y-axis (x = z = 0), where psi_A is undefined "
             "(paper eq. 12)");
 }

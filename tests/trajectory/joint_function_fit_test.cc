@@ -128,6 +128,22 @@ TEST(JointFunctionFit, RigidWingtipErrorIsAtLeastTheOutOfPlaneDistance) {
   EXPECT_GT(worst_out_of_plane, 1.0);  // several of Table 1's wingtip points are far out of the plane
 }
 
+TEST(JointFunctionFit, UnreachableWristPointIsReportedAsGivenBeforeThePointsBetween) {
+  Motion motion = magpie();
+  motion.wrist[2] = {3, 0, 4};  // |W_3| = 5 > l1 + l2 = 4.1; the segment into it leaves reach before it
+  JointFunctionFit fit = fit_joint_functions(motion);
+  ASSERT_EQ(fit.status, StageStatus::kWristPointFailed);
+  EXPECT_EQ(fit.ik_status, kinematics::IkStatus::kOutOfReach);
+  EXPECT_EQ(fit.bad_vertex, 2u);
+  EXPECT_DOUBLE_EQ(fit.bad_distance, 5.0);
+  motion = magpie();
+  motion.wrist[5] = {0, 2, 0};
+  fit = fit_joint_functions(motion);
+  ASSERT_EQ(fit.status, StageStatus::kWristPointFailed);
+  EXPECT_EQ(fit.ik_status, kinematics::IkStatus::kOnYAxis);
+  EXPECT_EQ(fit.bad_vertex, 5u);
+}
+
 TEST(JointFunctionFit, SegmentThroughTheYAxisIsReportedWithItsEdge) {
   Motion motion = magpie();
   // Both ends reachable; P_21 = (0, 1, 0) exactly, on the y-axis.
