@@ -11,6 +11,7 @@
 
 #include "app/command.h"
 #include "app/flag_checks.h"
+#include "io/analysis_file.h"
 #include "io/functions_file.h"
 #include "io/input_error.h"
 #include "io/json_file.h"
@@ -26,12 +27,6 @@ namespace fs = std::filesystem;
 using mechanism::Complex;
 
 io::Point2 point(Complex z) { return {z.real(), z.imag()}; }
-
-io::Json branch_json(const mechanism::Branch& b) {
-  return io::Json{{"phi", b.phi},         {"psi", b.psi},         {"closed", b.closed},
-                  {"turns", b.turns},     {"circuit", b.circuit}, {"start_turning_point", b.start_turning_point},
-                  {"end_turning_point", b.end_turning_point}};
-}
 
 struct AnalyzeOptions {
   std::string linkage, tasks, out = "out/analyze", functions, joint;
@@ -76,50 +71,7 @@ void run_analyze(const AnalyzeOptions& o) {
   const mechanism::FunctionAnalysis a =
       mechanism::analyze_function_generator(linkage, have_tasks ? &tasks : nullptr, target ? &*target : nullptr);
 
-  io::Json json;
-  json["linkage"] = io::linkage_to_json(joints);
-  json["crank_fully_rotates"] = a.crank_fully_rotates;
-  json["working_branch"] = a.working_branch;
-  json["num_circuits"] = a.turn.num_circuits;
-  if (have_tasks) {
-    json["task_points_reached"] = a.task_points_reached;
-    json["defects"] = {{"circuit", a.defects.circuit},
-                       {"branch", a.defects.branch},
-                       {"order", a.defects.order},
-                       {"unreached", a.defects.unreached}};
-    json["structural_error_at_tasks"] = a.structural_error_at_tasks;
-    // Against the target function over the working branch when one is given, else at the task points.
-    json["structural_error"] = a.structural_error ? *a.structural_error : a.structural_error_at_tasks;
-    if (a.structural_error) json["structural_error_phi"] = a.structural_error_phi;
-    io::Json list = io::Json::array();
-    for (int j = 0; j < mechanism::kTaskPositions; ++j) {
-      const auto& t = a.tasks[std::size_t(j)];
-      list.push_back({{"phi", tasks.phi[j]},
-                      {"psi", tasks.psi[j]},
-                      {"reached", t.reached},
-                      {"branch", t.branch},
-                      {"circuit", t.circuit},
-                      {"psi_error", t.psi_error}});
-    }
-    json["tasks"] = list;
-  } else {
-    json["task_points_reached"] = nullptr;
-    json["defects"] = nullptr;
-  }
-  json["transmission_angle"] = {{"min", a.transmission.min},     {"max", a.transmission.max},
-                                {"min_G", a.transmission.min_G}, {"max_G", a.transmission.max_G},
-                                {"min_H", a.transmission.min_H}, {"max_H", a.transmission.max_H},
-                                {"unit", "rad"}};
-  json["link_length_ratio"] = a.link_length_ratio;
-  json["footprint"] = {{"x_min", a.footprint.x_min}, {"x_max", a.footprint.x_max}, {"y_min", a.footprint.y_min},
-                       {"y_max", a.footprint.y_max}, {"width", a.footprint.width()}, {"height", a.footprint.height()}};
-  io::Json branches = io::Json::array();
-  for (const auto& b : a.turn.branches) branches.push_back(branch_json(b));
-  json["branches"] = branches;
-  io::Json turning = io::Json::array();
-  for (const auto& tp : a.turn.turning_points) turning.push_back({{"phi", tp.phi}, {"psi", tp.psi}});
-  json["turning_points"] = turning;
-  io::save_json_file(out.file("analysis.json"), json);
+  io::write_analysis_file(out.file("analysis.json"), joints, a, have_tasks ? &tasks : nullptr);
 
   // The linkage at phi_draw on the working branch (or its initial configuration when phi_draw is off it).
   mechanism::Linkage shown = linkage;

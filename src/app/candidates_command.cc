@@ -15,6 +15,7 @@
 #include "io/json_file.h"
 #include "io/linkages_csv.h"
 #include "io/output_folder.h"
+#include "io/synthesis_summary_file.h"
 #include "io/task_spec_file.h"
 #include "app/candidate_figures.h"
 
@@ -38,10 +39,7 @@ SynthesisFolder read_synthesis_folder(const fs::path& dir, const candidates::Tas
   if (!fs::is_directory(dir)) throw io::InputError(dir.string() + ": not a folder (expected the output of `sixbar synthesize`)");
   SynthesisFolder folder;
   for (const auto& j : io::read_linkages_csv(dir / "linkages.csv")) folder.linkages.push_back({j.C, j.D, j.F, j.G, j.H});
-  if (fs::exists(dir / "summary.json")) {
-    const io::Json summary = io::load_json_file(dir / "summary.json");
-    if (io::has_field(summary, "seconds")) folder.seconds = io::require_number(summary, "seconds", (dir / "summary.json").string());
-  }
+  if (fs::exists(dir / "summary.json")) folder.seconds = io::read_synthesis_seconds(dir / "summary.json").value_or(0.0);
   const std::size_t off = candidates::count_off_task(folder.linkages, spec.tasks);
   if (off > folder.linkages.size() / 2)
     throw io::InputError((dir / "linkages.csv").string() + ": " + std::to_string(off) + " of " +

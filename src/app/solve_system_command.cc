@@ -19,6 +19,7 @@
 #include "io/json_file.h"
 #include "io/output_folder.h"
 #include "io/solutions_file.h"
+#include "io/solve_summary_file.h"
 
 namespace sixbar::app {
 namespace {
@@ -44,12 +45,6 @@ struct SolveSystemFlags {
 
 std::string classification(const homotopy::PathResult& r) {
   return r.code == homotopy::PathCode::success ? "nonsingular" : homotopy::to_string(r.code);
-}
-
-io::Json complex_array(const std::vector<Complex>& v) {
-  io::Json out = io::Json::array();
-  for (Complex z : v) out.push_back({z.real(), z.imag()});
-  return out;
 }
 
 void run_solve_system(const SolveSystemFlags& flags) {
@@ -84,7 +79,6 @@ void run_solve_system(const SolveSystemFlags& flags) {
   const bool parameter_homotopy = !flags.start_parameters.empty() || !flags.start_solutions.empty();
   std::vector<Complex> start_parameters;
   std::vector<std::vector<Complex>> start_solutions;
-  std::string start_kind = "total_degree";
   double bezout = 1;
   if (parameter_homotopy) {
     if (flags.start_parameters.empty() || flags.start_solutions.empty())
@@ -92,7 +86,6 @@ void run_solve_system(const SolveSystemFlags& flags) {
     if (m == 0) throw io::InputError(flags.file + " declares no parameters: a parameter homotopy needs some");
     start_parameters = io::read_parameters_text(flags.start_parameters, m);
     start_solutions = io::read_solutions_text(flags.start_solutions, n);
-    start_kind = "parameter_homotopy";
   } else {
     if (!system.is_polynomial())
       throw io::InputError(flags.file + ": an equation divides by an expression in the variables, so there is no " +
@@ -151,28 +144,10 @@ void run_solve_system(const SolveSystemFlags& flags) {
   singular.close();
   csv.close();
 
-  io::Json json = {
-      {"system", system.name()},
-      {"file", flags.file},
-      {"variables", system.variable_names()},
-      {"parameters", system.parameter_names()},
-      {"start", start_kind},
-      {"paths", summary.paths},
-      {"nonsingular_finite", summary.nonsingular_finite},
-      {"singular", summary.singular},
-      {"at_infinity", summary.at_infinity},
-      {"failed", summary.failed},
-      {"real", summary.real},
-      {"double_double_paths", summary.double_double},
-      {"max_residual", max_residual},
-      {"seconds", summary.seconds},
-      {"paths_per_second", summary.seconds > 0 ? static_cast<double>(summary.paths) / summary.seconds : 0.0},
-      {"threads", summary.threads},
-      {"seed", flags.seed},
-  };
-  if (!parameter_homotopy) json["degrees"] = system.degrees();
-  if (m > 0) json["target_parameters"] = complex_array(target);
-  io::save_json_file(folder.file("summary.json"), json);
+  io::write_solve_summary(folder.file("summary.json"),
+                          {system.name(), flags.file, system.variable_names(), system.parameter_names(),
+                           parameter_homotopy, parameter_homotopy ? std::vector<int>{} : system.degrees(), summary,
+                           max_residual, flags.seed, target});
   folder.publish();
 
   if (flags.quiet) return;

@@ -3,14 +3,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "app/command.h"
 #include "app/flag_checks.h"
 #include "app/mpi_context.h"
 #include "io/input_error.h"
-#include "io/json_file.h"
-#include "io/linkage_file.h"
+#include "io/linkages_csv.h"
 #include "io/output_folder.h"
+#include "io/synthesis_summary_file.h"
 #include "mechanism/task_positions.h"
 #include "synthesis/generic_set.h"
 #include "synthesis/synthesize.h"
@@ -27,18 +28,6 @@ struct SynthesizeFlags {
   int route_candidates = synthesis::SynthesisOptions().route_candidates;
   bool progress = true;
 };
-
-void write_linkages_csv(const fs::path& path, const synthesis::SynthesisResult& result) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw io::InputError(path.string() + ": cannot write file");
-  std::fprintf(f, "re_C,im_C,re_D,im_D,re_F,im_F,re_G,im_G,re_H,im_H\n");
-  for (const auto& s : result.linkages) {
-    const auto& L = s.linkage;
-    std::fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", L.C.real(), L.C.imag(),
-                 L.D.real(), L.D.imag(), L.F.real(), L.F.imag(), L.G.real(), L.G.imag(), L.H.real(), L.H.imag());
-  }
-  if (std::fclose(f) != 0) throw io::InputError(path.string() + ": write failed");
-}
 
 void run_synthesize(const SynthesizeFlags& flags) {
   io::TaskList list = io::load_tasks_file(flags.tasks);
@@ -76,33 +65,13 @@ void run_synthesize(const SynthesizeFlags& flags) {
   options.remote = remote.get();
   synthesis::SynthesisResult result = synthesis::synthesize(mechanism::task_parameters(tasks), generic, options);
 
-  write_linkages_csv(out.file("linkages.csv"), result);
+  std::vector<io::LinkageJoints> linkages;
+  for (const auto& l : result.linkages) linkages.push_back({l.linkage.C, l.linkage.D, l.linkage.F, l.linkage.G, l.linkage.H});
+  io::write_linkages_csv(out.file("linkages.csv"), linkages);
   const auto& s = result.summary;
-  io::Json summary = {{"paths", s.paths},
-                      {"finite_nonsingular", s.finite_nonsingular},
-                      {"physical", s.physical},
-                      {"at_infinity", s.at_infinity},
-                      {"singular", s.singular},
-                      {"failed", s.failed},
-                      {"double_double", s.double_double},
-                      {"duplicate_paths", s.duplicate_paths},
-                      {"jump_retracked", s.jump_retracked},
-                      {"cognate_rescued", s.cognate_rescued},
-                      {"first_retracked", s.first_retracked},
-                      {"first_colliding", s.first_colliding},
-                      {"first_through_cognates", s.first_through_cognates},
-                      {"seconds", s.seconds},
-                      {"route_seed", s.route_seed},
-                      {"route_candidate", s.route_candidate},
-                      {"pilot_paths", s.pilot_paths},
-                      {"seconds_pilot", s.seconds_pilot},
-                      {"mpi_ranks", mpi_session().size()},
-                      {"tracked_on_other_ranks", remote ? remote->paths_tracked() : 0},
-                      {"generic_set", {{"file", generic_path.string()},
-                                       {"orbits", generic.orbits()},
-                                       {"status", generic.status},
-                                       {"parameter_space", generic.task_space ? "task_space" : "full"}}}};
-  io::save_json_file(out.file("summary.json"), summary);
+  io::write_synthesis_summary(out.file("summary.json"),
+                              {s, mpi_session().size(), remote ? remote->paths_tracked() : 0, generic_path,
+                               generic.orbits(), generic.status, generic.task_space});
   out.publish();
   std::printf("paths %zu (one per orbit): %zu finite nonsingular solutions, %zu physical, %zu at infinity, "
               "%zu singular, %zu failed, %.1f s\n",

@@ -9,10 +9,13 @@ sixbar_library(io_base
 sixbar_library(io
   SOURCES svg.cc motion_file.cc functions_file.cc solutions_file.cc
     linkage_file.cc linkage_drawing.cc
-    task_spec_file.cc candidates_file.cc linkages_csv.cc stage_ledger.cc
+    task_spec_file.cc candidates_file.cc linkages_csv.cc stage_ledger.cc synthesis_summary_file.cc analysis_file.cc
+    solve_summary_file.cc
   HEADERS svg.h motion_file.h functions_file.h solutions_file.h linkage_file.h linkage_drawing.h
-    task_spec_file.h candidates_file.h linkages_csv.h stage_ledger.h
-  DEPS sixbar_io_base nlohmann_json::nlohmann_json sixbar_kinematics sixbar_trajectory sixbar_candidates)
+    task_spec_file.h candidates_file.h linkages_csv.h stage_ledger.h synthesis_summary_file.h analysis_file.h
+    solve_summary_file.h
+  DEPS sixbar_io_base nlohmann_json::nlohmann_json sixbar_kinematics sixbar_trajectory sixbar_homotopy
+    sixbar_mechanism sixbar_synthesis sixbar_candidates)
 
 # The device stage's files (device.json, generator.json, DXF, dimension tables, simulation results,
 # figures): a library of its own so that only the device commands link dxflib and the device library.
