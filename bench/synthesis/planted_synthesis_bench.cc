@@ -67,7 +67,7 @@ synthesis::GenericSet load_set(const std::string& path, int node) {
   if (!file.complex_blocks.count(prefix + ".solutions")) throw std::runtime_error("no " + prefix + " in " + path);
   set.parameters = file.complex_blocks[prefix + ".parameters"];
   set.representatives = file.complex_blocks[prefix + ".solutions"];
-  set.status = "checkpoint";
+  set.status = synthesis::GenericSetStatus::kBudgetExhausted;  // a run still in progress
   return set;
 }
 
@@ -148,7 +148,7 @@ int main(int argc, char** argv) {
   synthesis::GenericSet generic = load_set(set_path, node);
   if (orbits > 0 && orbits < generic.orbits()) generic.representatives.resize(10 * orbits);
   std::printf("set %s: %zu orbits (%s); %d cases, seed %llu, %d threads%s\n", set_path.c_str(), generic.orbits(),
-              generic.status.c_str(), cases, static_cast<unsigned long long>(seed), threads,
+              to_string(generic.status), cases, static_cast<unsigned long long>(seed), threads,
               with_preimage ? ", planted preimage added" : "");
   const double reference_start = reference_milliseconds(generic);
   std::printf("machine reference: %.3f ms a path (first stretch of %zu orbits, one thread)\n", reference_start,

@@ -55,9 +55,9 @@ ExistingSet existing_set(const fs::path& path) {
   try {
     const synthesis::GenericSet set = synthesis::load_generic_set(path);
     e.readable = true;
-    e.saturated = set.status == "saturated";
+    e.saturated = set.status == synthesis::GenericSetStatus::kSaturated;
     e.orbits = set.orbits();
-    e.description = "a " + set.status + " set of " + std::to_string(e.orbits) + " orbits";
+    e.description = std::string("a ") + to_string(set.status) + " set of " + std::to_string(e.orbits) + " orbits";
   } catch (const io::InputError& error) {
     e.description = std::string("a file that is not a readable set (") + error.what() + ")";
   }
@@ -88,7 +88,7 @@ void save_unless_less_complete(const GenericFlags& flags, const fs::path& out, c
   const bool less = e.readable && e.orbits > set.orbits();
   if (less && !flags.force)
     throw io::InputError(out.string() + ": not replaced: it holds " + e.description + ", more complete than this " +
-                         "run's " + set.status + " set of " + std::to_string(set.orbits()) + " orbits; this run's " +
+                         "run's " + to_string(set.status) + " set of " + std::to_string(set.orbits()) + " orbits; this run's " +
                          "state is kept in " + checkpoint.string() + " (continue with --resume) or give --force");
   synthesis::save_generic_set(out, set);
 }
@@ -131,9 +131,9 @@ void run_task_space(const GenericFlags& flags) {
       flags.checkpoint.empty() ? fs::path(out.string() + ".checkpoint") : fs::path(flags.checkpoint);
   check_task_space_run(flags, out, from, full, checkpoint);
   const double budget = flags.budget.empty() ? 1e300 : parse_duration_seconds(flags.budget, "--budget");
-  if (full.status != "saturated" && !flags.resume)
+  if (full.status != synthesis::GenericSetStatus::kSaturated && !flags.resume)
     std::fprintf(stderr, "sixbar generic: warning: %s is %s (%zu orbits): the task-space set will miss what it misses\n",
-                 from.c_str(), full.status.c_str(), full.orbits());
+                 from.c_str(), to_string(full.status), full.orbits());
   synthesis::TaskSpaceSetOptions options;
   options.threads = local_threads(flags.threads);
   options.seed = flags.seed;
@@ -166,22 +166,21 @@ void run_task_space(const GenericFlags& flags) {
     close.remote = task_space_remote.get();
     set = synthesis::close_task_space_set(set, close);
     if (!flags.quiet) std::fputc('\n', stderr);
-    const auto& c = set.statistics["closed"];
-    std::printf("closed: %s orbits before, %s after, %s paths, %s failed, %.1f s\n", c["orbits_before"].dump().c_str(),
-                c["orbits_after"].dump().c_str(), c["paths_tracked"].dump().c_str(), c["paths_failed"].dump().c_str(),
-                c["seconds"].get<double>());
-    if (set.status == "budget_exhausted")
+    const synthesis::ClosingStatistics& c = *set.statistics.closing;
+    std::printf("closed: %zu orbits before, %zu after, %zu paths, %zu failed, %.1f s\n", c.orbits_before,
+                c.orbits_after, c.paths_tracked, c.paths_failed, c.seconds);
+    if (set.status == synthesis::GenericSetStatus::kBudgetExhausted)
       std::printf("the budget ran out before the set was closed: continue with `sixbar generic --task-space --close "
                   "--resume%s`\n",
                   resume_arguments(flags).c_str());
   }
   save_unless_less_complete(flags, out, checkpoint, set);
-  const auto& st = set.statistics;
-  std::printf("status: %s\norbits: %zu\nsolutions: %zu\npaths: %s (at infinity %s, singular %s, failed %s, "
-              "duplicate %s)\nseconds: %.1f\nwritten: %s\n",
-              set.status.c_str(), set.orbits(), set.solutions(), st["paths"].dump().c_str(),
-              st["at_infinity"].dump().c_str(), st["singular"].dump().c_str(), st["failed"].dump().c_str(),
-              st["duplicate_paths"].dump().c_str(), st["seconds"].get<double>(), out.c_str());
+  // A task-space set always records its derivation; a default one stands in for a hand-made file's.
+  const synthesis::DerivationStatistics st = set.statistics.derivation.value_or(synthesis::DerivationStatistics{});
+  std::printf("status: %s\norbits: %zu\nsolutions: %zu\npaths: %zu (at infinity %zu, singular %zu, failed %zu, "
+              "duplicate %zu)\nseconds: %.1f\nwritten: %s\n",
+              to_string(set.status), set.orbits(), set.solutions(), st.paths, st.at_infinity, st.singular, st.failed,
+              st.duplicate_paths, st.seconds, out.c_str());
 }
 
 void run_generic(const GenericFlags& flags) {
@@ -214,13 +213,13 @@ void run_generic(const GenericFlags& flags) {
   synthesis::GenericSet set = synthesis::compute_generic_set(options);
   if (!flags.quiet) std::fputc('\n', stderr);
   save_unless_less_complete(flags, out, options.checkpoint, set);
-  std::printf("status: %s\norbits: %zu\nsolutions: %zu\nestimated orbits: %.0f\npaths tracked: %s\npaths failed: %s\n"
+  const synthesis::MonodromyRunStatistics& run = *set.statistics.monodromy;
+  std::printf("status: %s\norbits: %zu\nsolutions: %zu\nestimated orbits: %.0f\npaths tracked: %zu\npaths failed: %zu\n"
               "seconds: %.1f\nwritten: %s\n",
-              set.status.c_str(), set.orbits(), set.solutions(), set.estimated_orbits,
-              set.statistics["paths_tracked"].dump().c_str(), set.statistics["paths_failed"].dump().c_str(),
-              set.statistics["seconds"].get<double>(), out.c_str());
+              to_string(set.status), set.orbits(), set.solutions(), set.estimated_orbits, run.paths_tracked,
+              run.paths_failed, run.seconds, out.c_str());
   if (remote) std::printf("paths tracked on other ranks: %zu\n", remote->paths_tracked());
-  if (set.status == "budget_exhausted")
+  if (set.status == synthesis::GenericSetStatus::kBudgetExhausted)
     std::printf("the budget ran out before saturation: continue with `sixbar generic --resume%s`\n",
                 resume_arguments(flags).c_str());
 }

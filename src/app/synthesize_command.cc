@@ -48,9 +48,9 @@ void run_synthesize(const SynthesizeFlags& flags) {
                          "docs/generic-set.md), or pass --generic FILE");
   synthesis::GenericSet generic = synthesis::load_generic_set(generic_path);
   io::OutputFolder out(flags.out);  // checked before minutes of tracking; published when all files are written
-  if (generic.status != "saturated")
+  if (generic.status != synthesis::GenericSetStatus::kSaturated)
     std::fprintf(stderr, "sixbar synthesize: warning: the generic set is %s (%zu orbits, estimated %.0f): "
-                 "solutions outside it will be missed\n", generic.status.c_str(), generic.orbits(), generic.estimated_orbits);
+                 "solutions outside it will be missed\n", to_string(generic.status), generic.orbits(), generic.estimated_orbits);
   if (!generic.task_space && flags.generic.empty())
     std::fprintf(stderr, "sixbar synthesize: tracking the complete generic set; `sixbar generic --task-space` "
                  "derives the task-space set once, which makes synthesis about twice as fast\n");

@@ -71,7 +71,7 @@ void run_verify(const VerifyFlags& flags) {
   if (flags.json) {
     nlohmann::json report = {
         {"file", path.string()},
-        {"status", set.status},
+        {"status", to_string(set.status)},
         {"orbits", v.orbits},
         {"solutions", v.solutions},
         {"residual", {{"max", number(v.max_residual)},
@@ -97,7 +97,7 @@ void run_verify(const VerifyFlags& flags) {
     std::printf("%s\n", report.dump(2).c_str());
   } else {
     auto mark = [](bool ok) { return ok ? "ok" : "FAILED"; };
-    std::printf("set: %s: %zu orbits (%zu solutions), %s\n", path.c_str(), v.orbits, v.solutions, set.status.c_str());
+    std::printf("set: %s: %zu orbits (%zu solutions), %s\n", path.c_str(), v.orbits, v.solutions, to_string(set.status));
     std::printf("residual: max %.2e (solution %zu, orbit %zu), %zu above %.1e", v.max_residual,
                 v.worst_residual_solution, v.worst_residual_solution / 6, v.residuals_above_tolerance,
                 options.residual_tolerance);

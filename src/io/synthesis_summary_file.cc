@@ -28,7 +28,7 @@ void write_synthesis_summary(const std::filesystem::path& path, const SynthesisS
                         {"tracked_on_other_ranks", file.tracked_on_other_ranks},
                         {"generic_set", {{"file", file.generic_file.string()},
                                          {"orbits", file.generic_orbits},
-                                         {"status", file.generic_status},
+                                         {"status", synthesis::to_string(file.generic_status)},
                                          {"parameter_space", file.task_space ? "task_space" : "full"}}}};
   save_json_file(path, summary);
 }

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "synthesis/generic_set_status.h"
 #include "synthesis/synthesize.h"
 
 namespace sixbar::io {
@@ -17,7 +18,7 @@ struct SynthesisSummaryFile {
   // The generic set it started from.
   std::filesystem::path generic_file;
   std::size_t generic_orbits = 0;
-  std::string generic_status;
+  synthesis::GenericSetStatus generic_status = synthesis::GenericSetStatus::kSaturated;
   bool task_space = false;
 };
 

@@ -78,18 +78,19 @@ GenericSet compute_generic_set(const GenericSetOptions& options) {
   GenericSet set;
   set.parameters = result.base_parameters;
   set.representatives = result.representatives;
-  set.status = homotopy::to_string(result.status);
+  set.status = generic_set_status(result.status);
   set.estimated_orbits = result.statistics.estimated_orbits;
-  set.statistics = {{"paths_tracked", result.statistics.paths_tracked},
-                    {"paths_failed", result.statistics.paths_failed},
-                    {"seconds", result.statistics.seconds},
-                    {"paths_per_second", result.statistics.paths_per_second},
-                    {"orbits_per_node", result.statistics.orbits_per_node},
-                    {"verification_loops", result.statistics.verification_loops_done},
-                    {"estimate_probes", result.statistics.estimate_returns},
-                    {"threads", homotopy::resolve_threads(options.threads)},
-                    {"remote_slots", options.remote ? options.remote->slots() : 0},
-                    {"seed", options.seed}};
+  const homotopy::MonodromyProgress& r = result.statistics;
+  set.statistics.monodromy = MonodromyRunStatistics{r.paths_tracked,
+                                                    r.paths_failed,
+                                                    r.seconds,
+                                                    r.paths_per_second,
+                                                    r.orbits_per_node,
+                                                    r.verification_loops_done,
+                                                    r.estimate_returns,
+                                                    homotopy::resolve_threads(options.threads),
+                                                    options.remote ? options.remote->slots() : 0,
+                                                    options.seed};
   return set;
 }
 
@@ -102,10 +103,10 @@ void save_generic_set(const std::filesystem::path& path, const GenericSet& set) 
                  {"group_order", 6},
                  {"orbits", set.orbits()},
                  {"solutions", set.solutions()},
-                 {"status", set.status},
+                 {"status", to_string(set.status)},
                  {"parameter_space", set.task_space ? "task_space" : "full"},
                  {"estimated_orbits", set.estimated_orbits},
-                 {"statistics", set.statistics}};
+                 {"statistics", to_json(set.statistics)}};
   file.complex_blocks["parameters"] = set.parameters;
   file.complex_blocks["representatives"] = set.representatives;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
@@ -170,11 +171,10 @@ GenericSet generic_set_from_file(const homotopy::SetFile& file, const std::strin
   set.task_space = space == "task_space";
   if (set.task_space && !mechanism::on_task_space(set.parameters))
     throw io::InputError(where + "parameter_space is task_space, but Qb_j Q_j = Sb_j S_j = 1 does not hold");
-  set.status = header_field(h, "status", &nlohmann::json::is_string, "a string", where).get<std::string>();
-  // "incomplete": a task-space set derived from a complete set where some path did not end clean.
-  static const char* kStatuses[] = {"saturated", "target_reached", "budget_exhausted", "no_start", "incomplete"};
-  if (std::find(std::begin(kStatuses), std::end(kStatuses), set.status) == std::end(kStatuses))
-    throw io::InputError(where + "header: status: unknown status '" + set.status + "'");
+  const std::string status = header_field(h, "status", &nlohmann::json::is_string, "a string", where).get<std::string>();
+  const std::optional<GenericSetStatus> known = parse_generic_set_status(status);
+  if (!known) throw io::InputError(where + "header: status: unknown status '" + status + "'");
+  set.status = *known;
   if (h.contains("estimated_orbits")) {
     set.estimated_orbits =
         header_field(h, "estimated_orbits", &nlohmann::json::is_number, "a number", where).get<double>();
@@ -182,7 +182,7 @@ GenericSet generic_set_from_file(const homotopy::SetFile& file, const std::strin
       throw io::InputError(where + "header: estimated_orbits: not a finite number >= 0");
   }
   if (h.contains("statistics"))
-    set.statistics = header_field(h, "statistics", &nlohmann::json::is_object, "an object", where);
+    set.statistics = statistics_from_json(header_field(h, "statistics", &nlohmann::json::is_object, "an object", where));
   return set;
 }
 

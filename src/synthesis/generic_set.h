@@ -9,12 +9,12 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "homotopy/monodromy.h"
 #include "homotopy/set_file.h"
 #include "mechanism/symmetry.h"
 #include "mechanism/synthesis_system.h"
+#include "synthesis/generic_set_statistics.h"
+#include "synthesis/generic_set_status.h"
 
 namespace sixbar::synthesis {
 
@@ -26,9 +26,9 @@ struct GenericSet {
   // nonsingular solution there, and it is tracked within the task space (derive_task_space_set).
   bool task_space = false;
   std::vector<Complex> representatives;  // orbit representatives, row-major, orbits() x 10
-  std::string status;                    // homotopy::to_string(MonodromyStatus)
+  GenericSetStatus status = GenericSetStatus::kNoStart;
   double estimated_orbits = 0;           // capture-recapture estimate when it was computed (0: none)
-  nlohmann::json statistics = nlohmann::json::object();  // paths, failures, seconds, threads, ...
+  GenericSetStatistics statistics;
 
   std::size_t orbits() const { return representatives.size() / 10; }
   std::size_t solutions() const { return 6 * orbits(); }

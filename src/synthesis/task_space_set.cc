@@ -39,17 +39,11 @@ GenericSet derive_task_space_set(const GenericSet& full, const TaskSpaceSetOptio
   set.task_space = true;
   set.representatives = std::move(result.finite);
   const bool clean = s.failed == 0 && s.singular == 0 && s.duplicate_paths == 0;
-  set.status = clean ? full.status : "incomplete";
-  set.statistics = {{"derived_from", {{"orbits", full.orbits()}, {"status", full.status}}},
-                    {"paths", s.paths},
-                    {"finite_nonsingular", s.finite_nonsingular},
-                    {"at_infinity", s.at_infinity},
-                    {"singular", s.singular},
-                    {"failed", s.failed},
-                    {"duplicate_paths", s.duplicate_paths},
-                    {"double_double", s.double_double},
-                    {"seconds", s.seconds},
-                    {"seed", options.seed}};
+  set.status = clean ? full.status : GenericSetStatus::kIncomplete;
+  set.statistics.derivation = DerivationStatistics{full.orbits(), full.status,     s.paths,
+                                                   s.finite_nonsingular, s.at_infinity, s.singular,
+                                                   s.failed,       s.duplicate_paths, s.double_double,
+                                                   s.seconds,      options.seed};
   return set;
 }
 
@@ -73,20 +67,18 @@ GenericSet close_task_space_set(const GenericSet& set, const GenericSetOptions& 
       system, mechanism::task_space_coordinates(set.parameters), starts, &group, mono, options.resume);
   // A set written by an interrupted closing (the partial set, status budget_exhausted) keeps the count
   // its closing began with; resumed from it, orbits_before is still that count.
-  const bool partial = options.resume && set.statistics.contains("closed") &&
-                       set.statistics["closed"].contains("orbits_before");
-  const std::size_t orbits_before =
-      partial ? set.statistics["closed"]["orbits_before"].get<std::size_t>() : set.orbits();
+  const bool partial = options.resume && set.statistics.closing.has_value();
+  const std::size_t orbits_before = partial ? set.statistics.closing->orbits_before : set.orbits();
   GenericSet closed = set;
   closed.representatives = result.representatives;
-  closed.status = homotopy::to_string(result.status);
+  closed.status = generic_set_status(result.status);
   closed.estimated_orbits = result.statistics.estimated_orbits;
-  closed.statistics["closed"] = {{"orbits_before", orbits_before},
-                                 {"orbits_after", closed.orbits()},
-                                 {"paths_tracked", result.statistics.paths_tracked},
-                                 {"paths_failed", result.statistics.paths_failed},
-                                 {"verification_loops", result.statistics.verification_loops_done},
-                                 {"seconds", result.statistics.seconds}};
+  closed.statistics.closing = ClosingStatistics{orbits_before,
+                                                closed.orbits(),
+                                                result.statistics.paths_tracked,
+                                                result.statistics.paths_failed,
+                                                result.statistics.verification_loops_done,
+                                                result.statistics.seconds};
   return closed;
 }
 

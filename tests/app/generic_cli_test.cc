@@ -119,7 +119,7 @@ TEST(GenericCli, TaskSpaceSetIsDerivedCachedAndUsed) {
   // the path count goes on from the interrupted run's. (From 12 orbits of the complete set the closing
   // grows towards the whole task-space set, so it does not saturate here.)
   EXPECT_TRUE(fs::exists(closing)) << r.output;
-  if (stopped.status == "budget_exhausted") {  // the hint names the custom checkpoint too
+  if (stopped.status == synthesis::GenericSetStatus::kBudgetExhausted) {  // the hint names the custom checkpoint too
     EXPECT_NE(r.output.find("--task-space --close --resume --out " + closed.string() + " --checkpoint " + closing.string()),
               std::string::npos)
         << r.output;
@@ -136,8 +136,8 @@ TEST(GenericCli, TaskSpaceSetIsDerivedCachedAndUsed) {
   EXPECT_TRUE(resumed.task_space);
   EXPECT_EQ(resumed.parameters, set.parameters);
   EXPECT_GE(resumed.orbits(), stopped.orbits());
-  EXPECT_GT(resumed.statistics["closed"]["paths_tracked"].get<std::size_t>(),
-            stopped.statistics["closed"]["paths_tracked"].get<std::size_t>());
+  ASSERT_TRUE(resumed.statistics.closing && stopped.statistics.closing);
+  EXPECT_GT(resumed.statistics.closing->paths_tracked, stopped.statistics.closing->paths_tracked);
   // A checkpoint is refused for a set at other parameters (another seed's derivation).
   const fs::path other = dir / "other.sxs";
   r = run_sixbar("generic --task-space --seed 9 --threads 2 --quiet --out '" + other.string() + "'", cache);

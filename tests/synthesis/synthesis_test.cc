@@ -46,7 +46,7 @@ TEST(StartPair, SolvesTheSystemAtItsParameters) {
 
 TEST(GenericSet, MonodromyOrbitsSolveTheSystemAndAreDistinct) {
   GenericSet set = small_generic_set(12);
-  EXPECT_EQ(set.status, "target_reached");
+  EXPECT_EQ(set.status, GenericSetStatus::kTargetReached);
   ASSERT_GE(set.orbits(), 12u);
   std::vector<Complex> all = expand_orbits(set);
   homotopy::SolutionStore distinct(10, 1e-6);

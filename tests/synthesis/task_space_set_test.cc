@@ -36,8 +36,9 @@ TEST(TaskSpaceSet, DerivedSetSolvesTheSystemOnTheTaskSpace) {
   // loses some.
   EXPECT_GT(set.orbits(), 0u);
   EXPECT_LT(set.orbits(), full.orbits());
-  EXPECT_EQ(set.statistics["paths"].get<std::size_t>(), full.orbits());
-  EXPECT_EQ(set.statistics["finite_nonsingular"].get<std::size_t>(), set.solutions());
+  ASSERT_TRUE(set.statistics.derivation.has_value());
+  EXPECT_EQ(set.statistics.derivation->paths, full.orbits());
+  EXPECT_EQ(set.statistics.derivation->finite_nonsingular, set.solutions());
   const mechanism::Parameters p = as_parameters(set.parameters);
   for (std::size_t i = 0; i < set.orbits(); ++i) {
     mechanism::Unknowns x;
@@ -55,11 +56,11 @@ TEST(TaskSpaceSet, DerivedSetSolvesTheSystemOnTheTaskSpace) {
   EXPECT_FALSE(full.task_space);
   // A derived set some of whose paths did not end clean is "incomplete", and is read back as such.
   GenericSet partial = set;
-  partial.status = "incomplete";
+  partial.status = GenericSetStatus::kIncomplete;
   save_generic_set(path, partial);
   const GenericSet partial_back = load_generic_set(path);
   std::filesystem::remove(path);
-  EXPECT_EQ(partial_back.status, "incomplete");
+  EXPECT_EQ(partial_back.status, GenericSetStatus::kIncomplete);
 }
 
 // Closing under monodromy keeps every orbit and adds only solutions at the set's point. A set derived
@@ -87,7 +88,8 @@ TEST(TaskSpaceSet, ClosingKeepsEveryOrbitAndAddsSolutions) {
   for (std::size_t i = 0; i < closed.orbits(); ++i) kept.insert(&closed.representatives[10 * i]);
   for (std::size_t i = 0; i < set.orbits(); ++i)
     EXPECT_NE(kept.find(&set.representatives[10 * i]), homotopy::SolutionStore::npos) << "orbit " << i << " lost";
-  EXPECT_EQ(closed.statistics["closed"]["orbits_before"].get<std::size_t>(), set.orbits());
+  ASSERT_TRUE(closed.statistics.closing.has_value());
+  EXPECT_EQ(closed.statistics.closing->orbits_before, set.orbits());
   EXPECT_THROW(close_task_space_set(small_generic_set(2), close), std::invalid_argument);
 }
 
