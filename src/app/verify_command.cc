@@ -99,14 +99,14 @@ void run_verify(const VerifyFlags& flags) {
     auto mark = [](bool ok) { return ok ? "ok" : "FAILED"; };
     std::printf("set: %s: %zu orbits (%zu solutions), %s\n", path.c_str(), v.orbits, v.solutions, to_string(set.status));
     std::printf("residual: max %.2e (solution %zu, orbit %zu), %zu above %.1e", v.max_residual,
-                v.worst_residual_solution, v.worst_residual_solution / 6, v.residuals_above_tolerance,
+                v.worst_residual_solution, v.worst_residual_solution / mechanism::kOrbitSize, v.residuals_above_tolerance,
                 options.residual_tolerance);
     if (v.residuals_rounding_limited > 0)
       std::printf(" (%zu more only through rounding: double-double Newton returns them unchanged)",
                   v.residuals_rounding_limited);
     std::printf(": %s\n", mark(v.residuals_above_tolerance == 0));
     std::printf("condition: max %.2e (solution %zu, orbit %zu)\n", v.max_condition, v.worst_condition_solution,
-                v.worst_condition_solution / 6);
+                v.worst_condition_solution / mechanism::kOrbitSize);
     std::printf("orbits: %zu degenerate (a group map undefined), %zu with repeated members: %s\n",
                 v.degenerate_orbits, v.orbits_with_repeated_members,
                 mark(v.degenerate_orbits == 0 && v.orbits_with_repeated_members == 0));

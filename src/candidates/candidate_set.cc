@@ -65,7 +65,7 @@ CandidateSet design_candidates(const std::vector<mechanism::Linkage>& solutions,
       const mechanism::Unknowns x = solutions[i].unknowns();
       int nearest = 0;
       double best = relative_distance(x, orbit[0]);
-      for (int m = 1; m < 6; ++m)
+      for (int m = 1; m < mechanism::kOrbitSize; ++m)
         if (const double d = relative_distance(x, orbit[m]); d < best) best = d, nearest = m;
       int& slot = found[static_cast<std::size_t>(nearest % 3)];
       if (slot < 0) slot = static_cast<int>(i);

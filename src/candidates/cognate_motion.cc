@@ -39,7 +39,7 @@ int orbit_element(const Linkage& base, const Linkage& member, double tolerance) 
   if (base.H == base.G) return -1;
   const mechanism::Orbit orbit = mechanism::orbit(base.unknowns());
   const mechanism::Unknowns x = member.unknowns();
-  for (int g = 0; g < 6; ++g) {
+  for (int g = 0; g < mechanism::kOrbitSize; ++g) {
     double worst = 0;
     for (std::size_t k = 0; k < 5; ++k)
       worst = std::max(worst, std::abs(x[k] - orbit[static_cast<std::size_t>(g)][k]) /

@@ -10,8 +10,9 @@ namespace sixbar::mechanism {
 
 using Complex = std::complex<double>;
 
-// The 10 unknowns of the synthesis equations, x = [C, D, F, G, H, Cb, Db, Fb, Gb, Hb] (docs/equations.md §2).
-using Unknowns = std::array<Complex, 10>;
+// The unknowns of the synthesis equations, x = [C, D, F, G, H, Cb, Db, Fb, Gb, Hb] (docs/equations.md §2).
+inline constexpr int kNumUnknowns = 10;
+using Unknowns = std::array<Complex, kNumUnknowns>;
 
 struct Linkage {
   Complex C, D, F, G, H;  // moving joints in the initial configuration, with A = 0 and B = 1

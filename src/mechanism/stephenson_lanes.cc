@@ -27,7 +27,7 @@ L broadcast(const homotopy::ComplexDD& x) {
 
 template <class S, class Groups>
 void evaluate_lanes(const S* x, const Groups& groups, S* f, S* jx, S* fdp) {
-  constexpr int n = 10;
+  constexpr int n = kNumUnknowns;
   for_each_group(groups, [&](const auto& P, int first) {
     using L = std::decay_t<decltype(P.Q)>;
     L xl[n], dx[n], dp[4];
@@ -57,7 +57,7 @@ void evaluate_stephenson_pairs(const homotopy::ComplexLanes<4>* x, const PairLan
                                homotopy::ComplexLanes<4>* fdp) {
   static_assert(2 * kPairGroups == kPositions);
   using L = homotopy::ComplexLanes<8>;
-  constexpr int n = 10;
+  constexpr int n = kNumUnknowns;
   L xl[n], dx[n], dp[4];
   for (int k = 0; k < n; ++k) xl[k] = join_lanes(x[k], x[k]);
   for (int g = 0; g < kPairGroups; ++g) {

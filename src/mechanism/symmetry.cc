@@ -49,7 +49,7 @@ Orbit orbit(const Unknowns& x) {
 }
 
 bool canonical_less(const Unknowns& a, const Unknowns& b, double tolerance) {
-  for (int k = 0; k < 10; ++k) {
+  for (int k = 0; k < kNumUnknowns; ++k) {
     const double scale = tolerance * (1 + std::abs(a[k]) + std::abs(b[k]));
     const double parts_a[2] = {a[k].real(), a[k].imag()};
     const double parts_b[2] = {b[k].real(), b[k].imag()};
@@ -63,7 +63,7 @@ bool canonical_less(const Unknowns& a, const Unknowns& b, double tolerance) {
 
 int canonical_index(const Orbit& members, double tolerance) {
   int best = 0;
-  for (int m = 1; m < 6; ++m)
+  for (int m = 1; m < kOrbitSize; ++m)
     if (canonical_less(members[m], members[best], tolerance)) best = m;
   return best;
 }
@@ -80,11 +80,11 @@ std::array<Linkage, 3> cognates(const Linkage& linkage) {
 
 bool StephensonGroupAction::orbit(const homotopy::Complex* x, homotopy::Complex* out) const {
   Unknowns u;
-  for (int k = 0; k < 10; ++k) u[k] = out[k] = x[k];
+  for (int k = 0; k < kNumUnknowns; ++k) u[k] = out[k] = x[k];
   if (u[kH] == u[kG] || u[kHb] == u[kGb]) return false;
   const Orbit members = mechanism::orbit(u);
-  for (int m = 1; m < 6; ++m)
-    for (int k = 0; k < 10; ++k) out[10 * m + k] = members[m][k];
+  for (int m = 1; m < kOrbitSize; ++m)
+    for (int k = 0; k < kNumUnknowns; ++k) out[kNumUnknowns * m + k] = members[m][k];
   return true;
 }
 

@@ -11,7 +11,10 @@
 
 namespace sixbar::mechanism {
 
-using Orbit = std::array<Unknowns, 6>;
+// The symmetry group's order: an orbit has 6 members, 60 complex numbers row-major (docs/equations.md §3).
+inline constexpr int kOrbitSize = 6;
+inline constexpr int kOrbitValues = kOrbitSize * kNumUnknowns;
+using Orbit = std::array<Unknowns, kOrbitSize>;
 
 // sigma: (C, D, F, G, H) -> (C, F, D, H, G), both halves.
 Unknowns sigma(const Unknowns& x);
@@ -42,8 +45,8 @@ std::array<Linkage, 3> cognates(const Linkage& linkage);
 // the order of orbit(). orbit() returns false where H = G in either half (lambda undefined).
 class StephensonGroupAction final : public homotopy::GroupAction {
  public:
-  int order() const override { return 6; }
-  int num_variables() const override { return 10; }
+  int order() const override { return kOrbitSize; }
+  int num_variables() const override { return kNumUnknowns; }
   bool orbit(const homotopy::Complex* x, homotopy::Complex* out) const override;
 };
 

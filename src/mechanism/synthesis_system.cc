@@ -12,7 +12,7 @@ namespace {
 
 template <class T>
 void evaluate_system(const T* x, const T* p, T* f, T* jx, T* jp) {
-  constexpr int n = 10;
+  constexpr int n = kNumUnknowns;
   if (jp) std::fill(jp, jp + n * kNumParameters, T(0.0));
   T dx[n], dp[4];
   for (int j = 1; j <= kPositions; ++j) {

@@ -24,10 +24,10 @@ constexpr int index_Sb(int j) { return 3 * kPositions + j - 1; }
 
 class SynthesisSystem final : public homotopy::System {
  public:
-  int num_variables() const override { return 10; }
+  int num_variables() const override { return kNumUnknowns; }
   int num_parameters() const override { return kNumParameters; }
   std::string name() const override { return "stephenson2_eliminated"; }
-  std::vector<int> degrees() const override { return std::vector<int>(10, 8); }
+  std::vector<int> degrees() const override { return std::vector<int>(kNumUnknowns, 8); }
 
   // F, dF/dx and dF/dp fused: one pass per equation; no allocation.
   void evaluate(const Complex* x, const Complex* p, Complex* f, Complex* jx, Complex* jp) const override;

@@ -96,7 +96,7 @@ bool on_task_space(const std::vector<Complex>& p, double tolerance) {
 
 template <class S>
 void TaskSpaceSystem::evaluate_impl(const S* x, const S* w, S* f, S* jx, S* jp) const {
-  S* p = scratch<S>(kNumParameters + kU + (jp ? 10 * kNumParameters : 0));
+  S* p = scratch<S>(kNumParameters + kU + (jp ? kNumUnknowns * kNumParameters : 0));
   S* inv = p + kNumParameters;
   to_parameters(w, p, inv);
   S* jfull = jp ? inv + kU : nullptr;
@@ -104,10 +104,10 @@ void TaskSpaceSystem::evaluate_impl(const S* x, const S* w, S* f, S* jx, S* jp) 
   if (!jp) return;
   for (int k = 0; k < kU; ++k) {
     const S du = -(p[kU + k] * inv[k]);  // d pb / du
-    for (int i = 0; i < 10; ++i) {
-      const S dpb = jfull[i + 10 * (kU + k)];
-      jp[i + 10 * k] = jfull[i + 10 * k] + dpb * du;
-      jp[i + 10 * (kU + k)] = dpb * inv[k];
+    for (int i = 0; i < kNumUnknowns; ++i) {
+      const S dpb = jfull[i + kNumUnknowns * (kU + k)];
+      jp[i + kNumUnknowns * k] = jfull[i + kNumUnknowns * k] + dpb * du;
+      jp[i + kNumUnknowns * (kU + k)] = dpb * inv[k];
     }
   }
 }

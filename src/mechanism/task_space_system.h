@@ -32,10 +32,10 @@ bool on_task_space(const std::vector<Complex>& p, double tolerance = 1e-12);
 
 class TaskSpaceSystem final : public homotopy::System {
  public:
-  int num_variables() const override { return 10; }
+  int num_variables() const override { return kNumUnknowns; }
   int num_parameters() const override { return kNumParameters; }
   std::string name() const override { return "stephenson2_eliminated_task_space"; }
-  std::vector<int> degrees() const override { return std::vector<int>(10, 8); }
+  std::vector<int> degrees() const override { return std::vector<int>(kNumUnknowns, 8); }
 
   // jp by the chain rule: dF/du_k = dF/dp_k - dF/dpb_k pb_k / u_k, dF/de_k = dF/dpb_k / u_k.
   void evaluate(const Complex* x, const Complex* w, Complex* f, Complex* jx, Complex* jp) const override;

@@ -13,7 +13,7 @@ namespace {
 
 constexpr int n = kUneliminatedSize;
 
-int private_column(int j, int k) { return 10 + 6 * (j - 1) + k; }  // k: R, Rb, T, Tb, U, Ub
+int private_column(int j, int k) { return kNumUnknowns + 6 * (j - 1) + k; }  // k: R, Rb, T, Tb, U, Ub
 
 template <class T>
 void evaluate_uneliminated(const T* y, const T* p, T* f, T* jy, T* jp) {
@@ -98,7 +98,7 @@ std::vector<Complex> lift_unknowns(const Unknowns& x, const Parameters& p) {
 
 Unknowns project_unknowns(const Complex* y) {
   Unknowns x;
-  std::copy(y, y + 10, x.begin());
+  std::copy(y, y + kNumUnknowns, x.begin());
   return x;
 }
 
@@ -110,7 +110,7 @@ bool BlockArrowSolver<Scalar>::factor(const Scalar* a) {
   using homotopy::abs2;
   for (int j = 0; j < kPositions; ++j) {
     auto& m = blocks_[j];
-    const int row0 = kRows * j, col0 = 10 + kPrivate * j;
+    const int row0 = kRows * j, col0 = kShared + kPrivate * j;
     for (int r = 0; r < kRows; ++r) {
       for (int k = 0; k < kPrivate; ++k) m[r * kCols + k] = a[(row0 + r) + n * (col0 + k)];
       for (int k = 0; k < kShared; ++k) m[r * kCols + kPrivate + k] = a[(row0 + r) + n * k];
@@ -163,7 +163,7 @@ void BlockArrowSolver<Scalar>::solve(Scalar* b) const {
       for (int c = k + 1; c < kPrivate; ++c) s -= m[k * kCols + c] * z[c];
       z[k] = s / m[k * kCols + k];
     }
-    for (int k = 0; k < kPrivate; ++k) b[10 + kPrivate * j + k] = z[k];
+    for (int k = 0; k < kPrivate; ++k) b[kShared + kPrivate * j + k] = z[k];
   }
 }
 

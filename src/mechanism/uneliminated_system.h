@@ -50,7 +50,7 @@ class BlockArrowSolver final : public homotopy::LinearSolverT<Scalar> {
   void solve(Scalar* b) const override;
 
  private:
-  static constexpr int kRows = 7, kPrivate = 6, kShared = 10, kCols = kPrivate + kShared;
+  static constexpr int kRows = 7, kPrivate = 6, kShared = kNumUnknowns, kCols = kPrivate + kShared;
   std::array<std::array<Scalar, kRows * kCols>, kPositions> blocks_;  // row-major 7 x 16, eliminated
   std::array<std::array<int, kPrivate>, kPositions> pivots_;
   homotopy::DenseLU<Scalar> schur_;

@@ -7,6 +7,9 @@
 namespace sixbar::synthesis {
 namespace {
 
+using mechanism::kNumUnknowns;
+using mechanism::kOrbitValues;
+
 using homotopy::Complex;
 
 constexpr int kCognates[] = {1, 2};  // members of mechanism::orbit(): kappa1 x, kappa2 x
@@ -21,7 +24,7 @@ CognateRescue rescue_by_cognates(const homotopy::Homotopy& final_stretch, const 
   CognateRescue out;
   out.endpoints.resize(stopped.size());
   for (auto& e : out.endpoints) e.code = homotopy::PathCode::singular;
-  std::vector<Complex> orbit(60);
+  std::vector<Complex> orbit(kOrbitValues);
   // Tracks the cognates of stopped[i] for every i in `which`, each from its start_of(i) at t = t_start
   // (t = 1: from the middle point, through the remote side too where there is one), and keeps the best.
   auto try_cognates = [&](const std::vector<std::size_t>& which, auto&& start_of, Complex t_start) {
@@ -30,7 +33,7 @@ CognateRescue rescue_by_cognates(const homotopy::Homotopy& final_stretch, const 
     for (const std::size_t i : which) {
       if (!group.orbit(start_of(i), orbit.data())) continue;
       for (const int k : kCognates) {
-        x.insert(x.end(), orbit.begin() + 10 * k, orbit.begin() + 10 * k + 10);
+        x.insert(x.end(), orbit.begin() + kNumUnknowns * k, orbit.begin() + kNumUnknowns * (k + 1));
         of.push_back(i);
       }
     }
@@ -39,7 +42,8 @@ CognateRescue rescue_by_cognates(const homotopy::Homotopy& final_stretch, const 
     const homotopy::SolveSummary pass = homotopy::track_paths(
         final_stretch, of.size(),
         [&](std::size_t j, Complex* to) {
-          std::copy(x.begin() + static_cast<std::ptrdiff_t>(10 * j), x.begin() + static_cast<std::ptrdiff_t>(10 * j + 10), to);
+          std::copy(x.begin() + static_cast<std::ptrdiff_t>(kNumUnknowns * j),
+                    x.begin() + static_cast<std::ptrdiff_t>(kNumUnknowns * (j + 1)), to);
         },
         solve, [&](const homotopy::Endpoint& e) {
           homotopy::PathResult& best = out.endpoints[of[e.path]];

@@ -18,6 +18,11 @@
 #include "mechanism/symmetry.h"
 
 namespace sixbar::synthesis {
+
+using mechanism::kNumUnknowns;
+using mechanism::kOrbitSize;
+using mechanism::kOrbitValues;
+
 namespace {
 
 constexpr const char* kKind = "generic-solution-set";
@@ -25,11 +30,11 @@ constexpr const char* kKind = "generic-solution-set";
 constexpr double kImageResidual = 1e-10;
 constexpr double kRepresentativeResidual = 1e-6;  // ... when the representative's is at most this
 
-const char* kUnknownNames[10] = {"C", "D", "F", "G", "H", "Cb", "Db", "Fb", "Gb", "Hb"};
+const char* kUnknownNames[kNumUnknowns] = {"C", "D", "F", "G", "H", "Cb", "Db", "Fb", "Gb", "Hb"};
 
 std::string parameter_name(int k) {
   static const char* groups[4] = {"Q", "S", "Qb", "Sb"};
-  return std::string(groups[k / 10]) + std::to_string(k % 10 + 1);
+  return std::string(groups[k / mechanism::kPositions]) + std::to_string(k % mechanism::kPositions + 1);
 }
 
 void write_row(std::FILE* f, const Complex* x, int count) {
@@ -98,9 +103,9 @@ void save_generic_set(const std::filesystem::path& path, const GenericSet& set) 
   homotopy::SetFile file;
   file.header = {{"kind", kKind},
                  {"system", mechanism::SynthesisSystem().name()},
-                 {"variables", 10},
-                 {"parameters", 40},
-                 {"group_order", 6},
+                 {"variables", kNumUnknowns},
+                 {"parameters", mechanism::kNumParameters},
+                 {"group_order", kOrbitSize},
                  {"orbits", set.orbits()},
                  {"solutions", set.solutions()},
                  {"status", to_string(set.status)},
@@ -145,22 +150,22 @@ GenericSet generic_set_from_file(const homotopy::SetFile& file, const std::strin
       header_field(h, "system", &nlohmann::json::is_string, "a string", where).get<std::string>();
   if (system != mechanism::SynthesisSystem().name())
     throw io::InputError(where + "solution set of another system ('" + system + "')");
-  require_header_count(h, "variables", 10, where);
-  require_header_count(h, "parameters", 40, where);
-  require_header_count(h, "group_order", 6, where);
+  require_header_count(h, "variables", kNumUnknowns, where);
+  require_header_count(h, "parameters", mechanism::kNumParameters, where);
+  require_header_count(h, "group_order", kOrbitSize, where);
   GenericSet set;
   auto p = file.complex_blocks.find("parameters");
   auto r = file.complex_blocks.find("representatives");
   if (p == file.complex_blocks.end() || r == file.complex_blocks.end())
     throw io::InputError(where + "missing the block 'parameters' or 'representatives'");
-  if (p->second.size() != 40)
+  if (p->second.size() != mechanism::kNumParameters)
     throw io::InputError(where + "block 'parameters': expected 40 values, found " + std::to_string(p->second.size()));
-  if (r->second.size() % 10 != 0)
+  if (r->second.size() % kNumUnknowns != 0)
     throw io::InputError(where + "block 'representatives': " + std::to_string(r->second.size()) +
                          " values are not whole orbits of 10 unknowns");
-  const std::size_t orbits = r->second.size() / 10;
+  const std::size_t orbits = r->second.size() / kNumUnknowns;
   require_header_count(h, "orbits", orbits, where);
-  require_header_count(h, "solutions", 6 * orbits, where);
+  require_header_count(h, "solutions", kOrbitSize * orbits, where);
   set.parameters = p->second;
   set.representatives = r->second;
   const std::string space = h.contains("parameter_space")
@@ -194,11 +199,11 @@ OrbitExpander::OrbitExpander(const std::vector<Complex>& parameters)
 int OrbitExpander::expand(const Complex* representative, Complex* out, double* residuals) const {
   auto residual_of = [&](const Complex* x) {
     mechanism::Unknowns u;
-    std::copy(x, x + 10, u.begin());
+    std::copy(x, x + kNumUnknowns, u.begin());
     return mechanism::relative_residual(u, p_);
   };
   if (!group_.orbit(representative, out)) {
-    std::copy(representative, representative + 10, out);
+    std::copy(representative, representative + kNumUnknowns, out);
     if (residuals) residuals[0] = residual_of(out);
     return 1;
   }
@@ -208,37 +213,37 @@ int OrbitExpander::expand(const Complex* representative, Complex* out, double* r
   if (residuals) residuals[0] = own;
   if (!(own <= kRepresentativeResidual)) {
     if (residuals)
-      for (int k = 1; k < 6; ++k) residuals[k] = residual_of(out + 10 * k);
-    return 6;
+      for (int k = 1; k < kOrbitSize; ++k) residuals[k] = residual_of(out + kNumUnknowns * k);
+    return kOrbitSize;
   }
   mechanism::NewtonOptions dd_newton;
   dd_newton.step_tolerance = 1e-28;
   dd_newton.max_iterations = 8;
-  homotopy::ComplexDD x_dd[10];
-  for (int k = 1; k < 6; ++k) {
-    Complex* x = out + 10 * k;
+  homotopy::ComplexDD x_dd[kNumUnknowns];
+  for (int k = 1; k < kOrbitSize; ++k) {
+    Complex* x = out + kNumUnknowns * k;
     const double before = residual_of(x);
     if (residuals) residuals[k] = before;
     if (!(before > kImageResidual)) continue;
     // Newton in double-double, kept where it converged to a smaller residual.
-    for (int j = 0; j < 10; ++j) x_dd[j] = homotopy::ComplexDD(x[j]);
+    for (int j = 0; j < kNumUnknowns; ++j) x_dd[j] = homotopy::ComplexDD(x[j]);
     if (mechanism::newton_refine(system_, p_dd_.data(), x_dd, dd_newton).code != mechanism::NewtonCode::converged)
       continue;
-    Complex refined[10];
-    for (int j = 0; j < 10; ++j) refined[j] = homotopy::to_double(x_dd[j]);
+    Complex refined[kNumUnknowns];
+    for (int j = 0; j < kNumUnknowns; ++j) refined[j] = homotopy::to_double(x_dd[j]);
     const double after = residual_of(refined);
     if (after < before) {
-      std::copy(refined, refined + 10, x);
+      std::copy(refined, refined + kNumUnknowns, x);
       if (residuals) residuals[k] = after;
     }
   }
-  return 6;
+  return kOrbitSize;
 }
 
 std::vector<Complex> expand_orbits(const GenericSet& set) {
   const OrbitExpander expander(set.parameters);
-  std::vector<Complex> out(set.solutions() * 10);
-  for (std::size_t i = 0; i < set.orbits(); ++i) expander.expand(&set.representatives[10 * i], &out[60 * i]);
+  std::vector<Complex> out(set.solutions() * kNumUnknowns);
+  for (std::size_t i = 0; i < set.orbits(); ++i) expander.expand(&set.representatives[kNumUnknowns * i], &out[kOrbitValues * i]);
   return out;
 }
 
@@ -267,20 +272,21 @@ void export_generic_set(const GenericSet& set, const std::filesystem::path& dir)
     if (std::fclose(f) != 0 || !ok) throw io::InputError(out.path(name).string() + ": write failed (disk full?)");
   };
   write("solutions.csv", [&](std::FILE* f) {
-    for (int k = 0; k < 10; ++k) std::fprintf(f, "%sre_%s,im_%s", k ? "," : "", kUnknownNames[k], kUnknownNames[k]);
+    for (int k = 0; k < kNumUnknowns; ++k) std::fprintf(f, "%sre_%s,im_%s", k ? "," : "", kUnknownNames[k], kUnknownNames[k]);
     std::fputc('\n', f);
-    for (std::size_t i = 0; i < set.solutions(); ++i) write_row(f, &all[10 * i], 10);
+    for (std::size_t i = 0; i < set.solutions(); ++i) write_row(f, &all[kNumUnknowns * i], kNumUnknowns);
   });
   write("parameters.csv", [&](std::FILE* f) {
-    for (int k = 0; k < 40; ++k)
+    for (int k = 0; k < mechanism::kNumParameters; ++k)
       std::fprintf(f, "%sre_%s,im_%s", k ? "," : "", parameter_name(k).c_str(), parameter_name(k).c_str());
     std::fputc('\n', f);
-    write_row(f, set.parameters.data(), 40);
+    write_row(f, set.parameters.data(), mechanism::kNumParameters);
   });
   write("finite_solutions", [&](std::FILE* f) {
     std::fprintf(f, "%zu\n\n", set.solutions());
     for (std::size_t i = 0; i < set.solutions(); ++i) {
-      for (int k = 0; k < 10; ++k) std::fprintf(f, "%.17e %.17e\n", all[10 * i + k].real(), all[10 * i + k].imag());
+      for (int k = 0; k < kNumUnknowns; ++k)
+        std::fprintf(f, "%.17e %.17e\n", all[kNumUnknowns * i + k].real(), all[kNumUnknowns * i + k].imag());
       std::fputc('\n', f);
     }
   });

@@ -25,19 +25,19 @@ struct GenericSet {
   // The parameters lie on the task space (mechanism/task_space_system.h): the set holds every isolated
   // nonsingular solution there, and it is tracked within the task space (derive_task_space_set).
   bool task_space = false;
-  std::vector<Complex> representatives;  // orbit representatives, row-major, orbits() x 10
+  std::vector<Complex> representatives;  // orbit representatives, row-major, orbits() x mechanism::kNumUnknowns
   GenericSetStatus status = GenericSetStatus::kNoStart;
   double estimated_orbits = 0;           // capture-recapture estimate when it was computed (0: none)
   GenericSetStatistics statistics;
 
-  std::size_t orbits() const { return representatives.size() / 10; }
-  std::size_t solutions() const { return 6 * orbits(); }
+  std::size_t orbits() const { return representatives.size() / mechanism::kNumUnknowns; }
+  std::size_t solutions() const { return mechanism::kOrbitSize * orbits(); }
   // The representatives one vector each (start points of paths, as homotopy::solve_monodromy takes them).
   std::vector<std::vector<Complex>> representative_rows() const {
     std::vector<std::vector<Complex>> rows(orbits());
     for (std::size_t i = 0; i < rows.size(); ++i)
-      rows[i].assign(representatives.begin() + static_cast<std::ptrdiff_t>(10 * i),
-                     representatives.begin() + static_cast<std::ptrdiff_t>(10 * i + 10));
+      rows[i].assign(representatives.begin() + static_cast<std::ptrdiff_t>(mechanism::kNumUnknowns * i),
+                     representatives.begin() + static_cast<std::ptrdiff_t>(mechanism::kNumUnknowns * (i + 1)));
     return rows;
   }
 };

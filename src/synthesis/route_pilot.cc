@@ -10,6 +10,8 @@
 
 namespace sixbar::synthesis {
 
+using mechanism::kNumUnknowns;
+
 namespace {
 
 // The sum of the paths' steps, each at most twice the median: the few paths that crawl near a real task
@@ -49,7 +51,7 @@ RoutePilot pilot_route(const mechanism::Parameters& task, const GenericSet& set,
   homotopy::SolveOptions solve;
   solve.threads = options.threads;
   solve.lanes = options.lanes;
-  std::vector<Complex> near(10 * pilot.paths);
+  std::vector<Complex> near(kNumUnknowns * pilot.paths);
   std::vector<std::size_t> arrived;
   std::vector<std::size_t> path_steps(pilot.paths);
   for (int k = 0; k < options.route_candidates; ++k) {
@@ -64,14 +66,14 @@ RoutePilot pilot_route(const mechanism::Parameters& task, const GenericSet& set,
     homotopy::track_paths(
         first, pilot.paths,
         [&](std::size_t i, Complex* x) {
-          const Complex* start = set.representatives.data() + 10 * stride * i;
-          std::copy(start, start + 10, x);
+          const Complex* start = set.representatives.data() + kNumUnknowns * stride * i;
+          std::copy(start, start + kNumUnknowns, x);
         },
         solve,
         [&](const homotopy::Endpoint& e) {
           path_steps[e.path] += static_cast<std::size_t>(e.result.steps + e.result.rejected_steps);
           if (!homotopy::is_success(e.result.code)) return;
-          std::copy(e.result.x.begin(), e.result.x.end(), near.begin() + static_cast<std::ptrdiff_t>(10 * e.path));
+          std::copy(e.result.x.begin(), e.result.x.end(), near.begin() + static_cast<std::ptrdiff_t>(kNumUnknowns * e.path));
           arrived.push_back(e.path);
         });
     // The final stretch as synthesize tracks it: from the best conditioned cognates, then from a
@@ -88,8 +90,8 @@ RoutePilot pilot_route(const mechanism::Parameters& task, const GenericSet& set,
       homotopy::track_paths(
           final_stretch, paths.size(),
           [&](std::size_t i, Complex* x) {
-            const Complex* start = near.data() + 10 * paths[i];
-            std::copy(start, start + 10, x);
+            const Complex* start = near.data() + kNumUnknowns * paths[i];
+            std::copy(start, start + kNumUnknowns, x);
           },
           solve,
           [&](const homotopy::Endpoint& e) {

@@ -23,12 +23,12 @@ StartPair random_start_pair(std::uint64_t seed) {
   std::normal_distribution<double> g;
   mechanism::SynthesisSystem system;
   StartPair pair;
-  pair.x.resize(10);
+  pair.x.resize(mechanism::kNumUnknowns);
   for (auto& v : pair.x) v = {g(rng), g(rng)};
   pair.parameters = random_stephenson_parameters(rng);
-  std::vector<Complex> f(10);
+  std::vector<Complex> f(mechanism::kNumUnknowns);
   std::uniform_int_distribution<int> pick(0, 2);
-  std::vector<Complex> jp(10 * mechanism::kNumParameters);
+  std::vector<Complex> jp(mechanism::kNumUnknowns * mechanism::kNumParameters);
   for (int j = 1; j <= mechanism::kPositions; ++j) {
     const auto k = static_cast<std::size_t>(mechanism::index_Sb(j));
     const auto row = static_cast<std::size_t>(j - 1);
@@ -53,7 +53,7 @@ StartPair random_start_pair(std::uint64_t seed) {
     for (int it = 0; it < 8; ++it) {
       pair.parameters[k] = sb;
       system.evaluate(pair.x.data(), pair.parameters.data(), f.data(), nullptr, jp.data());
-      sb -= f[row] / jp[row + 10 * k];
+      sb -= f[row] / jp[row + mechanism::kNumUnknowns * k];
     }
     pair.parameters[k] = sb;
   }

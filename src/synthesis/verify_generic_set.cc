@@ -13,7 +13,7 @@
 namespace sixbar::synthesis {
 namespace {
 
-constexpr int kN = 10;
+constexpr int kN = mechanism::kNumUnknowns;
 constexpr std::size_t kMaxExamples = 10;
 
 // homotopy::SolutionStore's equality: max_k |a_k - b_k| <= tolerance * max(1, |a|_inf, |b|_inf).
@@ -65,7 +65,7 @@ template <class Repeat>
 void store_orbits(const GenericSet& set, homotopy::SolutionStore& store, std::vector<std::size_t>& owner,
                   Repeat repeat) {
   const OrbitExpander expander(set.parameters);
-  Complex members[6 * kN];
+  Complex members[mechanism::kOrbitValues];
   store.reserve(set.solutions());
   owner.reserve(set.solutions());
   for (std::size_t i = 0; i < set.orbits(); ++i) {
@@ -83,7 +83,7 @@ void store_orbits(const GenericSet& set, homotopy::SolutionStore& store, std::ve
 // Orbits of `queried` none of whose members is in `store`.
 std::vector<std::size_t> unmatched_orbits(const GenericSet& queried, const homotopy::SolutionStore& store) {
   const OrbitExpander expander(queried.parameters);
-  Complex members[6 * kN];
+  Complex members[mechanism::kOrbitValues];
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < queried.orbits(); ++i) {
     const int count = expander.expand(&queried.representatives[kN * i], members);
@@ -135,13 +135,13 @@ GenericSetVerification verify_generic_set(const GenericSet& set, const VerifyOpt
 
   // Residuals, conditions and the orbits' own members, orbit by orbit (nothing of size 6N is kept but
   // the store below).
-  Complex members[6 * kN];
-  double residuals[6];
+  Complex members[mechanism::kOrbitValues];
+  double residuals[mechanism::kOrbitSize];
   for (std::size_t i = 0; i < set.orbits(); ++i) {
     const int count = expander.expand(&set.representatives[kN * i], members, residuals);
-    if (count != 6) ++v.degenerate_orbits;
+    if (count != mechanism::kOrbitSize) ++v.degenerate_orbits;
     for (int m = 0; m < count; ++m) {
-      const std::size_t index = 6 * i + static_cast<std::size_t>(m);
+      const std::size_t index = mechanism::kOrbitSize * i + static_cast<std::size_t>(m);
       mechanism::Unknowns x;
       std::copy(members + kN * m, members + kN * (m + 1), x.begin());
       double r = residuals[m];
