@@ -18,7 +18,7 @@
 #include "candidates/evaluation.h"
 #include "io/linkages_csv.h"
 #include "io/task_spec_file.h"
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "trajectory/fourier_fit.h"
 
 namespace {

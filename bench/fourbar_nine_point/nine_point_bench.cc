@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "validation/nine_point_solve.h"
+#include "support/validation/nine_point_solve.h"
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "mechanism/function_analysis.h"
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "mechanism/task_interpolant.h"
 
 namespace {

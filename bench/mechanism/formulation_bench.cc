@@ -14,7 +14,7 @@
 
 #include "homotopy/parameter_homotopy.h"
 #include "homotopy/tracker.h"
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "mechanism/synthesis_system.h"
 #include "mechanism/uneliminated_system.h"
 

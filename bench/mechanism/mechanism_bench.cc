@@ -7,7 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include "mechanism/function_analysis.h"
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "mechanism/synthesis_system.h"
 #include "mechanism/uneliminated_system.h"
 

@@ -14,7 +14,6 @@ sixbar_library(mechanism
     task_interpolant.cc
     function_analysis.cc
     newton.cc
-    planting.cc
     uneliminated_system.cc
     task_space_system.cc
   DEPS sixbar_homotopy Eigen3::Eigen)

@@ -2,7 +2,7 @@
 # Stephenson II system with its symmetry group, the generic set file, and parameter homotopies to tasks.
 sixbar_library(synthesis
   SOURCES start_pair.cc generic_set.cc generic_set_status.cc generic_set_statistics.cc synthesize.cc
-    verify_generic_set.cc planted_preimage.cc
+    verify_generic_set.cc
     task_space_set.cc
     route.cc route_pilot.cc cognate_rescue.cc cognate_choice.cc
   DEPS sixbar_mechanism sixbar_homotopy sixbar_io_base Eigen3::Eigen)

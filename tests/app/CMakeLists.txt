@@ -26,12 +26,12 @@ sixbar_test(verify_cli_test
 add_dependencies(verify_cli_test sixbar)
 sixbar_test(candidates_cli_test
   SOURCES candidates_cli_test.cc
-  DEPS sixbar_io sixbar_candidates nlohmann_json::nlohmann_json
+  DEPS sixbar_io sixbar_candidates sixbar_test_support nlohmann_json::nlohmann_json
   SLOW)
 add_dependencies(candidates_cli_test sixbar)
 sixbar_test(device_cli_test
   SOURCES device_cli_test.cc
-  DEPS sixbar_device_io sixbar_device nlohmann_json::nlohmann_json
+  DEPS sixbar_device_io sixbar_device sixbar_test_support nlohmann_json::nlohmann_json
   SLOW)
 add_dependencies(device_cli_test sixbar)
 sixbar_test(hostile_cli_test
@@ -41,6 +41,6 @@ sixbar_test(hostile_cli_test
 add_dependencies(hostile_cli_test sixbar)
 sixbar_test(design_cli_test
   SOURCES design_cli_test.cc
-  DEPS sixbar_io sixbar_device_io sixbar_mechanism nlohmann_json::nlohmann_json
+  DEPS sixbar_io sixbar_device_io sixbar_mechanism sixbar_test_support nlohmann_json::nlohmann_json
   SLOW)
 add_dependencies(design_cli_test sixbar)

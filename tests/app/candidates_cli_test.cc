@@ -11,7 +11,7 @@
 #include "io/json_file.h"
 #include "io/linkages_csv.h"
 #include "io/task_spec_file.h"
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "mechanism/symmetry.h"
 
 namespace sixbar {

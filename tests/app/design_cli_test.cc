@@ -14,7 +14,7 @@
 #include "io/functions_file.h"
 #include "io/generator_file.h"
 #include "io/stage_ledger.h"
-#include "mechanism/planting.h"
+#include "support/planting.h"
 
 namespace sixbar {
 namespace {

@@ -18,7 +18,7 @@
 #include "io/generator_file.h"
 #include "io/motion_file.h"
 #include "mechanism/function_analysis.h"
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "trajectory/joint_function_fit.h"
 
 namespace {

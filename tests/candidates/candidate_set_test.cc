@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "mechanism/symmetry.h"
 
 namespace sixbar::candidates {

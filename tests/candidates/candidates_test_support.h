@@ -8,7 +8,7 @@
 
 #include "candidates/task_selection.h"
 #include "mechanism/function_analysis.h"
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "trajectory/fourier_fit.h"
 
 namespace sixbar::candidates::testing {

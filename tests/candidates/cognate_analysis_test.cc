@@ -10,7 +10,7 @@
 #include "candidates/motion_extent.h"
 #include "candidates/rotation_series.h"
 #include "candidates_test_support.h"
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "mechanism/position_analysis.h"
 #include "mechanism/symmetry.h"
 

@@ -13,7 +13,7 @@
 #include "device/simulation.h"
 #include "mechanism/crank_turn.h"
 #include "mechanism/function_analysis.h"
-#include "mechanism/planting.h"
+#include "support/planting.h"
 
 namespace sixbar::device::testing {
 

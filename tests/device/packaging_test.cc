@@ -11,7 +11,7 @@
 #include "device_test_support.h"
 #include "mechanism/crank_turn.h"
 #include "mechanism/function_analysis.h"
-#include "mechanism/planting.h"
+#include "support/planting.h"
 
 namespace sixbar::device {
 namespace {

@@ -10,5 +10,5 @@ sixbar_test(mechanism_test
     uneliminated_system_test.cc
     task_space_system_test.cc
     tracked_turn_test.cc
-  DEPS sixbar_mechanism
+  DEPS sixbar_mechanism sixbar_test_support
   SLOW_TESTS TrackedCrankTurn.AgreesWithTheReference)

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "test_support.h"
 
 namespace sixbar::mechanism {

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "mechanism/newton.h"
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "mechanism/symmetry.h"
 #include "test_support.h"
 

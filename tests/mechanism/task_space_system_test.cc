@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "homotopy/scalar.h"
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "mechanism/task_positions.h"
 #include "test_support.h"
 

@@ -6,7 +6,7 @@
 #include <complex>
 #include <random>
 
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "mechanism/stephenson_equations.h"
 #include "mechanism/synthesis_system.h"
 

@@ -8,7 +8,7 @@
 
 #include "mechanism/crank_turn.h"
 #include "mechanism/function_analysis.h"
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "mechanism/real_configuration.h"
 #include "mechanism/sextic_family.h"
 #include "mechanism/task_interpolant.h"

@@ -3,7 +3,7 @@
 # MPI jobs at once on a 2-core machine.
 add_executable(parallel_test
   mpi_test_main.cc mpi_remote_tracking_test.cc mpi_monodromy_test.cc mpi_synthesis_test.cc)
-target_link_libraries(parallel_test PRIVATE sixbar_parallel sixbar_synthesis GTest::gtest)
+target_link_libraries(parallel_test PRIVATE sixbar_parallel sixbar_synthesis sixbar_test_support GTest::gtest)
 sixbar_configure_target(parallel_test)
 
 # As root (CI), in containers, oversubscribed, shared memory only, launched locally without ssh.

@@ -7,12 +7,12 @@
 #include <gtest/gtest.h>
 
 #include "homotopy/path_result.h"
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "mechanism/synthesis_system.h"
 #include "mpi_test_session.h"
 #include "parallel/mpi_remote_tracking.h"
 #include "synthesis/generic_set.h"
-#include "synthesis/planted_preimage.h"
+#include "support/planted_preimage.h"
 #include "synthesis/synthesize.h"
 
 namespace sixbar::parallel {

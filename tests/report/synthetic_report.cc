@@ -12,7 +12,7 @@
 #include "mechanism/crank_turn.h"
 #include "mechanism/function_analysis.h"
 #include "mechanism/linkage.h"
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "mechanism/position_analysis.h"
 #include "trajectory/joint_function_fit.h"
 

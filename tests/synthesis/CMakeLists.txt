@@ -1,20 +1,20 @@
 # Tests of src/synthesis (start pairs, the generic set and its file, synthesis from planted linkages).
 sixbar_test(synthesis_test
   SOURCES synthesis_test.cc
-  DEPS sixbar_synthesis)
+  DEPS sixbar_synthesis sixbar_test_support)
 sixbar_test(planted_preimage_test
   SOURCES planted_preimage_test.cc
-  DEPS sixbar_synthesis)
+  DEPS sixbar_synthesis sixbar_test_support)
 sixbar_test(task_space_set_test
   SOURCES task_space_set_test.cc
-  DEPS sixbar_synthesis
+  DEPS sixbar_synthesis sixbar_test_support
   SLOW_TESTS TaskSpaceSet.ClosingKeepsEveryOrbitAndAddsSolutions)
 sixbar_test(route_pilot_test
   SOURCES route_pilot_test.cc
-  DEPS sixbar_synthesis)
+  DEPS sixbar_synthesis sixbar_test_support)
 sixbar_test(cognate_rescue_test
   SOURCES cognate_rescue_test.cc
-  DEPS sixbar_synthesis)
+  DEPS sixbar_synthesis sixbar_test_support)
 sixbar_test(cognate_choice_test
   SOURCES cognate_choice_test.cc
-  DEPS sixbar_synthesis)
+  DEPS sixbar_synthesis sixbar_test_support)

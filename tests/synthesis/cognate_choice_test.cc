@@ -9,9 +9,9 @@
 
 #include "homotopy/parameter_homotopy.h"
 #include "homotopy/tracker.h"
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "mechanism/symmetry.h"
-#include "synthesis/planted_preimage.h"
+#include "support/planted_preimage.h"
 #include "synthesis/route.h"
 #include "synthesis/synthesize.h"
 #include "synthesis/tracking_space.h"

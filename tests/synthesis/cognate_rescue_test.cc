@@ -13,9 +13,9 @@
 
 #include "homotopy/parameter_homotopy.h"
 #include "homotopy/tracker.h"
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "mechanism/symmetry.h"
-#include "synthesis/planted_preimage.h"
+#include "support/planted_preimage.h"
 #include "synthesis/route.h"
 #include "synthesis/tracking_space.h"
 #include "test_support.h"

@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "mechanism/symmetry.h"
 #include "mechanism/synthesis_system.h"
-#include "synthesis/planted_preimage.h"
+#include "support/planted_preimage.h"
 #include "synthesis/start_pair.h"
 #include "synthesis/synthesize.h"
 

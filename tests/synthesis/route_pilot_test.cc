@@ -9,9 +9,9 @@
 
 #include <gtest/gtest.h>
 
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "mechanism/task_positions.h"
-#include "synthesis/planted_preimage.h"
+#include "support/planted_preimage.h"
 #include "test_support.h"
 
 namespace sixbar::synthesis {

@@ -7,11 +7,11 @@
 
 #include "homotopy/solution_store.h"
 #include "io/input_error.h"
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "mechanism/symmetry.h"
 #include "mechanism/synthesis_system.h"
 #include "synthesis/generic_set.h"
-#include "synthesis/planted_preimage.h"
+#include "support/planted_preimage.h"
 #include "synthesis/start_pair.h"
 #include "synthesis/synthesize.h"
 #include "test_support.h"

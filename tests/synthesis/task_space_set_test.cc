@@ -11,10 +11,10 @@
 #include <gtest/gtest.h>
 
 #include "homotopy/solution_store.h"
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "mechanism/task_positions.h"
 #include "mechanism/task_space_system.h"
-#include "synthesis/planted_preimage.h"
+#include "support/planted_preimage.h"
 #include "test_support.h"
 
 namespace sixbar::synthesis {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "synthesis/generic_set.h"
-#include "synthesis/planted_preimage.h"
+#include "support/planted_preimage.h"
 #include "synthesis/synthesize.h"
 #include "synthesis/task_space_set.h"
 

@@ -1,4 +1,4 @@
-#include "validation/fourbar_nine_point.h"
+#include "support/validation/fourbar_nine_point.h"
 
 #include <random>
 

@@ -1,9 +1,9 @@
-#include "validation/nine_point_solve.h"
+#include "support/validation/nine_point_solve.h"
 
 #include <gtest/gtest.h>
 
-#include "validation/fourbar_cognates.h"
-#include "validation/fourbar_nine_point.h"
+#include "support/validation/fourbar_cognates.h"
+#include "support/validation/fourbar_nine_point.h"
 
 namespace sixbar::validation {
 namespace {

@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "validation/fourbar_nine_point.h"
+#include "support/validation/fourbar_nine_point.h"
 
 namespace sixbar::validation::testing {
 

@@ -1,4 +1,4 @@
-#include "mechanism/planting.h"
+#include "support/planting.h"
 
 namespace sixbar::mechanism {
 

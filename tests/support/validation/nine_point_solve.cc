@@ -1,4 +1,4 @@
-#include "validation/nine_point_solve.h"
+#include "support/validation/nine_point_solve.h"
 
 #include <algorithm>
 #include <chrono>
@@ -8,7 +8,7 @@
 #include <Eigen/LU>
 
 #include "homotopy/solution_store.h"
-#include "validation/fourbar_cognates.h"
+#include "support/validation/fourbar_cognates.h"
 
 namespace sixbar::validation {
 

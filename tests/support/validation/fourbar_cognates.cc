@@ -1,4 +1,4 @@
-#include "validation/fourbar_cognates.h"
+#include "support/validation/fourbar_cognates.h"
 
 #include <algorithm>
 #include <cmath>

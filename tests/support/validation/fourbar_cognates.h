@@ -14,7 +14,7 @@
 // not of the unknowns alone, so a GroupAction (which must not depend on the parameters) for that form
 // has only the swap. On the eliminated form (dyads only) the whole group is parameter-free.
 #include "homotopy/group_action.h"
-#include "validation/fourbar_nine_point.h"
+#include "support/validation/fourbar_nine_point.h"
 
 namespace sixbar::validation {
 

@@ -1,6 +1,7 @@
 #pragma once
-// Planted solutions: random linkages whose crank turns fully, with the 11 task positions taken from their
-// own motion, so that the linkage is a known solution of its synthesis problem (docs/equations.md §8).
+// Planted solutions (test support, not the product): random linkages whose crank turns fully, with the 11
+// task positions taken from their own motion, so that the linkage is a known solution of its synthesis
+// problem (docs/equations.md §8).
 #include <optional>
 #include <random>
 

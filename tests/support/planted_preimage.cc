@@ -1,4 +1,4 @@
-#include "synthesis/planted_preimage.h"
+#include "support/planted_preimage.h"
 
 #include <algorithm>
 #include <limits>

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "homotopy/monodromy.h"
-#include "validation/fourbar_nine_point.h"
+#include "support/validation/fourbar_nine_point.h"
 
 namespace sixbar::validation {
 
