@@ -23,7 +23,7 @@
 #include "mechanism/symmetry.h"
 #include "mechanism/task_positions.h"
 #include "synthesis/generic_set.h"
-#include "synthesis/planted_preimage.h"
+#include "support/planted_preimage.h"
 #include "synthesis/route_pilot.h"
 #include "synthesis/synthesize.h"
 

@@ -99,7 +99,7 @@ TEST(GenericCli, TaskSpaceSetIsComputedWithoutTheCompleteSet) {
   EXPECT_FALSE(fs::exists(dir / "stephenson2-generic.sxs")) << "no complete set is computed";
   const synthesis::GenericSet set = synthesis::load_generic_set(direct);
   EXPECT_TRUE(set.task_space);
-  EXPECT_EQ(set.status, "target_reached");
+  EXPECT_EQ(set.status, synthesis::GenericSetStatus::kTargetReached);
   EXPECT_GE(set.orbits(), 20u);
   EXPECT_NE(r.output.find("orbits: " + std::to_string(set.orbits())), std::string::npos) << r.output;
   // Stopped by its budget, a run leaves its checkpoint, and --resume goes on from it.
@@ -117,7 +117,7 @@ TEST(GenericCli, TaskSpaceSetIsComputedWithoutTheCompleteSet) {
   const synthesis::GenericSet resumed = synthesis::load_generic_set(stopped);
   EXPECT_EQ(resumed.parameters, first.parameters);
   EXPECT_GT(resumed.orbits(), first.orbits());
-  EXPECT_GT(resumed.statistics["paths_tracked"].get<std::size_t>(), first.statistics["paths_tracked"].get<std::size_t>());
+  EXPECT_GT(resumed.statistics.monodromy->paths_tracked, first.statistics.monodromy->paths_tracked);
   // The same base point as a derivation with the same seed (here from a small complete set).
   r = run_sixbar("generic --threads 2 --seed 3 --quiet --target-orbits 4", cache);
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -163,7 +163,7 @@ TEST(GenericCli, TaskSpaceSetIsDerivedCachedAndUsed) {
   // the path count goes on from the interrupted run's. (From 12 orbits of the complete set the closing
   // grows towards the whole task-space set, so it does not saturate here.)
   EXPECT_TRUE(fs::exists(closing)) << r.output;
-  if (stopped.status == "budget_exhausted") {  // the hint names the custom checkpoint too
+  if (stopped.status == synthesis::GenericSetStatus::kBudgetExhausted) {  // the hint names the custom checkpoint too
     EXPECT_NE(r.output.find("--task-space --close --resume --out " + closed.string() + " --checkpoint " + closing.string()),
               std::string::npos)
         << r.output;
@@ -180,8 +180,8 @@ TEST(GenericCli, TaskSpaceSetIsDerivedCachedAndUsed) {
   EXPECT_TRUE(resumed.task_space);
   EXPECT_EQ(resumed.parameters, set.parameters);
   EXPECT_GE(resumed.orbits(), stopped.orbits());
-  EXPECT_GT(resumed.statistics["closed"]["paths_tracked"].get<std::size_t>(),
-            stopped.statistics["closed"]["paths_tracked"].get<std::size_t>());
+  ASSERT_TRUE(resumed.statistics.closing && stopped.statistics.closing);
+  EXPECT_GT(resumed.statistics.closing->paths_tracked, stopped.statistics.closing->paths_tracked);
   // A checkpoint is refused for a set at other parameters (another seed's derivation).
   const fs::path other = dir / "other.sxs";
   r = run_sixbar("generic --task-space --derive --seed 9 --threads 2 --quiet --out '" + other.string() + "'", cache);

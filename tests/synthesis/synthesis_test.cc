@@ -7,11 +7,11 @@
 
 #include "homotopy/solution_store.h"
 #include "io/input_error.h"
-#include "mechanism/planting.h"
+#include "support/planting.h"
 #include "mechanism/symmetry.h"
 #include "mechanism/synthesis_system.h"
 #include "synthesis/generic_set.h"
-#include "synthesis/planted_preimage.h"
+#include "support/planted_preimage.h"
 #include "synthesis/start_pair.h"
 #include "synthesis/synthesize.h"
 #include "test_support.h"
@@ -46,7 +46,7 @@ TEST(StartPair, SolvesTheSystemAtItsParameters) {
 
 TEST(GenericSet, MonodromyOrbitsSolveTheSystemAndAreDistinct) {
   GenericSet set = small_generic_set(12);
-  EXPECT_EQ(set.status, "target_reached");
+  EXPECT_EQ(set.status, GenericSetStatus::kTargetReached);
   ASSERT_GE(set.orbits(), 12u);
   std::vector<Complex> all = expand_orbits(set);
   homotopy::SolutionStore distinct(10, 1e-6);
