@@ -10,13 +10,13 @@
 // at the generic parameters to the set (as tests/synthesis does), so that a miss means a lost path, not
 // an incomplete set. With a partial set and no preimage, the fraction found measures the set's coverage.
 // --only C synthesizes case C alone (the cases before it are drawn, not synthesized). --max-condition X
-// sets the final stretch's TrackerOptions::max_condition (endpoints above it are singular). Each duplicate
+// sets the final stretch's TrackerOptions::precision.max_condition (endpoints above it are singular). Each duplicate
 // arrival (a finite endpoint on another path's point, before the jump pass) is listed under its case.
 // A planted linkage that is not a nonsingular solution of its own task in double precision (its refinement
 // there fails, or its condition number exceeds the final tracker's max_condition, 1e14: synthesis
 // classifies such an endpoint as singular) is redrawn, and the redraw listed under its case;
 // --keep-singular keeps it instead. --check-stall synthesizes each case once more without the final
-// trackers' stall test (TrackerOptions::stall_ratio) and prints the finite and physical solutions it
+// trackers' stall test (TrackerOptions::divergence.stall_ratio) and prints the finite and physical solutions it
 // then finds: more of them would be endpoints the stall test took for paths to infinity.
 // --route-candidates K sets SynthesisOptions::route_candidates (1: each case's own gamma, no pilot); the
 // pilot runs before the planted preimage is tracked, along the route it chose, and its seconds count.
@@ -93,7 +93,7 @@ double reference_milliseconds(const synthesis::GenericSet& set) {
                                  synthesis::SynthesisOptions().final_stretch);
   const homotopy::ParameterHomotopy first(space.system(), route.first_stretch.from, route.first_stretch.to,
                                           route.first_stretch.gamma);
-  homotopy::Tracker tracker(first, synthesis::SynthesisOptions::first_tracker_options());
+  homotopy::Tracker tracker(first, synthesis::kFirstStretchTracker);
   double best = std::numeric_limits<double>::infinity();
   for (int run = 0; run < 3; ++run) {
     const auto started = std::chrono::steady_clock::now();
@@ -184,8 +184,7 @@ int main(int argc, char** argv) {
     mechanism::Parameters task = mechanism::task_parameters(planted->tasks);
     synthesis::SynthesisOptions options;
     if (max_condition > 0)
-      options.final_tracker.max_condition = options.task_space_final_tracker.max_condition =
-          options.jump_tracker.max_condition = options.task_space_jump_tracker.max_condition = max_condition;
+      for (homotopy::TrackerOptions* t : options.final_stretch_trackers()) t->precision.max_condition = max_condition;
     options.threads = threads;
     options.lanes = lanes;
     options.seed = static_cast<std::uint64_t>(c + 1);
@@ -242,8 +241,7 @@ int main(int argc, char** argv) {
                   d.other_path, d.distance, d.condition);
     if (check_stall) {
       synthesis::SynthesisOptions unstalled = options;
-      unstalled.final_tracker.stall_ratio = unstalled.task_space_final_tracker.stall_ratio =
-          unstalled.jump_tracker.stall_ratio = unstalled.task_space_jump_tracker.stall_ratio = 0;
+      for (homotopy::TrackerOptions* t : unstalled.final_stretch_trackers()) t->divergence.stall_ratio = 0;
       const synthesis::SynthesisSummary u = synthesis::synthesize(task, set, unstalled).summary;
       const long more = static_cast<long>(u.finite_nonsingular) - static_cast<long>(s.finite_nonsingular);
       std::printf("     without the stall test: finite %zu (%+ld), physical %zu (%+ld), %.2f s\n", u.finite_nonsingular,

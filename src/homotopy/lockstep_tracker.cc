@@ -28,12 +28,13 @@ Lanes real_lanes(Vector t) { return {t, Vector{}}; }
 }  // namespace
 
 LockstepTracker::LockstepTracker(const Homotopy& h, const TrackerOptions& options)
-    : h_(h), o_(options), handoff_norm_(std::min({options.stop_norm, options.large_norm, options.divergence_test_norm})),
+    : h_(h), o_(options), handoff_norm_(std::min({options.divergence.stop_norm, options.divergence.large_norm, options.divergence.test_norm})),
       n_(h.num_variables()), lu_(n_) {
   for (auto* v : {&x_, &xp_, &k1_, &k2_, &k3_, &k4_, &dx_, &h_val_, &ht_, &ht_corrector_}) v->resize(n_);
   w2_.assign(n_, Vector{} + 1.0);
   x_dd_.resize(n_);
   h_dd_.resize(n_);
+  o_.validate();
 }
 
 void LockstepTracker::residual_in_double_double(int lane, Complex t) {
@@ -71,9 +72,9 @@ unsigned LockstepTracker::velocity(const Lanes* p, const Lanes& t, Lanes* out, u
 unsigned LockstepTracker::correct(const Lanes& t, unsigned lanes, Vector& first) {
   h_.evaluate_lanes(xp_.data(), t, h_val_.data(), lu_.matrix(), ht_corrector_.data());
   unsigned iterating = lu_.factor(lanes), converged = 0, refined = 0;
-  const bool can_refine = o_.residual_refinement_below > 0;
+  const bool can_refine = o_.corrector.residual_refinement_below > 0;
   Vector previous{};
-  for (int j = 0; j < o_.max_newton_iterations && iterating; ++j) {
+  for (int j = 0; j < o_.corrector.max_iterations && iterating; ++j) {
     const unsigned exact = iterating & (noisy_ | refined);  // residuals in double-double
     if (j > 0 && (iterating & ~exact)) h_.evaluate_lanes(xp_.data(), t, h_val_.data(), nullptr, nullptr);
     for (int l = 0; l < kLanes; ++l)
@@ -92,15 +93,15 @@ unsigned LockstepTracker::correct(const Lanes& t, unsigned lanes, Vector& first)
       }
       if (j == 0) {
         first[l] = e[l];
-        if (e[l] > o_.max_first_correction) {  // too far from the path: a jump is likely
+        if (e[l] > o_.step.max_first_correction) {  // too far from the path: a jump is likely
           iterating &= ~bit;
           continue;
         }
       } else if (e[l] > 0.25 * previous[l]) {
-        if (std::max(e[l], previous[l]) < o_.accept_noise_below) {  // at the noise floor
+        if (std::max(e[l], previous[l]) < o_.corrector.accept_noise_below) {  // at the noise floor
           converged |= bit;
           iterating &= ~bit;
-        } else if (can_refine && !((refined | noisy_) & bit) && e[l] < o_.residual_refinement_below) {
+        } else if (can_refine && !((refined | noisy_) & bit) && e[l] < o_.corrector.residual_refinement_below) {
           refined |= bit;  // round-off: one more try with exact residuals
           noisy_ |= bit;
           previous[l] = kInfinity;
@@ -109,7 +110,7 @@ unsigned LockstepTracker::correct(const Lanes& t, unsigned lanes, Vector& first)
         }
         continue;
       }
-      if (e[l] < o_.newton_tolerance) {
+      if (e[l] < o_.corrector.tolerance) {
         converged |= bit;
         iterating &= ~bit;
         continue;
@@ -126,7 +127,7 @@ void LockstepTracker::run(const Callbacks& cb) {
   double s[kLanes] = {}, step[kLanes] = {};
   int steps[kLanes] = {}, rejected[kLanes] = {}, noisy_rejected[kLanes] = {};
   std::vector<Complex> xl(n);
-  const double cap = o_.max_step;  // the segment t = 1 -> 0 has length 1
+  const double cap = o_.step.max_step;  // the segment t = 1 -> 0 has length 1
   auto take_lane = [&](int l) {
     for (int i = 0; i < n; ++i) xl[i] = x_[i].lane(l);
     return xl.data();
@@ -152,7 +153,7 @@ void LockstepTracker::run(const Callbacks& cb) {
       active |= 1u << l;
       have_k1 &= ~(1u << l);
       s[l] = 0;
-      step[l] = o_.initial_step;
+      step[l] = o_.step.initial_step;
       steps[l] = rejected[l] = noisy_rejected[l] = 0;
       noisy_ &= ~(1u << l);
     }
@@ -175,7 +176,7 @@ void LockstepTracker::run(const Callbacks& cb) {
       if (!active) continue;
     }
     for (int l = 0; l < kLanes; ++l)
-      if (has(active, l) && steps[l] + rejected[l] >= o_.max_steps) finish(l, Ending::failed, PathCode::too_many_steps);
+      if (has(active, l) && steps[l] + rejected[l] >= o_.step.max_steps) finish(l, Ending::failed, PathCode::too_many_steps);
     if (!active) continue;
     Vector t, dt, t_new;
     bool last[kLanes];
@@ -222,7 +223,7 @@ void LockstepTracker::run(const Callbacks& cb) {
           continue;
         }
         // RK4's local error is O(h^5): aim the first Newton update at predictor_target.
-        double factor = first[l] > 0 ? 0.9 * std::pow(o_.predictor_target / first[l], 0.2) : 2.0;
+        double factor = first[l] > 0 ? 0.9 * std::pow(o_.step.predictor_target / first[l], 0.2) : 2.0;
         factor = std::clamp(factor, 0.5, 2.0);
         step[l] = hs[l] * factor;
         double norm = 0;
@@ -230,12 +231,12 @@ void LockstepTracker::run(const Callbacks& cb) {
         if (std::sqrt(norm) > handoff_norm_) finish(l, Ending::handed_back);
       } else {
         ++rejected[l];
-        if (has(noisy_, l) && o_.max_noisy_rejections > 0 && ++noisy_rejected[l] > o_.max_noisy_rejections) {
+        if (has(noisy_, l) && o_.corrector.max_noisy_rejections > 0 && ++noisy_rejected[l] > o_.corrector.max_noisy_rejections) {
           finish(l, Ending::failed, PathCode::step_too_small);  // at the last accepted point
           continue;
         }
         step[l] = hs[l] * 0.5;
-        if (step[l] < o_.min_step) finish(l, Ending::failed, PathCode::step_too_small);
+        if (step[l] < o_.step.min_step) finish(l, Ending::failed, PathCode::step_too_small);
       }
     }
   }

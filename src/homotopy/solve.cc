@@ -106,7 +106,7 @@ void print_progress(std::size_t done, std::size_t total, double seconds, bool fi
   std::fflush(stderr);
 }
 
-// Where the projective total degree's deep endgame decides (TrackerOptions::deep_decision_radius).
+// Where the projective total degree's deep endgame decides (TrackerOptions::endgame.deep_decision_radius).
 constexpr double kProjectiveDecisionRadius = 1e-24;
 
 }  // namespace
@@ -128,6 +128,7 @@ int resolve_threads(int threads) {
 
 SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSolutionFn& start,
                          const SolveOptions& options, const EndpointSink& sink) {
+  options.tracker.validate();  // here, where it throws to the caller, not in a worker thread
   const auto t0 = std::chrono::steady_clock::now();
   const int n = h.num_variables();             // tracked coordinates
   const int n_target = h.num_target_variables();  // reported ones (Homotopy::finish_endpoint)
@@ -442,8 +443,8 @@ SolveSummary solve_total_degree(const System& target, const std::vector<Complex>
     // infinity at the usual decision radius; such paths are tracked once more with a deep endgame
     // (TrackerOptions::deep_*): the singular ones always, those at infinity with deep_endgame.
     SolveOptions deep = options;
-    if (!(deep.tracker.deep_decision_radius > 0)) deep.tracker.deep_decision_radius = kProjectiveDecisionRadius;
-    if (options.deep_endgame) deep.tracker.deep_at_infinity = true;
+    if (!(deep.tracker.endgame.deep_decision_radius > 0)) deep.tracker.endgame.deep_decision_radius = kProjectiveDecisionRadius;
+    if (options.deep_endgame) deep.tracker.endgame.deep_at_infinity = true;
     return track_paths(
         h, h.num_paths(), [&](std::size_t path, Complex* x) { h.start_solution(path, x); }, deep, sink);
   }

@@ -36,7 +36,7 @@ struct SolveOptions {
   std::uint64_t seed = 1;  // gamma is drawn from it
   // solve_total_degree tracks in projective space on a random patch (homotopy/projective_total_degree.h),
   // so that large finite roots are reached like small ones; false: the affine total-degree homotopy.
-  // The tests for divergence while tracking (TrackerOptions::stop_norm, divergence_test_norm, large_norm,
+  // The tests for divergence while tracking (TrackerOptions::divergence: stop_norm, test_norm, large_norm,
   // stall_ratio) judge the tracked coordinates: they are for affine homotopies (the synthesis' parameter
   // homotopies); the endgame's tests judge the affine coordinates either way.
   bool projective = true;
@@ -44,7 +44,7 @@ struct SolveOptions {
   // coefficients (homotopy/scaling.h); endpoints are reported in the original variables.
   bool scale_coefficients = true;
   // With projective: paths at infinity, not only the singular ones, are tracked once more with the deep
-  // endgame (TrackerOptions::deep_at_infinity). It reaches the roots that the homotopy approaches only
+  // endgame (TrackerOptions::endgame.deep_at_infinity). It reaches the roots that the homotopy approaches only
   // below |t| = 1e-15 (cassou: 16 of 16 instead of 6; pb601: 18 of 18 instead of 15), at the price of
   // following every path to infinity down to |t| = 1e-24 (cyclic-6: 13 s instead of 0.2 s, cyclic-7: 99 s
   // instead of 10 s), hence off by default (docs/homotopy.md, "Projective total degree and scaling").

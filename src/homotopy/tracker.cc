@@ -112,7 +112,7 @@ struct Tracker::Core {
   bool correct(S* v, S t, double& first) {
     double previous = 0;
     bool refined = false;  // the residual is evaluated in double-double (residual_refinement_below)
-    for (int j = 0; j < o.max_newton_iterations; ++j) {
+    for (int j = 0; j < o.corrector.max_iterations; ++j) {
       if (j == 0) {
         H.evaluate(v, t, h.data(), hx.data(), ht.data());
         if (!lin->factor(hx.data())) return false;
@@ -131,24 +131,24 @@ struct Tracker::Core {
       for (int i = 0; i < n; ++i) v[i] += dx[i];
       if (j == 0) {
         first = e;
-        if (e > o.max_first_correction) return false;  // too far from the path: a jump is likely
+        if (e > o.step.max_first_correction) return false;  // too far from the path: a jump is likely
       } else if (e > 0.25 * previous) {
-        if (std::max(e, previous) < o.accept_noise_below) return true;  // at the noise floor
+        if (std::max(e, previous) < o.corrector.accept_noise_below) return true;  // at the noise floor
         // Not contracting like Newton near a regular point: round-off in the residual, when the updates
         // are already tiny (then one more try with an exact residual), else a real failure.
-        if (!can_refine_residual() || refined || noisy || e >= o.residual_refinement_below) return false;
+        if (!can_refine_residual() || refined || noisy || e >= o.corrector.residual_refinement_below) return false;
         refined = noisy = true;
         previous = std::numeric_limits<double>::infinity();
         continue;
       }
-      if (e < o.newton_tolerance) return true;
+      if (e < o.corrector.tolerance) return true;
       previous = e;
     }
     return false;
   }
 
   static constexpr bool kIsDouble = std::is_same_v<S, Complex>;
-  bool can_refine_residual() const { return kIsDouble && o.residual_refinement_below > 0; }
+  bool can_refine_residual() const { return kIsDouble && o.corrector.residual_refinement_below > 0; }
 
   // h = H(v, t) evaluated in double-double and rounded (v and t are exact in it).
   void residual_in_double_double(const S* v, S t) {
@@ -166,13 +166,13 @@ struct Tracker::Core {
     const double L = std::sqrt(abs2(dT));
     t_reached = ta;
     if (L == 0) return PathCode::success;
-    const double cap = o.max_step * (cap_length > 0 ? cap_length : L);
+    const double cap = o.step.max_step * (cap_length > 0 ? cap_length : L);
     double s = 0;
     bool have_k1 = false;
     int used = 0;
     while (s < 1) {
-      if (used >= budget || steps + rejected >= o.max_steps) return PathCode::too_many_steps;
-      if (large_since >= 0 && steps + rejected - large_since >= o.large_norm_steps) return PathCode::too_many_steps;
+      if (used >= budget || steps + rejected >= o.step.max_steps) return PathCode::too_many_steps;
+      if (large_since >= 0 && steps + rejected - large_since >= o.divergence.large_norm_steps) return PathCode::too_many_steps;
       double hs = std::min(std::min(step, cap) / L, 1.0 - s);
       const bool last = s + hs >= 1.0 - 1e-12;
       if (last) hs = 1.0 - s;
@@ -211,24 +211,24 @@ struct Tracker::Core {
         for (int i = 0; i < n; ++i) k1[i] = -ht[i];  // the corrector's last Jacobian, at v up to tolerance
         lin->solve(k1.data());
         const double norm = max_abs(v);
-        if (norm > o.stop_norm) return PathCode::at_infinity;
-        if (large_since < 0 && norm > o.large_norm) large_since = steps + rejected;
-        if (before_endgame && o.stall_ratio > 0 && large_since >= 0 && steps + rejected - large_since >= stall_next) {
-          stall_next = steps + rejected - large_since + std::max(1, o.stall_window / kStallSamples);
+        if (norm > o.divergence.stop_norm) return PathCode::at_infinity;
+        if (large_since < 0 && norm > o.divergence.large_norm) large_since = steps + rejected;
+        if (before_endgame && o.divergence.stall_ratio > 0 && large_since >= 0 && steps + rejected - large_since >= stall_next) {
+          stall_next = steps + rejected - large_since + std::max(1, o.divergence.stall_window / kStallSamples);
           if (stall_test(v, t_new, norm)) return PathCode::at_infinity;
         }
-        if (before_endgame && norm > o.divergence_test_norm && divergence_test(v, t_new))
+        if (before_endgame && norm > o.divergence.test_norm && divergence_test(v, t_new))
           return PathCode::at_infinity;
         // RK4's local error is O(h^5): aim the first Newton update at predictor_target.
-        double factor = first > 0 ? 0.9 * std::pow(o.predictor_target / first, 0.2) : 2.0;
+        double factor = first > 0 ? 0.9 * std::pow(o.step.predictor_target / first, 0.2) : 2.0;
         factor = std::clamp(factor, 0.5, 2.0);
         step = hs * L * factor;
       } else {
         ++rejected;
-        if (noisy && o.max_noisy_rejections > 0 && ++noisy_rejected > o.max_noisy_rejections)
+        if (noisy && o.corrector.max_noisy_rejections > 0 && ++noisy_rejected > o.corrector.max_noisy_rejections)
           return PathCode::step_too_small;
         step = hs * L * 0.5;
-        if (step < o.min_step * path_length) return PathCode::step_too_small;
+        if (step < o.step.min_step * path_length) return PathCode::step_too_small;
       }
     }
     return PathCode::success;
@@ -240,7 +240,7 @@ struct Tracker::Core {
   // |x_i| > 1 (the scale of the weighted norm; near zero valuations swing wildly).
   bool looks_divergent(double v, double v_prev, double a2, double a2_prev, double log_ratio) const {
     const double growth = 0.5 * std::log(a2 / a2_prev) / log_ratio;
-    return v < o.valuation_infinity && growth < o.valuation_infinity && std::abs(v - v_prev) < o.valuation_stability &&
+    return v < o.endgame.valuation_infinity && growth < o.endgame.valuation_infinity && std::abs(v - v_prev) < o.endgame.valuation_stability &&
            a2 > 1.0;
   }
 
@@ -248,7 +248,7 @@ struct Tracker::Core {
   // velocity is in k1. True when the path is at infinity.
   bool divergence_test(const S* v, S t) {
     const double d = std::sqrt(abs2(t - t_target));
-    if (sample_distance > 0 && d > o.divergence_test_ratio * sample_distance) return false;
+    if (sample_distance > 0 && d > o.divergence.test_ratio * sample_distance) return false;
     const double log_ratio = sample_distance > 0 ? std::log(d / sample_distance) : 0;
     bool infinite = false;
     for (int i = 0; i < n; ++i) {
@@ -257,7 +257,7 @@ struct Tracker::Core {
       const bool diverges = sample_distance > 0 && sample_abs[i] > 0 &&
                             looks_divergent(val, sample_valuation[i], a2, sample_abs[i], log_ratio);
       sample_count[i] = diverges ? sample_count[i] + 1 : 0;
-      infinite = infinite || sample_count[i] >= o.divergence_test_samples;
+      infinite = infinite || sample_count[i] >= o.divergence.test_samples;
       sample_valuation[i] = val;
       sample_abs[i] = a2;
     }
@@ -265,7 +265,7 @@ struct Tracker::Core {
     return infinite;
   }
 
-  // The stall test (TrackerOptions::stall_ratio) at an accepted point v at t with |x|_inf = norm, whose
+  // The stall test (TrackerOptions::divergence.stall_ratio) at an accepted point v at t with |x|_inf = norm, whose
   // velocity is in k1, against the sample taken stall_window steps before (a sliding window, sampled every
   // quarter of it). True when the path is at infinity.
   bool stall_test(const S* v, S t, double norm) {
@@ -278,10 +278,10 @@ struct Tracker::Core {
     const int oldest = stall_count % kStallSamples;
     const double d0 = stall_distance[oldest], n0 = stall_norm[oldest];
     bool stalled = false;
-    if (stall_count >= kStallSamples && d < d0 && norm > n0 && norm > o.large_norm && d > o.stall_ratio * d0) {
+    if (stall_count >= kStallSamples && d < d0 && norm > n0 && norm > o.divergence.large_norm && d > o.divergence.stall_ratio * d0) {
       const double growth = std::log(norm / n0) / std::log(d / d0);
-      stalled = val < o.stall_valuation && std::abs(growth - val) < o.stall_tolerance &&
-                std::abs(stall_val[oldest] - val) < o.stall_tolerance;
+      stalled = val < o.divergence.stall_valuation && std::abs(growth - val) < o.divergence.stall_tolerance &&
+                std::abs(stall_val[oldest] - val) < o.divergence.stall_tolerance;
     }
     stall_distance[oldest] = d;
     stall_norm[oldest] = norm;
@@ -291,7 +291,7 @@ struct Tracker::Core {
   }
 
   // Newton refinement at t; true when the updates shrink quadratically below `tolerance`, or stop
-  // contracting while they and the one before are below `noise_floor` (TrackerOptions::refine_noise_below).
+  // contracting while they and the one before are below `noise_floor` (TrackerOptions::precision.refine_noise_below).
   bool newton_refine(S* v, S t, double tolerance, int max_iterations, double noise_floor = 0) {
     double previous = std::numeric_limits<double>::infinity();
     update_weights(v);
@@ -339,15 +339,15 @@ struct Tracker::Core {
   // polygon of cauchy_samples chords until v returns after c loops; the mean of the samples is x(t_end) by
   // the trapezoid rule for Cauchy's integral formula in s = (t - t_end)^(1/c).
   bool cauchy(S* v, S t_end, S D, double rel, S* out, int& c) {
-    const int m = o.cauchy_samples;
+    const int m = o.endgame.cauchy_samples;
     std::copy(v, v + n, xtry.begin());  // the starting point
     for (int i = 0; i < n; ++i) out[i] = S(0.0);
     S t_prev = t_end + S(rel) * D;
-    for (int loop = 1; loop <= o.max_cycle_number; ++loop) {
+    for (int loop = 1; loop <= o.endgame.max_cycle_number; ++loop) {
       for (int j = 1; j <= m; ++j) {
         const double angle = 2 * std::numbers::pi * static_cast<double>(j) / m;
         const S t_next = t_end + S(rel) * D * S(Complex(std::cos(angle), std::sin(angle)));
-        if (track_segment(v, t_prev, t_next, o.max_steps) != PathCode::success) return false;
+        if (track_segment(v, t_prev, t_next, o.step.max_steps) != PathCode::success) return false;
         t_prev = t_next;
         for (int i = 0; i < n; ++i) out[i] += v[i];
       }
@@ -424,22 +424,22 @@ struct Tracker::Core {
     update_weights(x.data());
     const S D = t_start - t_end;
     path_length = std::sqrt(abs2(D));
-    step = first_step > 0 ? first_step : o.initial_step * path_length;
+    step = first_step > 0 ? first_step : o.step.initial_step * path_length;
     t_reached = t_start;
     if (path_length == 0) return Outcome::finite;
-    double rel = o.endgame_start;
+    double rel = o.endgame.start;
     before_endgame = true;
-    code = track_segment(x.data(), t_start, t_end + S(rel) * D, o.max_steps);
+    code = track_segment(x.data(), t_start, t_end + S(rel) * D, o.step.max_steps);
     before_endgame = false;
     if (code == PathCode::at_infinity) return Outcome::infinite;  // past stop_norm or the valuation test
     if (code != PathCode::success) return Outcome::failed;
     bool have_previous = false, have_est = false, have_candidate = false;
     int attempts = 0;
-    const double log_ratio = std::log(o.endgame_ratio);
+    const double log_ratio = std::log(o.endgame.ratio);
     for (int i = 0; i < n; ++i) diverging[i] = 0;
     for (;;) {
       const S t = t_end + S(rel) * D;
-      if (test_max_abs() > o.max_norm) return Outcome::infinite;
+      if (test_max_abs() > o.endgame.max_norm) return Outcome::infinite;
       if (!valuations(t, t_end, valuation.data())) {
         code = PathCode::newton_failed;
         return Outcome::failed;
@@ -452,7 +452,7 @@ struct Tracker::Core {
       bool finite_looking = true, infinite = false;
       for (int i = 0; i < n; ++i) {
         const double v = valuation[i];
-        finite_looking = finite_looking && v > o.valuation_infinity;
+        finite_looking = finite_looking && v > o.endgame.valuation_infinity;
         const double a2 = test_abs2(i);
         const bool d = have_previous && abs_previous[i] > 0 &&
                        looks_divergent(v, valuation_previous[i], a2, abs_previous[i], log_ratio);
@@ -462,20 +462,20 @@ struct Tracker::Core {
         abs_previous[i] = a2;
       }
       have_previous = true;
-      const bool decide = rel <= o.endgame_decision_radius;
+      const bool decide = rel <= o.endgame.decision_radius;
       // A smooth endpoint: track straight to t_end within a small budget. Its steps are capped as on the
       // whole path, not as on this short segment: where the endgame starts at 1e-6 or 1e-12 of the path,
       // the segment's own cap (a quarter of it) cost four steps for nothing (docs/benchmarks.md, "Twelfth
       // session").
-      if (finite_looking && attempts < o.max_finish_attempts) {
+      if (finite_looking && attempts < o.endgame.max_finish_attempts) {
         ++attempts;
         std::copy(x.begin(), x.end(), xtry.begin());
         const double saved_step = step;
-        if (track_segment(xtry.data(), t, t_end, o.finish_max_steps, path_length) == PathCode::success) {
+        if (track_segment(xtry.data(), t, t_end, o.endgame.finish_max_steps, path_length) == PathCode::success) {
           double residual = 0, condition = 0;
           // Any condition passes an infinite finish_condition (refinement measures the endpoint anyway).
-          if (std::isfinite(o.finish_condition)) measure(xtry.data(), t_end, residual, condition);
-          if (condition <= o.finish_condition) {
+          if (std::isfinite(o.endgame.finish_condition)) measure(xtry.data(), t_end, residual, condition);
+          if (condition <= o.endgame.finish_condition) {
             std::copy(xtry.begin(), xtry.end(), x.begin());
             t_reached = t_end;
             return Outcome::finite;
@@ -491,7 +491,7 @@ struct Tracker::Core {
       if (decide && finite_looking) {  // a singular endpoint: Cauchy estimates until two agree
         int c = 1;
         if (cauchy(x.data(), t_end, D, rel, est.data(), c)) {
-          if (have_est && wdistance(est.data(), est_prev.data()) < o.cauchy_agreement && plausible(est.data(), t_end)) {
+          if (have_est && wdistance(est.data(), est_prev.data()) < o.endgame.cauchy_agreement && plausible(est.data(), t_end)) {
             std::copy(est.begin(), est.end(), x.begin());
             cycle = c;
             t_reached = t_end;
@@ -502,9 +502,9 @@ struct Tracker::Core {
           cycle = c;
         }
       }
-      const double next = rel * o.endgame_ratio;
-      PathCode seg = next < o.endgame_min_radius ? PathCode::step_too_small
-                                                  : track_segment(x.data(), t, t_end + S(next) * D, o.max_steps);
+      const double next = rel * o.endgame.ratio;
+      PathCode seg = next < o.endgame.min_radius ? PathCode::step_too_small
+                                                  : track_segment(x.data(), t, t_end + S(next) * D, o.step.max_steps);
       if (seg == PathCode::at_infinity) return Outcome::infinite;
       if (seg != PathCode::success) {
         if (have_est && plausible(est_prev.data(), t_end)) {  // the last Cauchy estimate is the best there is
@@ -517,7 +517,7 @@ struct Tracker::Core {
           t_reached = t_end;
           return Outcome::finite;
         }
-        if (test_max_abs() > std::sqrt(o.max_norm)) return Outcome::infinite;
+        if (test_max_abs() > std::sqrt(o.endgame.max_norm)) return Outcome::infinite;
         code = seg;
         return Outcome::failed;
       }
@@ -531,17 +531,21 @@ struct Tracker::Core {
     H.evaluate(v, t_end, h.data(), nullptr, nullptr);
     double m = 0, scale = 1;
     for (int i = 0; i < n; ++i) m = std::max(m, abs2(h[i])), scale = std::max(scale, abs2(v[i]));
-    return std::sqrt(m) < o.singular_residual * std::sqrt(scale);
+    return std::sqrt(m) < o.endgame.singular_residual * std::sqrt(scale);
   }
 };
 
 Tracker::Tracker(const Homotopy& h, TrackerOptions options)
     : homotopy_(h), options_(options), core_(std::make_unique<Core<Complex>>(h, options_)),
-      core_dd_(std::make_unique<Core<ComplexDD>>(h, options_)) {}
+      core_dd_(std::make_unique<Core<ComplexDD>>(h, options_)) {
+  options_.validate();
+}
 
 Tracker::Tracker(const Homotopy& h, TrackerOptions options, std::unique_ptr<LinearSolver> solver)
     : homotopy_(h), options_(options), core_(std::make_unique<Core<Complex>>(h, options_, std::move(solver))),
-      core_dd_(std::make_unique<Core<ComplexDD>>(h, options_)) {}
+      core_dd_(std::make_unique<Core<ComplexDD>>(h, options_)) {
+  options_.validate();
+}
 
 Tracker::~Tracker() = default;
 
@@ -552,10 +556,10 @@ PathResult Tracker::refine(const Complex* x, Complex t) {
   r.t = t;
   Core<Complex>& c = *core_;
   std::copy(x, x + n, c.xtry.begin());
-  bool converged = c.newton_refine(c.xtry.data(), t, options_.refine_tolerance, 4);
+  bool converged = c.newton_refine(c.xtry.data(), t, options_.precision.refine_tolerance, 4);
   if (converged) std::copy(c.xtry.begin(), c.xtry.end(), r.x.begin());
   c.measure(r.x.data(), t, r.residual, r.condition);
-  if (!converged || r.condition > options_.verify_condition) {
+  if (!converged || r.condition > options_.precision.verify_condition) {
     // Ill-conditioned, or a residual that vanished in double by luck (near a multiple root): Newton in
     // double-double decides, converging quadratically at a nonsingular root only (docs/equations.md §7). It starts
     // from iterative refinement (residuals in double-double, the double LU that measure left: a tenth of
@@ -563,7 +567,7 @@ PathResult Tracker::refine(const Complex* x, Complex t) {
     // update is already below the tolerance. The double LU cannot judge: at a solution on a degenerate
     // component (four barred pivots equal) its rounding reads as condition 1e13 and the refinement
     // converged there, where the double-double Jacobian is singular (docs/benchmarks.md, "Tenth session").
-    const double tolerance = 1e-3 * options_.refine_tolerance;
+    const double tolerance = 1e-3 * options_.precision.refine_tolerance;
     Core<ComplexDD>& d = *core_dd_;
     bool refined = false;
     if (std::isfinite(r.condition)) {
@@ -572,13 +576,13 @@ PathResult Tracker::refine(const Complex* x, Complex t) {
       refined = c.mixed_refine(t, tolerance, 10);
     }
     for (int i = 0; i < n; ++i) d.xtry[i] = refined ? c.v_dd[i] : ComplexDD(r.x[i]);
-    converged = d.newton_refine(d.xtry.data(), ComplexDD(t), tolerance, 6, options_.refine_noise_below);
+    converged = d.newton_refine(d.xtry.data(), ComplexDD(t), tolerance, 6, options_.precision.refine_noise_below);
     if (converged) {
       for (int i = 0; i < n; ++i) r.x[i] = to_double(d.xtry[i]);
       c.measure(r.x.data(), t, r.residual, r.condition);
     }
   }
-  r.code = converged && r.condition < options_.max_condition ? PathCode::success : PathCode::singular;
+  r.code = converged && r.condition < options_.precision.max_condition ? PathCode::success : PathCode::singular;
   return r;
 }
 
@@ -590,14 +594,14 @@ PathResult Tracker::track(const Complex* x_start, Complex t_start, Complex t_end
   const Outcome out = c.run(t_start, t_end, code);
   PathResult r = conclude(static_cast<int>(out), code, c.x.data(), c.t_reached, c.steps, c.rejected, c.cycle,
                           x_start, t_start, t_end);
-  const bool again_too = r.code == PathCode::singular || (r.code == PathCode::at_infinity && options_.deep_at_infinity);
-  if (!again_too || !(options_.deep_decision_radius > 0)) return r;
-  // Once more with the deep endgame (TrackerOptions::deep_decision_radius); the cores read options_.
+  const bool again_too = r.code == PathCode::singular || (r.code == PathCode::at_infinity && options_.endgame.deep_at_infinity);
+  if (!again_too || !(options_.endgame.deep_decision_radius > 0)) return r;
+  // Once more with the deep endgame (TrackerOptions::endgame.deep_decision_radius); the cores read options_.
   const TrackerOptions saved = options_;
-  options_.endgame_decision_radius = std::min(options_.endgame_decision_radius, options_.deep_decision_radius);
-  options_.endgame_min_radius = std::min(options_.endgame_min_radius, options_.deep_min_radius);
-  options_.min_step = std::min(options_.min_step, options_.deep_min_step);
-  options_.double_double_pass = false;  // a deep path that fails keeps its first result
+  options_.endgame.decision_radius = std::min(options_.endgame.decision_radius, options_.endgame.deep_decision_radius);
+  options_.endgame.min_radius = std::min(options_.endgame.min_radius, options_.endgame.deep_min_radius);
+  options_.step.min_step = std::min(options_.step.min_step, options_.endgame.deep_min_step);
+  options_.precision.double_double_pass = false;  // a deep path that fails keeps its first result
   std::copy(x_start, x_start + n, c.x.begin());
   code = PathCode::success;
   const Outcome deep = c.run(t_start, t_end, code);
@@ -634,9 +638,9 @@ PathResult Tracker::conclude(int outcome, PathCode code, const Complex* x, Compl
   Outcome out = static_cast<Outcome>(outcome);
   std::vector<Complex> xe(x, x + n);
   bool used_dd = false;
-  if (out == Outcome::failed && options_.double_double_pass) {
+  if (out == Outcome::failed && options_.precision.double_double_pass) {
     Core<ComplexDD>& d = *core_dd_;
-    const bool resume = options_.double_double_resume && t_reached != t_start;
+    const bool resume = options_.precision.double_double_resume && t_reached != t_start;
     const Complex* from = resume ? xe.data() : x_start;
     const Complex t_from = resume ? t_reached : t_start;
     for (int i = 0; i < n; ++i) d.x[i] = ComplexDD(from[i]);

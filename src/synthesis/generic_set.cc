@@ -50,7 +50,7 @@ homotopy::MonodromyOptions monodromy_options(const GenericSetOptions& options) {
   mono.checkpoint_seconds = options.checkpoint_seconds;
   mono.progress = options.progress;
   mono.tracker = options.tracker;
-  mono.retry_tracker.finish_condition = options.tracker.finish_condition;  // a generic target, as above
+  mono.retry_tracker.endgame.finish_condition = options.tracker.endgame.finish_condition;  // a generic target, as above
   mono.nodes = options.nodes;
   mono.edges_per_pair = options.edges_per_pair;
   mono.remote = options.remote;

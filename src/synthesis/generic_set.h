@@ -62,13 +62,13 @@ struct GenericSetOptions {
 
   static homotopy::TrackerOptions monodromy_tracker_options() {
     homotopy::TrackerOptions o;
-    o.predictor_target = 1e-3;
-    o.max_first_correction = 0.05;
-    o.endgame_start = 1e-6;
+    o.step.predictor_target = 1e-3;
+    o.step.max_first_correction = 0.05;
+    o.endgame.start = 1e-6;
     // Every endpoint at a generic point is nonsingular: accept ill-conditioned ones (up to the
     // monodromy's own limit, MonodromyOptions::max_condition) without a Cauchy endgame, which was
     // measured to turn paths into a solution of condition 7e7 into "singular" (docs/generic-set.md).
-    o.finish_condition = 1e12;
+    o.endgame.finish_condition = 1e12;
     return o;
   }
 };

@@ -41,11 +41,11 @@ PlantedPreimage planted_preimage(const mechanism::Parameters& task, const mechan
       // tracker's lack of tests for infinity, and no step budget beyond |x| = 100: a planted path
       // (condition 4e11 at its task) that stopped at the start took 115,000 such steps (about 3 s).
       const homotopy::TrackerOptions preimage = SynthesisOptions::preimage_tracker_options();
-      homotopy::TrackerOptions tight = SynthesisOptions::jump_tracker_options();
-      tight.stop_norm = preimage.stop_norm;
-      tight.stall_ratio = preimage.stall_ratio;
-      tight.large_norm = std::numeric_limits<double>::infinity();
-      tight.max_steps = 200000;
+      homotopy::TrackerOptions tight = kJumpTracker;
+      tight.divergence.stop_norm = preimage.divergence.stop_norm;
+      tight.divergence.stall_ratio = preimage.divergence.stall_ratio;
+      tight.divergence.large_norm = std::numeric_limits<double>::infinity();
+      tight.step.max_steps = 200000;
       homotopy::Tracker retry(leg, tight);
       out.preimage = retry.track(at.data());
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <stdexcept>
 
 #include "homotopy/distinct_endpoints.h"
 #include "homotopy/parameter_homotopy.h"
@@ -16,120 +17,19 @@
 
 namespace sixbar::synthesis {
 
-homotopy::TrackerOptions SynthesisOptions::first_tracker_options() {
-  // Generic parameters to a generic point of the arc: as loose as monodromy's tracking
-  // (GenericSetOptions::monodromy_tracker_options); a jump is caught as a duplicate endpoint.
-  homotopy::TrackerOptions o;
-  // Every first-stretch endpoint is nonsingular at a generic point, so a jump shows as a duplicate and is
-  // retracked (first_retry_tracker): the step control can be loose (docs/benchmarks.md).
-  o.predictor_target = 3e-3;
-  o.max_first_correction = 0.1;
-  o.newton_tolerance = 1e-6;
-  o.endgame_start = 1e-6;
-  // Every endpoint there is nonsingular: kept straight, whatever its condition (refinement checks it).
-  o.finish_condition = std::numeric_limits<double>::infinity();
-  o.double_double_resume = true;
-  // Near a real task Newton updates in double stall at the round-off of the degree-8 terms, above
-  // newton_tolerance: accept them there rather than shrink the step to nothing (docs/benchmarks.md).
-  o.accept_noise_below = 1e-7;
-  return o;
-}
-
-homotopy::TrackerOptions SynthesisOptions::first_tight_tracker_options() {
-  // The defaults with steps aimed 1000 times tighter (first_retry_tracker: 1e-4), double-double where
-  // double fails: for the few pairs of paths that the retry tracker too ended in one orbit, and the
-  // paths it failed on.
-  homotopy::TrackerOptions o;
-  o.predictor_target = 1e-7;
-  o.max_first_correction = 1e-4;
-  o.max_steps = 40000;
-  return o;
-}
-
-homotopy::TrackerOptions SynthesisOptions::careful_tracker_options() {
-  homotopy::TrackerOptions o;
-  // The loosest target that lost nothing on planted tasks (docs/benchmarks.md).
-  o.predictor_target = 1e-5;
-  o.max_first_correction = 1e-3;
-  o.endgame_start = 1e-12;  // no endgame: see the note on SynthesisOptions
-  // An endpoint tracked straight to the task is kept whatever its condition, for refinement to classify:
-  // a real task's finite endpoints (condition 1e6..1e12) would otherwise all go on to Cauchy loops.
-  o.finish_condition = std::numeric_limits<double>::infinity();
-  // Paths to badly conditioned physical solutions need thousands of steps; diverging ones stop earlier.
-  o.max_steps = 10000;
-  o.double_double_pass = false;  // the retry below retracks the few paths that need it
-  o.residual_refinement_below = 1e-6;
-  // Late and cautious enough that finite endpoints at |x| ~ 1e2 that grow for a decade are not lost.
-  o.divergence_test_norm = 100;
-  o.divergence_test_samples = 3;
-  // Past |x| = large_norm a path gets large_norm_steps more and is then counted at infinity, not retried:
-  // diverging paths crawl there, the rare finite endpoints at |x| ~ 1e3 need ~2300 (docs/benchmarks.md).
-  o.large_norm = 100;
-  o.large_norm_steps = 3000;
-  // Paths that crawl there on a power law |x| ~ |t|^-1 are ended by the stall test, which no finite
-  // endpoint trips (docs/benchmarks.md).
-  o.stall_ratio = 0.5;
-  o.stall_window = 200;
-  o.stop_norm = 1e4;  // at infinity at once
-  return o;
-}
-
-homotopy::TrackerOptions SynthesisOptions::task_space_tracker_options() {
-  // From a task-space set nearly every path ends finite, some far out: the tests for infinity start only
-  // at |x| = 1e6 (docs/benchmarks.md).
-  homotopy::TrackerOptions o = careful_tracker_options();
-  o.stop_norm = 1e8;
-  o.divergence_test_norm = 1e6;
-  o.large_norm = 1e6;
-  // The loosest corrector that kept the planted linkages and (but for one orbit) the finite ones.
-  o.newton_tolerance = 1e-7;
-  // A path whose chord iteration keeps failing on a noisy double Jacobian ends finite only in the
-  // double-double retry: send it there after 100 such rejections instead of crawling (docs/benchmarks.md).
-  o.max_noisy_rejections = 100;
-  return o;
-}
-
-homotopy::TrackerOptions SynthesisOptions::task_space_quick_tracker_options() {
-  // The task-space final tracker with steps aimed 30 times looser. Nothing it does not end finite is lost:
-  // such a path is tracked again with task_space_final_tracker, and a jump onto a finite track ends on
-  // another path's point, a duplicate that the jump pass retracks (docs/benchmarks.md).
-  homotopy::TrackerOptions o = task_space_tracker_options();
-  o.predictor_target = 3e-4;
-  o.max_first_correction = 3e-2;
-  return o;
-}
-
-homotopy::TrackerOptions SynthesisOptions::jump_tracker_options() {
-  // The careful tracker with steps aimed 100 times tighter (about 2.5 times the steps) and a budget to
-  // match, in double-double where double fails: for the few paths that jumped.
-  homotopy::TrackerOptions o = careful_tracker_options();
-  o.predictor_target = 1e-7;
-  o.max_first_correction = 1e-4;
-  o.max_steps = 40000;
-  o.large_norm_steps = 8000;
-  o.double_double_pass = true;
-  return o;
-}
-
-homotopy::TrackerOptions SynthesisOptions::task_space_jump_tracker_options() {
-  homotopy::TrackerOptions o = jump_tracker_options();
-  const homotopy::TrackerOptions final_tracker = task_space_tracker_options();
-  o.stop_norm = final_tracker.stop_norm;
-  o.large_norm = final_tracker.large_norm;
-  o.divergence_test_norm = final_tracker.divergence_test_norm;
-  return o;
-}
-
-homotopy::TrackerOptions SynthesisOptions::preimage_tracker_options() {
-  homotopy::TrackerOptions o = careful_tracker_options();
-  o.double_double_pass = true;
-  o.max_steps = 20000;
-  o.stop_norm = std::numeric_limits<double>::infinity();
-  o.stall_ratio = 0;
-  return o;
+void SynthesisOptions::validate() const {
+  for (const homotopy::TrackerOptions* t : {&tracker, &first_retry_tracker, &first_tight_tracker, &final_tracker,
+                                            &task_space_final_tracker, &task_space_quick_tracker, &jump_tracker,
+                                            &task_space_jump_tracker})
+    t->validate();
+  if (!(final_stretch > 0 && final_stretch < 1))
+    throw std::invalid_argument("SynthesisOptions: final_stretch must lie in (0, 1)");
+  if (retry_max_steps < 1 || task_space_retry_max_steps < 1)
+    throw std::invalid_argument("SynthesisOptions: the retries' step budgets must be positive");
 }
 
 SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& generic, const SynthesisOptions& options) {
+  options.validate();
   const auto started = std::chrono::steady_clock::now();
   const TrackingSpace space(generic);
   const bool task_space = generic.task_space;
@@ -358,10 +258,10 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   // below large_norm (retried; if the retries too stop short, failed, or singular close to the task).
   enum class Stopped { diverged, singular_point, short_of_task };
   auto classify_stopped = [&](const homotopy::PathResult& r) {
-    if (r.code == homotopy::PathCode::at_infinity || norm_of(r.x) > final_tracker.stop_norm)
+    if (r.code == homotopy::PathCode::at_infinity || norm_of(r.x) > final_tracker.divergence.stop_norm)
       return Stopped::diverged;
     if (r.code == homotopy::PathCode::singular) return Stopped::singular_point;
-    if (norm_of(r.x) > final_tracker.large_norm) return Stopped::diverged;  // out of steps, growing
+    if (norm_of(r.x) > final_tracker.divergence.large_norm) return Stopped::diverged;  // out of steps, growing
     return Stopped::short_of_task;
   };
   // Counts a path that stopped short of the task for good: without an endgame, one that stops close to
@@ -433,9 +333,9 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   // retracked the whole stretch: its path stopped at t = 2e-12 short of it in double, and from there the
   // double-double pass reaches it in 100 steps); a path that does not end finite so is retracked once
   // more over the whole stretch (that found a finite endpoint the resumed path missed, of 40,000 paths).
-  solve.tracker.double_double_pass = true;
-  solve.tracker.double_double_resume = true;
-  solve.tracker.max_steps = task_space ? options.task_space_retry_max_steps : options.retry_max_steps;
+  solve.tracker.precision.double_double_pass = true;
+  solve.tracker.precision.double_double_resume = true;
+  solve.tracker.step.max_steps = task_space ? options.task_space_retry_max_steps : options.retry_max_steps;
   solve.start_time = [&](std::size_t i) { return retry_t[i]; };
   std::vector<std::size_t> again;  // indices into retry
   std::vector<homotopy::PathResult> resumed(retry.size());
@@ -474,12 +374,12 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   stopped.reserve(unresolved.size());
   for (const Unresolved& u : unresolved) stopped.push_back(u.stopped);
   homotopy::TrackerOptions from_middle = final_tracker;
-  from_middle.double_double_pass = true;
-  from_middle.double_double_resume = true;
+  from_middle.precision.double_double_pass = true;
+  from_middle.precision.double_double_resume = true;
   // From a task-space set, a path at infinity may have passed the stop norm in mid-arc, in every member
   // of its orbit, and come back to a finite endpoint: the cognates go on past it, and the tests for
   // infinity (valuation, stall, the large-norm budget) end the ones that diverge.
-  if (task_space) from_middle.stop_norm = std::numeric_limits<double>::infinity();
+  if (task_space) from_middle.divergence.stop_norm = std::numeric_limits<double>::infinity();
   const CognateRescue rescue = rescue_by_cognates(
       final_stretch, stopped, [&](std::size_t path) { return near.data() + 10 * path; }, solve, solve.tracker, from_middle);
   for (std::size_t u = 0; u < unresolved.size(); ++u) {

@@ -4,6 +4,7 @@
 // commute with the homotopy, docs/equations.md §3), then the physical solutions (xb = conj(x)) as linkages. From
 // a task-space set (GenericSet::task_space, synthesis/task_space_set.h) the homotopy runs within the task
 // space (synthesis/tracking_space.h, synthesis/route.h) and nearly every path ends finite.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -11,18 +12,12 @@
 #include "mechanism/linkage.h"
 #include "mechanism/synthesis_system.h"
 #include "synthesis/generic_set.h"
+#include "synthesis/tracker_presets.h"
 
 namespace sixbar::synthesis {
 
-// The path is tracked in two stretches of one gamma arc: from the generic parameters to a generic point
-// near the task with loose step control (as monodromy: a path that jumps there lands on another path's
-// point, and such duplicates are retracked with the tracker's defaults), then the final stretch with no
-// endgame. The physical solutions of a real task are badly conditioned (condition numbers 1e8 to 1e12 are
-// typical), and a Cauchy endgame circling t = 0 there mixes nearby paths; tracking straight in, then
-// double-double refinement, keeps them (measured on planted linkages, tests/synthesis and
-// bench/synthesis/planted_synthesis_bench). Most final-stretch paths diverge: the tracker's valuation test
-// while tracking and its stop norm end them early, and round-off near the task (degree-8 terms) is handled
-// by residuals in double-double instead of retracking whole paths in it (docs/benchmarks.md).
+// The trackers are the presets of synthesis/tracker_presets.h; a caller that changes one setting in all the
+// trackers of a stretch does so through first_stretch_trackers() / final_stretch_trackers().
 struct SynthesisOptions {
   int threads = 0;
   int lanes = 4;  // paths side by side on each thread (homotopy::SolveOptions::lanes)
@@ -41,28 +36,25 @@ struct SynthesisOptions {
   double duplicate_tolerance = 1e-7;   // relative, distinct finite solutions
   double final_stretch = 0.05;         // the last fraction of the arc (in t) tracked with `final_tracker`
   int retry_max_steps = 3000;          // per pass, in the retry (double, then double-double) of a stopped path
-  homotopy::TrackerOptions tracker = first_tracker_options();  // the first stretch
-  homotopy::TrackerOptions first_retry_tracker;                // first-stretch failures and duplicates
-  // First-stretch paths that the retry tracker too ended in one orbit, or failed on.
-  homotopy::TrackerOptions first_tight_tracker = first_tight_tracker_options();
+  homotopy::TrackerOptions tracker = kFirstStretchTracker;              // the first stretch
+  homotopy::TrackerOptions first_retry_tracker = kFirstRetryTracker;    // first-stretch failures and duplicates
+  homotopy::TrackerOptions first_tight_tracker = kFirstTightTracker;    // what the retry tracker left colliding
   // The final stretch. A path that ends beyond its stop_norm (|x|_inf, |AB| = 1), or runs out of steps
-  // beyond its large_norm, is counted at infinity, not retried (careful_tracker_options).
-  homotopy::TrackerOptions final_tracker = careful_tracker_options();
-  // The final stretch from a task-space set (GenericSet::task_space), whose paths nearly all end finite:
-  // the tests for infinity only beyond |x| = 1e6. Its retries of paths that stopped short get
-  // task_space_retry_max_steps steps per pass (its double-double pass resumes where double stopped):
-  // badly conditioned planted linkages need more than the complete set's 3000 (docs/benchmarks.md).
-  homotopy::TrackerOptions task_space_final_tracker = task_space_tracker_options();
+  // beyond its large_norm, is counted at infinity, not retried.
+  homotopy::TrackerOptions final_tracker = kFinalStretchTracker;
+  // The final stretch from a task-space set (GenericSet::task_space), whose paths nearly all end finite.
+  // Its retries of paths that stopped short get task_space_retry_max_steps steps per pass (its
+  // double-double pass resumes where double stopped): badly conditioned planted linkages need more than
+  // the complete set's 3000 (docs/benchmarks.md).
+  homotopy::TrackerOptions task_space_final_tracker = kTaskSpaceFinalTracker;
   // The quick first pass over the final stretch from a task-space set; the paths it does not end finite
-  // are tracked again with task_space_final_tracker (a path that jumped onto a track to infinity or to a
-  // singular point ends there too, and only a duplicate finite endpoint would show it).
-  homotopy::TrackerOptions task_space_quick_tracker = task_space_quick_tracker_options();
+  // are tracked again with task_space_final_tracker.
+  homotopy::TrackerOptions task_space_quick_tracker = kTaskSpaceQuickTracker;
   int task_space_retry_max_steps = 30000;
   // Both paths of every duplicate (two paths that ended in one orbit) are tracked over the final stretch
-  // once more with this.
-  homotopy::TrackerOptions jump_tracker = jump_tracker_options();
-  // The same from a task-space set: it tells finite from infinite as task_space_final_tracker does.
-  homotopy::TrackerOptions task_space_jump_tracker = task_space_jump_tracker_options();
+  // once more with this (from a task-space set, with task_space_jump_tracker).
+  homotopy::TrackerOptions jump_tracker = kJumpTracker;
+  homotopy::TrackerOptions task_space_jump_tracker = kTaskSpaceJumpTracker;
   // Start each final-stretch path from the cognate of smallest condition number at the middle point
   // (synthesis/cognate_choice.h); false: from the member the set stores (the same orbits, more steps).
   bool best_conditioned_start = true;
@@ -72,17 +64,18 @@ struct SynthesisOptions {
   // not owned. The result is the same with or without it.
   homotopy::RemoteTracking* remote = nullptr;
 
-  static homotopy::TrackerOptions first_tracker_options();
-  static homotopy::TrackerOptions first_tight_tracker_options();
-  static homotopy::TrackerOptions careful_tracker_options();
-  static homotopy::TrackerOptions jump_tracker_options();
-  static homotopy::TrackerOptions task_space_tracker_options();
-  static homotopy::TrackerOptions task_space_jump_tracker_options();
-  static homotopy::TrackerOptions task_space_quick_tracker_options();
-  // From a task back to the generic parameters (synthesis::planted_preimage): the careful tracker with its
-  // double-double pass and 20,000 steps, and without the tests for paths to infinity (a generic target
-  // has no endpoint there).
-  static homotopy::TrackerOptions preimage_tracker_options();
+  // The trackers of each stretch, to change one setting in all of them.
+  std::array<homotopy::TrackerOptions*, 3> first_stretch_trackers() {
+    return {&tracker, &first_retry_tracker, &first_tight_tracker};
+  }
+  std::array<homotopy::TrackerOptions*, 5> final_stretch_trackers() {
+    return {&final_tracker, &task_space_final_tracker, &task_space_quick_tracker, &jump_tracker,
+            &task_space_jump_tracker};
+  }
+  // Throws std::invalid_argument for a tracker or a count out of range (homotopy::TrackerOptions::validate).
+  void validate() const;
+  // From a task back to the generic parameters (synthesis::planted_preimage): kPreimageTracker.
+  static homotopy::TrackerOptions preimage_tracker_options() { return kPreimageTracker; }
 };
 
 struct SynthesisSummary {

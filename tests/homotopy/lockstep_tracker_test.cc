@@ -129,7 +129,7 @@ TEST(LockstepTracker, APathThatCannotBeTrackedStopsInItsOwnLane) {
   const testing::Katsura system(4);
   const TotalDegreeHomotopy h(system, {}, gamma_from_seed(5));
   TrackerOptions options;
-  options.min_step = 1e-6;
+  options.step.min_step = 1e-6;
   const std::size_t paths = h.num_paths();
   const std::size_t off = 5;
   const LaneRun run = lockstep_run(h, options, paths, [&](std::size_t p, Complex* x) { h.start_solution(p, x); }, off);
@@ -140,7 +140,7 @@ TEST(LockstepTracker, APathThatCannotBeTrackedStopsInItsOwnLane) {
       EXPECT_EQ(run.code[p], PathCode::step_too_small);
       EXPECT_GT(run.rejected[p], 10);
       TrackerOptions double_only = options;
-      double_only.double_double_pass = false;
+      double_only.precision.double_double_pass = false;
       Tracker plain(h, double_only);
       std::vector<C> start(5);
       h.start_solution(p, start.data());
@@ -163,7 +163,7 @@ TEST(LockstepTracker, HandsBackPathsPastTheNormOfTheTestsForInfinity) {
   const testing::Katsura system(5);
   const TotalDegreeHomotopy h(system, {}, gamma_from_seed(3));
   TrackerOptions options;
-  options.large_norm = 1.5;
+  options.divergence.large_norm = 1.5;
   const std::size_t paths = h.num_paths();
   const LaneRun run = lockstep_run(h, options, paths, [&](std::size_t p, Complex* x) { h.start_solution(p, x); });
   Tracker tracker(h, TrackerOptions{});
@@ -197,10 +197,10 @@ TEST(LockstepTracker, RoundOffIsMetWithResidualsInDoubleDouble) {
   const testing::NoisyQuadratic system(1e13);
   const TotalDegreeHomotopy h(system, {}, gamma_from_seed(2));
   TrackerOptions plain;
-  plain.double_double_pass = false;
-  plain.min_step = 1e-9;
+  plain.precision.double_double_pass = false;
+  plain.step.min_step = 1e-9;
   TrackerOptions refined = plain;
-  refined.residual_refinement_below = 1e-4;
+  refined.corrector.residual_refinement_below = 1e-4;
   auto start = [&](std::size_t p, Complex* x) { h.start_solution(p, x); };
   const LaneRun without = lockstep_run(h, plain, 2, start), with = lockstep_run(h, refined, 2, start);
   Tracker tracker(h, refined);

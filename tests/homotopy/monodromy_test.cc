@@ -56,7 +56,7 @@ TEST(Monodromy, StartPairEstimateOfTheTotalIsUnbiasedMidway) {
   options.estimate_seconds = 1e-3;  // probe whenever no probe is out
   options.estimate_sample = 60;
   options.target_probe_returns = 120;  // two batches of probes, however the threads interleave
-  options.tracker.max_first_correction = 1e-3;  // roots are 0.026 apart on the unit circle
+  options.tracker.step.max_first_correction = 1e-3;  // roots are 0.026 apart on the unit circle
   options.random_start_pair = [&](std::mt19937_64& rng, std::vector<Complex>& x, std::vector<Complex>& q) {
     std::uniform_real_distribution<double> angle(-3.14159, 3.14159);
     std::normal_distribution<double> g;

@@ -83,10 +83,10 @@ int infinite_steps(const Collected& c) {
 SolveOptions late_with_large_norm(int budget) {
   SolveOptions o;
   o.projective = false;  // the tests for divergence while tracking judge affine coordinates
-  o.tracker.endgame_start = 1e-8;
-  o.tracker.double_double_pass = false;
-  o.tracker.large_norm = 10;
-  o.tracker.large_norm_steps = budget;
+  o.tracker.endgame.start = 1e-8;
+  o.tracker.precision.double_double_pass = false;
+  o.tracker.divergence.large_norm = 10;
+  o.tracker.divergence.large_norm_steps = budget;
   return o;
 }
 
@@ -436,7 +436,7 @@ TEST(ParameterHomotopy, StructuredSolverHookIsUsedAndGivesTheSameEndpoints) {
 TEST(Tracker, DoubleDoublePassRescuesPathsThatFailInDouble) {
   const NoisyQuadratic f(1e13);
   SolveOptions no_dd;
-  no_dd.tracker.double_double_pass = false;
+  no_dd.tracker.precision.double_double_pass = false;
   const Collected without = solve_all(f, {}, no_dd);
   EXPECT_EQ(without.summary.nonsingular_finite, 0u);
   EXPECT_EQ(without.summary.failed, 2u);
@@ -461,7 +461,7 @@ TEST(Tracker, RefinementAcceptsNonsingularRootsAtItsNoiseFloor) {
     SolveOptions floor, no_floor;
     floor.seed = no_floor.seed = seed;
     floor.projective = no_floor.projective = false;  // the noise is injected into the affine residual
-    no_floor.tracker.refine_noise_below = 0;
+    no_floor.tracker.precision.refine_noise_below = 0;
     const Collected with = solve_all(f, {}, floor), without = solve_all(f, {}, no_floor);
     kept += with.summary.nonsingular_finite;
     kept_without += without.summary.nonsingular_finite;
@@ -483,11 +483,11 @@ TEST(Tracker, RefinementAcceptsNonsingularRootsAtItsNoiseFloor) {
 TEST(Tracker, ResidualRefinementTracksThroughRoundOffInDouble) {
   const NoisyQuadratic f(1e9);
   SolveOptions plain;
-  plain.tracker.double_double_pass = false;
+  plain.tracker.precision.double_double_pass = false;
   const Collected without = solve_all(f, {}, plain);
   EXPECT_EQ(without.summary.nonsingular_finite, 0u);
   SolveOptions refined = plain;
-  refined.tracker.residual_refinement_below = 1e-4;
+  refined.tracker.corrector.residual_refinement_below = 1e-4;
   const Collected with = solve_all(f, {}, refined);
   EXPECT_EQ(with.summary.nonsingular_finite, 2u);
   EXPECT_EQ(with.summary.double_double, 0u);
@@ -503,8 +503,8 @@ TEST(Tracker, ResidualRefinementTracksThroughRoundOffInDouble) {
 TEST(Tracker, CorrectorAcceptsPointsAtTheNoiseFloor) {
   const NoisyQuadratic f(1e9);
   SolveOptions accepting;
-  accepting.tracker.double_double_pass = false;
-  accepting.tracker.accept_noise_below = 1e-5;
+  accepting.tracker.precision.double_double_pass = false;
+  accepting.tracker.corrector.accept_noise_below = 1e-5;
   const Collected with = solve_all(f, {}, accepting);
   EXPECT_EQ(with.summary.nonsingular_finite, 2u);
   EXPECT_EQ(with.summary.double_double, 0u);
@@ -513,7 +513,7 @@ TEST(Tracker, CorrectorAcceptsPointsAtTheNoiseFloor) {
     EXPECT_LT(std::abs(e.result.x[0] - root), 1e-12);
   }
   SolveOptions too_low = accepting;
-  too_low.tracker.accept_noise_below = 1e-12;
+  too_low.tracker.corrector.accept_noise_below = 1e-12;
   EXPECT_EQ(solve_all(f, {}, too_low).summary.nonsingular_finite, 0u);
 }
 
@@ -524,10 +524,10 @@ TEST(Tracker, CorrectorAcceptsPointsAtTheNoiseFloor) {
 TEST(Tracker, NoisyRejectionLimitHandsAPathToDoubleDouble) {
   const NoisyQuadratic f(1e9, 1e6);
   SolveOptions crawl;
-  crawl.tracker.residual_refinement_below = 1e-4;
-  crawl.tracker.double_double_resume = true;
+  crawl.tracker.corrector.residual_refinement_below = 1e-4;
+  crawl.tracker.precision.double_double_resume = true;
   SolveOptions limited = crawl;
-  limited.tracker.max_noisy_rejections = 5;
+  limited.tracker.corrector.max_noisy_rejections = 5;
   const Collected without = solve_all(f, {}, crawl), with = solve_all(f, {}, limited);
   ASSERT_EQ(with.summary.nonsingular_finite, 2u);
   int steps_without = 0, steps_with = 0;
@@ -547,14 +547,14 @@ TEST(Tracker, DivergenceTestWhileTrackingStopsDivergingPathsAndKeepsTheFiniteOne
   const OneFiniteThreeAtInfinity f;
   SolveOptions late;
   late.projective = false;  // the tests for divergence while tracking judge affine coordinates
-  late.tracker.endgame_start = 1e-8;  // the endgame's own valuation test comes late
+  late.tracker.endgame.start = 1e-8;  // the endgame's own valuation test comes late
   const Collected reference = solve_all(f, {}, late);
   SolveOptions early = late;
-  early.tracker.divergence_test_norm = 10;
-  early.tracker.divergence_test_samples = 2;
+  early.tracker.divergence.test_norm = 10;
+  early.tracker.divergence.test_samples = 2;
   const Collected tested = solve_all(f, {}, early);
   SolveOptions capped = late;
-  capped.tracker.stop_norm = 1e3;
+  capped.tracker.divergence.stop_norm = 1e3;
   const Collected stopped = solve_all(f, {}, capped);
   for (const Collected* c : {&reference, &tested, &stopped}) {
     EXPECT_EQ(c->summary.at_infinity, 3u);
@@ -588,7 +588,7 @@ TEST(Tracker, LargeNormBudgetStopsDivergingPathsAndKeepsTheFiniteOne) {
   EXPECT_EQ(budgeted, 3);
   // Without the budget the same paths run into the endgame (more steps) and are at infinity there.
   SolveOptions unbudgeted = late;
-  unbudgeted.tracker.large_norm = std::numeric_limits<double>::infinity();
+  unbudgeted.tracker.divergence.large_norm = std::numeric_limits<double>::infinity();
   const Collected u = solve_all(f, {}, unbudgeted);
   EXPECT_EQ(u.summary.at_infinity, 3u);
 }
@@ -603,11 +603,11 @@ TEST(Tracker, StallTestStopsPathsGrowingLikeAPowerAndKeepsTheFiniteOne) {
   const SolveOptions late = late_with_large_norm(100000);
   const Collected reference = solve_all(f, {}, late);
   SolveOptions stall = late;
-  stall.tracker.stall_ratio = 0.01;
-  stall.tracker.stall_window = 4;
+  stall.tracker.divergence.stall_ratio = 0.01;
+  stall.tracker.divergence.stall_window = 4;
   const Collected stalled = solve_all(f, {}, stall);
   SolveOptions steep = stall;
-  steep.tracker.stall_valuation = -5;
+  steep.tracker.divergence.stall_valuation = -5;
   const Collected not_stalled = solve_all(f, {}, steep);
   for (const Collected* c : {&reference, &stalled, &not_stalled}) {
     EXPECT_EQ(c->summary.at_infinity, 3u);

@@ -32,8 +32,8 @@ TEST(CognateChoice, PicksTheCognateOfSmallestConditionNumber) {
   // The set's orbits carried to the middle point, each in all three cognates.
   const homotopy::ParameterHomotopy first(space.system(), route.first_stretch.from, route.first_stretch.to,
                                           route.first_stretch.gamma);
-  homotopy::Tracker tracker(first, SynthesisOptions::first_tight_tracker_options());
-  homotopy::Tracker refine(final_stretch, SynthesisOptions::careful_tracker_options());
+  homotopy::Tracker tracker(first, kFirstTightTracker);
+  homotopy::Tracker refine(final_stretch, kFinalStretchTracker);
   const mechanism::StephensonGroupAction group;
   std::vector<Complex> points;
   std::vector<std::size_t> which;

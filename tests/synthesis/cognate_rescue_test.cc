@@ -59,7 +59,7 @@ PlantedOrbit planted_orbit() {
   const TrackingSpace space(o.set);
   const homotopy::ParameterHomotopy final_stretch(space.system(), route.final_stretch.from, route.final_stretch.to,
                                                   route.final_stretch.gamma);
-  homotopy::Tracker refine(final_stretch, SynthesisOptions::careful_tracker_options());
+  homotopy::Tracker refine(final_stretch, kFinalStretchTracker);
   for (int k = 0; k < 6; ++k) {
     const homotopy::PathResult r = refine.refine(o.members.data() + 10 * k, 0.0);
     EXPECT_TRUE(homotopy::is_success(r.code)) << "member " << k;
@@ -113,8 +113,8 @@ TEST(CognateRescue, RefinesTheCognatesOfASingularEndpointAtTheTask) {
   ASSERT_GT(o.condition[o.worst], 4 * o.condition[o.best]);
   FinalStretch f(o);
   // Between the two: the worst member is singular at the task, its best conditioned cognate is not.
-  homotopy::TrackerOptions at_task = SynthesisOptions::careful_tracker_options();
-  at_task.max_condition = std::sqrt(o.condition[o.worst] * o.condition[o.best]);
+  homotopy::TrackerOptions at_task = kFinalStretchTracker;
+  at_task.precision.max_condition = std::sqrt(o.condition[o.worst] * o.condition[o.best]);
   homotopy::Tracker refine(f.homotopy, at_task);
   StoppedPath stopped{7, refine.refine(o.members.data() + 10 * o.worst, 0.0)};
   ASSERT_EQ(stopped.result.code, homotopy::PathCode::singular);
@@ -142,7 +142,7 @@ TEST(CognateRescue, TracksTheCognatesFromTheMiddlePointOfAPathThatStoppedShort) 
   stopped.result.x = f.middle;
   stopped.result.t = 0.3;
   stopped.result.code = homotopy::PathCode::step_too_small;
-  const homotopy::TrackerOptions careful = SynthesisOptions::careful_tracker_options();
+  const homotopy::TrackerOptions careful = kFinalStretchTracker;
   const CognateRescue rescue = rescue_by_cognates(
       f.homotopy, {stopped}, [&](std::size_t) { return f.middle.data(); }, two_threads(), careful, careful);
   const homotopy::PathResult& e = rescue.endpoints.at(0);
@@ -156,8 +156,8 @@ TEST(CognateRescue, TracksTheCognatesFromTheMiddlePointOfAPathThatStoppedShort) 
 TEST(CognateRescue, LeavesAnOrbitThatIsSingularInEveryCognate) {
   const PlantedOrbit o = planted_orbit();
   FinalStretch f(o);
-  homotopy::TrackerOptions strict = SynthesisOptions::careful_tracker_options();
-  strict.max_condition = 0.5 * *std::min_element(o.condition.begin(), o.condition.end());
+  homotopy::TrackerOptions strict = kFinalStretchTracker;
+  strict.precision.max_condition = 0.5 * *std::min_element(o.condition.begin(), o.condition.end());
   homotopy::Tracker refine(f.homotopy, strict);
   const StoppedPath stopped{0, refine.refine(o.members.data() + 10 * o.worst, 0.0)};
   ASSERT_EQ(stopped.result.code, homotopy::PathCode::singular);
@@ -185,7 +185,7 @@ TEST(CognateRescue, SynthesisFindsAPlantedLinkageThroughACognate) {
   options.seed = kSeed;
   options.route_candidates = 1;
   const double between = std::sqrt(o.condition[o.worst] * o.condition[o.best]);
-  options.final_tracker.max_condition = options.jump_tracker.max_condition = between;
+  for (homotopy::TrackerOptions* t : options.final_stretch_trackers()) t->precision.max_condition = between;
   for (const bool choose : {false, true}) {
     options.best_conditioned_start = choose;
     const SynthesisResult result = synthesize(o.task, one, options);
@@ -222,8 +222,7 @@ TEST(CognateRescue, SynthesisFromATaskSpaceSetTracksCognatesPastTheStopNorm) {
   options.threads = 2;
   options.seed = kSeed;
   options.route_candidates = 1;
-  options.task_space_quick_tracker.stop_norm = options.task_space_final_tracker.stop_norm =
-      options.task_space_jump_tracker.stop_norm = 0.5 * smallest;
+  for (homotopy::TrackerOptions* t : options.final_stretch_trackers()) t->divergence.stop_norm = 0.5 * smallest;
   const SynthesisResult result = synthesize(task, one, options);
   EXPECT_EQ(result.summary.paths, 1u);
   EXPECT_EQ(result.summary.cognate_rescued, 1u);
@@ -268,7 +267,7 @@ TEST(CognateRescue, AFirstStretchPathThatFailsReachesItsOrbitThroughACognate) {
     }
     const int big = static_cast<int>(std::max_element(sizes, sizes + 6) - sizes);
     homotopy::TrackerOptions limited = options.first_tight_tracker;
-    limited.stop_norm = 0.9 * sizes[big];
+    limited.divergence.stop_norm = 0.9 * sizes[big];
     homotopy::Tracker tracker(first, limited);
     if (tracker.track(&members[10 * big]).code != homotopy::PathCode::at_infinity) continue;
     for (int k = 0; k < 6 && reaching.empty(); ++k)
@@ -276,7 +275,7 @@ TEST(CognateRescue, AFirstStretchPathThatFailsReachesItsOrbitThroughACognate) {
         reaching.assign(members.begin() + 10 * k, members.begin() + 10 * k + 10);
     if (reaching.empty()) continue;
     stored.assign(members.begin() + 10 * big, members.begin() + 10 * big + 10);
-    limit = limited.stop_norm;
+    limit = limited.divergence.stop_norm;
     break;
   }
   ASSERT_FALSE(stored.empty()) << "no orbit of the set has members on both sides of a limit";
@@ -284,7 +283,7 @@ TEST(CognateRescue, AFirstStretchPathThatFailsReachesItsOrbitThroughACognate) {
   from_reaching.representatives = reaching;
   from_stored.representatives = stored;
   const SynthesisResult reference = synthesize(task, from_reaching, options);
-  options.tracker.stop_norm = options.first_retry_tracker.stop_norm = options.first_tight_tracker.stop_norm = limit;
+  for (homotopy::TrackerOptions* t : options.first_stretch_trackers()) t->divergence.stop_norm = limit;
   const SynthesisResult result = synthesize(task, from_stored, options);
   EXPECT_EQ(result.summary.paths, 1u);
   EXPECT_EQ(result.summary.first_through_cognates, 1u);

@@ -88,7 +88,7 @@ TEST(PlantedPreimage, SynthesisFromThePreimageReturnsThePlantedLinkage) {
   EXPECT_EQ(doubled.duplicates[0].other_path, 0u);
   EXPECT_LT(doubled.duplicates[0].distance, 1e-9);
   EXPECT_GT(doubled.duplicates[0].condition, 1.0);  // a nonsingular endpoint's condition
-  EXPECT_LT(doubled.duplicates[0].condition, options.final_tracker.max_condition);
+  EXPECT_LT(doubled.duplicates[0].condition, options.final_tracker.precision.max_condition);
   EXPECT_TRUE(result.duplicates.empty());
   EXPECT_EQ(result.summary.jump_retracked, 0u);
   EXPECT_EQ(doubled.summary.finite_nonsingular, result.summary.finite_nonsingular);
