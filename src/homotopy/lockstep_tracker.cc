@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "homotopy/step_rule.h"
+
 namespace sixbar::homotopy {
 namespace {
 
@@ -87,35 +89,20 @@ unsigned LockstepTracker::correct(const Lanes& t, unsigned lanes, Vector& first)
     for (int l = 0; l < kLanes; ++l) {
       if (!has(iterating, l)) continue;
       const unsigned bit = 1u << l;
-      if (!(e[l] < kInfinity)) {
-        iterating &= ~bit;
-        continue;
-      }
-      if (j == 0) {
-        first[l] = e[l];
-        if (e[l] > o_.step.max_first_correction) {  // too far from the path: a jump is likely
-          iterating &= ~bit;
-          continue;
-        }
-      } else if (e[l] > 0.25 * previous[l]) {
-        if (std::max(e[l], previous[l]) < o_.corrector.accept_noise_below) {  // at the noise floor
+      if (j == 0) first[l] = e[l];
+      switch (step_rule::judge_update(j, e[l], previous[l], can_refine && !((refined | noisy_) & bit), o_)) {
+        case step_rule::Update::rejected: iterating &= ~bit; break;
+        case step_rule::Update::converged:
           converged |= bit;
           iterating &= ~bit;
-        } else if (can_refine && !((refined | noisy_) & bit) && e[l] < o_.corrector.residual_refinement_below) {
-          refined |= bit;  // round-off: one more try with exact residuals
+          break;
+        case step_rule::Update::refine:  // round-off: one more try with exact residuals
+          refined |= bit;
           noisy_ |= bit;
           previous[l] = kInfinity;
-        } else {
-          iterating &= ~bit;
-        }
-        continue;
+          break;
+        case step_rule::Update::iterate: previous[l] = e[l]; break;
       }
-      if (e[l] < o_.corrector.tolerance) {
-        converged |= bit;
-        iterating &= ~bit;
-        continue;
-      }
-      previous[l] = e[l];
     }
   }
   return converged;
@@ -182,9 +169,9 @@ void LockstepTracker::run(const Callbacks& cb) {
     bool last[kLanes];
     double hs[kLanes];
     for (int l = 0; l < kLanes; ++l) {
-      hs[l] = std::min(std::min(step[l], cap), 1.0 - s[l]);
-      last[l] = s[l] + hs[l] >= 1.0 - 1e-12;
-      if (last[l]) hs[l] = 1.0 - s[l];
+      const step_rule::Proposal proposal = step_rule::propose(s[l], step[l], cap, 1.0);
+      hs[l] = proposal.fraction;
+      last[l] = proposal.last;
       t[l] = 1.0 - s[l];
       dt[l] = -hs[l];
       t_new[l] = last[l] ? 0.0 : t[l] + dt[l];
@@ -222,21 +209,18 @@ void LockstepTracker::run(const Callbacks& cb) {
           finish(l, Ending::arrived);
           continue;
         }
-        // RK4's local error is O(h^5): aim the first Newton update at predictor_target.
-        double factor = first[l] > 0 ? 0.9 * std::pow(o_.step.predictor_target / first[l], 0.2) : 2.0;
-        factor = std::clamp(factor, 0.5, 2.0);
-        step[l] = hs[l] * factor;
+        step[l] = step_rule::after_acceptance(hs[l], first[l], o_.step);
         double norm = 0;
         for (int i = 0; i < n; ++i) norm = std::max(norm, w2_[i][l]);
         if (std::sqrt(norm) > handoff_norm_) finish(l, Ending::handed_back);
       } else {
         ++rejected[l];
-        if (has(noisy_, l) && o_.corrector.max_noisy_rejections > 0 && ++noisy_rejected[l] > o_.corrector.max_noisy_rejections) {
+        if (step_rule::too_many_noisy_rejections(has(noisy_, l), noisy_rejected[l], o_.corrector)) {
           finish(l, Ending::failed, PathCode::step_too_small);  // at the last accepted point
           continue;
         }
-        step[l] = hs[l] * 0.5;
-        if (step[l] < o_.step.min_step) finish(l, Ending::failed, PathCode::step_too_small);
+        step[l] = step_rule::after_rejection(hs[l]);
+        if (step_rule::too_small(step[l], 1.0, o_.step)) finish(l, Ending::failed, PathCode::step_too_small);
       }
     }
   }

@@ -1,13 +1,13 @@
 #pragma once
 // Four paths of one homotopy tracked in lock-step on one thread, every operation done for the four at
 // once in lanes: the evaluation (Homotopy::evaluate_lanes, its Jacobian written straight into BatchLU's
-// lanes), the factorization and the solves. Each lane follows Tracker's steps (TrackerOptions): an RK4
-// predictor whose first stage reuses the corrector's factorization, a chord corrector, the step from the
-// first update. It does the plain part of a path only, from t = 1 towards t = 0, and hands a path back
-// where Tracker would do more than that:
-// - past the norm where Tracker's tests for infinity begin (the least of stop_norm, large_norm and
-//   divergence_test_norm), after the accepted step that crossed it: handed back, for Tracker::resume to
-//   go on from there;
+// lanes), the factorization and the solves. Each lane follows Tracker's steps (TrackerOptions, and the
+// step rule both share, homotopy/step_rule.h): an RK4 predictor whose first stage reuses the corrector's
+// factorization, a chord corrector, the step from the first update. It does the plain part of a path
+// only, from t = 1 towards t = 0, and hands a path back where Tracker would do more than that:
+// - past the norm where Tracker's tests for infinity begin (the least of TrackerOptions::divergence's
+//   stop_norm, large_norm and test_norm), after the accepted step that crossed it: handed back, for
+//   Tracker::resume to go on from there;
 // - where its tracking in double fails as Tracker's would (min_step, max_steps, max_noisy_rejections, a
 //   start that cannot be factored): failed, with Tracker's code, for Tracker::after_failure (the
 //   double-double pass).

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "homotopy/scalar.h"
+#include "homotopy/step_rule.h"
 
 namespace sixbar::homotopy {
 namespace {
@@ -129,20 +130,16 @@ struct Tracker::Core {
       const double e = wnorm(dx.data());
       if (!(e < std::numeric_limits<double>::infinity())) return false;
       for (int i = 0; i < n; ++i) v[i] += dx[i];
-      if (j == 0) {
-        first = e;
-        if (e > o.step.max_first_correction) return false;  // too far from the path: a jump is likely
-      } else if (e > 0.25 * previous) {
-        if (std::max(e, previous) < o.corrector.accept_noise_below) return true;  // at the noise floor
-        // Not contracting like Newton near a regular point: round-off in the residual, when the updates
-        // are already tiny (then one more try with an exact residual), else a real failure.
-        if (!can_refine_residual() || refined || noisy || e >= o.corrector.residual_refinement_below) return false;
-        refined = noisy = true;
-        previous = std::numeric_limits<double>::infinity();
-        continue;
+      if (j == 0) first = e;
+      switch (step_rule::judge_update(j, e, previous, can_refine_residual() && !refined && !noisy, o)) {
+        case step_rule::Update::rejected: return false;
+        case step_rule::Update::converged: return true;
+        case step_rule::Update::refine:  // round-off in the residual: one more try with an exact one
+          refined = noisy = true;
+          previous = std::numeric_limits<double>::infinity();
+          break;
+        case step_rule::Update::iterate: previous = e; break;
       }
-      if (e < o.corrector.tolerance) return true;
-      previous = e;
     }
     return false;
   }
@@ -173,9 +170,9 @@ struct Tracker::Core {
     while (s < 1) {
       if (used >= budget || steps + rejected >= o.step.max_steps) return PathCode::too_many_steps;
       if (large_since >= 0 && steps + rejected - large_since >= o.divergence.large_norm_steps) return PathCode::too_many_steps;
-      double hs = std::min(std::min(step, cap) / L, 1.0 - s);
-      const bool last = s + hs >= 1.0 - 1e-12;
-      if (last) hs = 1.0 - s;
+      const step_rule::Proposal proposal = step_rule::propose(s, step, cap, L);
+      const double hs = proposal.fraction;
+      const bool last = proposal.last;
       const S t = ta + S(s) * dT;
       const S dt = S(hs) * dT;
       const S t_new = last ? tb : t + dt;
@@ -219,16 +216,12 @@ struct Tracker::Core {
         }
         if (before_endgame && norm > o.divergence.test_norm && divergence_test(v, t_new))
           return PathCode::at_infinity;
-        // RK4's local error is O(h^5): aim the first Newton update at predictor_target.
-        double factor = first > 0 ? 0.9 * std::pow(o.step.predictor_target / first, 0.2) : 2.0;
-        factor = std::clamp(factor, 0.5, 2.0);
-        step = hs * L * factor;
+        step = step_rule::after_acceptance(hs * L, first, o.step);
       } else {
         ++rejected;
-        if (noisy && o.corrector.max_noisy_rejections > 0 && ++noisy_rejected > o.corrector.max_noisy_rejections)
-          return PathCode::step_too_small;
-        step = hs * L * 0.5;
-        if (step < o.step.min_step * path_length) return PathCode::step_too_small;
+        if (step_rule::too_many_noisy_rejections(noisy, noisy_rejected, o.corrector)) return PathCode::step_too_small;
+        step = step_rule::after_rejection(hs * L);
+        if (step_rule::too_small(step, path_length, o.step)) return PathCode::step_too_small;
       }
     }
     return PathCode::success;
@@ -244,7 +237,7 @@ struct Tracker::Core {
            a2 > 1.0;
   }
 
-  // The valuation test while tracking, at an accepted point v at t beyond divergence_test_norm whose
+  // The valuation test while tracking, at an accepted point v at t beyond divergence.test_norm whose
   // velocity is in k1. True when the path is at infinity.
   bool divergence_test(const S* v, S t) {
     const double d = std::sqrt(abs2(t - t_target));

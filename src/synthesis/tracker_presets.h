@@ -122,4 +122,15 @@ constexpr homotopy::TrackerOptions retry_tracker(homotopy::TrackerOptions final_
   return final_tracker;
 }
 
+// The cognates of an unresolved path tracked from the middle point (synthesis/cognate_rescue.h): the
+// final-stretch tracker with its double-double pass, resumed where double stopped. From a task-space set
+// without the stop norm: a path at infinity there may have passed it in mid-arc, in every member of its
+// orbit, and come back to a finite endpoint; the other tests for infinity end the cognates that diverge.
+constexpr homotopy::TrackerOptions cognate_tracker(homotopy::TrackerOptions final_tracker, bool task_space) {
+  final_tracker.precision.double_double_pass = true;
+  final_tracker.precision.double_double_resume = true;
+  if (task_space) final_tracker.divergence.stop_norm = presets_detail::kInfinity;
+  return final_tracker;
+}
+
 }  // namespace sixbar::synthesis

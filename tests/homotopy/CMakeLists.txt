@@ -16,6 +16,6 @@ sixbar_test(monodromy_test
 
 # The tracker, homotopies and batches (issue 3).
 sixbar_test(tracker_test
-  SOURCES tracker_test.cc batch_lu_test.cc lane_group_test.cc lockstep_tracker_test.cc
+  SOURCES tracker_test.cc tracker_options_test.cc batch_lu_test.cc lane_group_test.cc lockstep_tracker_test.cc
   DEPS sixbar_homotopy
   SLOW_TESTS Tracker.CyclicSevenHasAll924SolutionsFromItsTotalDegreeStart:Solve.PathsSideBySideEndWhereOnePathAtATimeEnds)

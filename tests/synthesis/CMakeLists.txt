@@ -1,6 +1,6 @@
 # Tests of src/synthesis (start pairs, the generic set and its file, synthesis from planted linkages).
 sixbar_test(synthesis_test
-  SOURCES synthesis_test.cc
+  SOURCES synthesis_test.cc tracker_presets_test.cc
   DEPS sixbar_synthesis)
 sixbar_test(planted_preimage_test
   SOURCES planted_preimage_test.cc
