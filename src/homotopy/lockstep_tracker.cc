@@ -89,20 +89,35 @@ unsigned LockstepTracker::correct(const Lanes& t, unsigned lanes, Vector& first)
     for (int l = 0; l < kLanes; ++l) {
       if (!has(iterating, l)) continue;
       const unsigned bit = 1u << l;
-      if (j == 0) first[l] = e[l];
-      switch (step_rule::judge_update(j, e[l], previous[l], can_refine && !((refined | noisy_) & bit), o_)) {
-        case step_rule::Update::rejected: iterating &= ~bit; break;
-        case step_rule::Update::converged:
+      if (!(e[l] < kInfinity)) {
+        iterating &= ~bit;
+        continue;
+      }
+      if (j == 0) {
+        first[l] = e[l];
+        if (e[l] > o_.step.max_first_correction) {  // too far from the path: a jump is likely
+          iterating &= ~bit;
+          continue;
+        }
+      } else if (e[l] > 0.25 * previous[l]) {
+        if (std::max(e[l], previous[l]) < o_.corrector.accept_noise_below) {  // at the noise floor
           converged |= bit;
           iterating &= ~bit;
-          break;
-        case step_rule::Update::refine:  // round-off: one more try with exact residuals
-          refined |= bit;
+        } else if (can_refine && !((refined | noisy_) & bit) && e[l] < o_.corrector.residual_refinement_below) {
+          refined |= bit;  // round-off: one more try with exact residuals
           noisy_ |= bit;
           previous[l] = kInfinity;
-          break;
-        case step_rule::Update::iterate: previous[l] = e[l]; break;
+        } else {
+          iterating &= ~bit;
+        }
+        continue;
       }
+      if (e[l] < o_.corrector.tolerance) {
+        converged |= bit;
+        iterating &= ~bit;
+        continue;
+      }
+      previous[l] = e[l];
     }
   }
   return converged;

@@ -1,12 +1,12 @@
 #pragma once
 // The step rule that Tracker (homotopy/tracker.h) and LockstepTracker (homotopy/lockstep_tracker.h) share,
 // written once so that a lane follows Tracker's steps bitwise (docs/equations.md §7): the next step's
-// fraction of the segment, its growth or halving after the corrector's verdict, and that verdict on each
-// chord update. Each tracker applies it to its own scalars (Tracker: double and double-double along any
-// segment; LockstepTracker: four real-t lanes in SIMD vectors, so the predictor itself stays in each).
+// fraction of the segment, and its growth or halving after the corrector's verdict. Each tracker applies
+// it to its own scalars (Tracker: double and double-double along any segment; LockstepTracker: four real-t
+// lanes in SIMD vectors), so the predictor and the corrector stay in each: the compiler contracts their
+// arithmetic into FMAs by context, and a shared form changed Tracker's roundings (docs/homotopy.md).
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "homotopy/tracker_options.h"
 
@@ -43,29 +43,6 @@ inline bool too_small(double step, double path_length, const StepControl& c) { r
 // has had more than max_noisy_rejections of them (it goes on in the double-double pass).
 inline bool too_many_noisy_rejections(bool noisy, int& noisy_rejected, const CorrectorOptions& c) {
   return noisy && c.max_noisy_rejections > 0 && ++noisy_rejected > c.max_noisy_rejections;
-}
-
-enum class Update {
-  rejected,   // the correction fails: not finite, too far from the path, or not contracting
-  converged,  // below the tolerance, or at the noise floor
-  refine,     // round-off: go on with residuals in double-double
-  iterate,    // contracting: another update
-};
-
-// The chord corrector's verdict on its update number j of weighted size e, `previous` the one before.
-// Later updates must contract by 4 (Newton near a regular point), or stall below accept_noise_below (the
-// noise floor), or, once below residual_refinement_below and where `may_refine` (not yet refined), go on
-// with exact residuals. The first is bounded by max_first_correction: beyond it a jump is likely.
-inline Update judge_update(int j, double e, double previous, bool may_refine, const TrackerOptions& o) {
-  if (!(e < std::numeric_limits<double>::infinity())) return Update::rejected;
-  if (j == 0) {
-    if (e > o.step.max_first_correction) return Update::rejected;
-  } else if (e > 0.25 * previous) {
-    if (std::max(e, previous) < o.corrector.accept_noise_below) return Update::converged;
-    if (!may_refine || e >= o.corrector.residual_refinement_below) return Update::rejected;
-    return Update::refine;
-  }
-  return e < o.corrector.tolerance ? Update::converged : Update::iterate;
 }
 
 }  // namespace sixbar::homotopy::step_rule

@@ -130,16 +130,20 @@ struct Tracker::Core {
       const double e = wnorm(dx.data());
       if (!(e < std::numeric_limits<double>::infinity())) return false;
       for (int i = 0; i < n; ++i) v[i] += dx[i];
-      if (j == 0) first = e;
-      switch (step_rule::judge_update(j, e, previous, can_refine_residual() && !refined && !noisy, o)) {
-        case step_rule::Update::rejected: return false;
-        case step_rule::Update::converged: return true;
-        case step_rule::Update::refine:  // round-off in the residual: one more try with an exact one
-          refined = noisy = true;
-          previous = std::numeric_limits<double>::infinity();
-          break;
-        case step_rule::Update::iterate: previous = e; break;
+      if (j == 0) {
+        first = e;
+        if (e > o.step.max_first_correction) return false;  // too far from the path: a jump is likely
+      } else if (e > 0.25 * previous) {
+        if (std::max(e, previous) < o.corrector.accept_noise_below) return true;  // at the noise floor
+        // Not contracting like Newton near a regular point: round-off in the residual, when the updates
+        // are already tiny (then one more try with an exact residual), else a real failure.
+        if (!can_refine_residual() || refined || noisy || e >= o.corrector.residual_refinement_below) return false;
+        refined = noisy = true;
+        previous = std::numeric_limits<double>::infinity();
+        continue;
       }
+      if (e < o.corrector.tolerance) return true;
+      previous = e;
     }
     return false;
   }
