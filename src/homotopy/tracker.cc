@@ -173,7 +173,8 @@ struct Tracker::Core {
     int used = 0;
     while (s < 1) {
       if (used >= budget || steps + rejected >= o.step.max_steps) return PathCode::too_many_steps;
-      if (large_since >= 0 && steps + rejected - large_since >= o.divergence.large_norm_steps) return PathCode::too_many_steps;
+      if (large_since >= 0 && steps + rejected - large_since >= o.divergence.large_norm_steps)
+        return PathCode::too_many_steps;
       const step_rule::Proposal proposal = step_rule::propose(s, step, cap, L);
       const double hs = proposal.fraction;
       const bool last = proposal.last;
@@ -214,7 +215,8 @@ struct Tracker::Core {
         const double norm = max_abs(v);
         if (norm > o.divergence.stop_norm) return PathCode::at_infinity;
         if (large_since < 0 && norm > o.divergence.large_norm) large_since = steps + rejected;
-        if (before_endgame && o.divergence.stall_ratio > 0 && large_since >= 0 && steps + rejected - large_since >= stall_next) {
+        if (before_endgame && o.divergence.stall_ratio > 0 && large_since >= 0 &&
+            steps + rejected - large_since >= stall_next) {
           stall_next = steps + rejected - large_since + std::max(1, o.divergence.stall_window / kStallSamples);
           if (stall_test(v, t_new, norm)) return PathCode::at_infinity;
         }
@@ -237,7 +239,8 @@ struct Tracker::Core {
   // |x_i| > 1 (the scale of the weighted norm; near zero valuations swing wildly).
   bool looks_divergent(double v, double v_prev, double a2, double a2_prev, double log_ratio) const {
     const double growth = 0.5 * std::log(a2 / a2_prev) / log_ratio;
-    return v < o.endgame.valuation_infinity && growth < o.endgame.valuation_infinity && std::abs(v - v_prev) < o.endgame.valuation_stability &&
+    return v < o.endgame.valuation_infinity && growth < o.endgame.valuation_infinity &&
+           std::abs(v - v_prev) < o.endgame.valuation_stability &&
            a2 > 1.0;
   }
 
@@ -275,7 +278,8 @@ struct Tracker::Core {
     const int oldest = stall_count % kStallSamples;
     const double d0 = stall_distance[oldest], n0 = stall_norm[oldest];
     bool stalled = false;
-    if (stall_count >= kStallSamples && d < d0 && norm > n0 && norm > o.divergence.large_norm && d > o.divergence.stall_ratio * d0) {
+    if (stall_count >= kStallSamples && d < d0 && norm > n0 && norm > o.divergence.large_norm &&
+        d > o.divergence.stall_ratio * d0) {
       const double growth = std::log(norm / n0) / std::log(d / d0);
       stalled = val < o.divergence.stall_valuation && std::abs(growth - val) < o.divergence.stall_tolerance &&
                 std::abs(stall_val[oldest] - val) < o.divergence.stall_tolerance;
@@ -488,7 +492,8 @@ struct Tracker::Core {
       if (decide && finite_looking) {  // a singular endpoint: Cauchy estimates until two agree
         int c = 1;
         if (cauchy(x.data(), t_end, D, rel, est.data(), c)) {
-          if (have_est && wdistance(est.data(), est_prev.data()) < o.endgame.cauchy_agreement && plausible(est.data(), t_end)) {
+          if (have_est && wdistance(est.data(), est_prev.data()) < o.endgame.cauchy_agreement &&
+              plausible(est.data(), t_end)) {
             std::copy(est.begin(), est.end(), x.begin());
             cycle = c;
             t_reached = t_end;
@@ -591,7 +596,8 @@ PathResult Tracker::track(const Complex* x_start, Complex t_start, Complex t_end
   const Outcome out = c.run(t_start, t_end, code);
   PathResult r = conclude(static_cast<int>(out), code, c.x.data(), c.t_reached, c.steps, c.rejected, c.cycle,
                           x_start, t_start, t_end);
-  const bool again_too = r.code == PathCode::singular || (r.code == PathCode::at_infinity && options_.endgame.deep_at_infinity);
+  const bool again_too =
+      r.code == PathCode::singular || (r.code == PathCode::at_infinity && options_.endgame.deep_at_infinity);
   if (!again_too || !(options_.endgame.deep_decision_radius > 0)) return r;
   // Once more with the deep endgame (TrackerOptions::endgame.deep_decision_radius); the cores read options_.
   const TrackerOptions saved = options_;

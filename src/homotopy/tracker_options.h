@@ -160,7 +160,8 @@ static_assert(std::is_trivially_copyable_v<TrackerOptions>, "TrackerOptions trav
 
 // Steps aimed 1000 times tighter than the defaults (predictor_target 1e-7) with twice the budget, a
 // conservative setting for paths that a looser tracker let jump.
-inline constexpr StepControl kConservativeSteps{.max_steps = 40000, .predictor_target = 1e-7, .max_first_correction = 1e-4};
+inline constexpr StepControl kConservativeSteps{
+    .max_steps = 40000, .predictor_target = 1e-7, .max_first_correction = 1e-4};
 
 // The defaults: a general-purpose tracker with an endgame, for total-degree and parameter homotopies.
 inline constexpr TrackerOptions kDefaultTracker{};

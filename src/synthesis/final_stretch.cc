@@ -9,12 +9,6 @@ namespace {
 using homotopy::Complex;
 using homotopy::PathCode;
 
-homotopy::SolveOptions with_tracker(homotopy::SolveOptions solve, const homotopy::TrackerOptions& tracker, bool lockstep) {
-  solve.tracker = tracker;
-  solve.lockstep = lockstep;
-  return solve;
-}
-
 // Paths `paths` of the final stretch from their middle points.
 homotopy::StartSolutionFn from_middle(const FinalStretchInput& in, const std::vector<std::size_t>& paths) {
   return [&in, &paths](std::size_t i, Complex* x) {

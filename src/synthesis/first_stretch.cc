@@ -30,12 +30,6 @@ struct Arrivals {
   }
 };
 
-homotopy::SolveOptions with_tracker(homotopy::SolveOptions solve, const homotopy::TrackerOptions& tracker, bool lockstep) {
-  solve.tracker = tracker;
-  solve.lockstep = lockstep;
-  return solve;
-}
-
 // Every path from its start; those that fail go to `retrack`.
 PassCost first_pass(const FirstStretchInput& in, const homotopy::TrackerOptions& tracker, bool lockstep, Arrivals& a,
                     std::vector<std::size_t>& retrack) {

@@ -1,11 +1,20 @@
 #pragma once
-// What a tracking pass of synthesis (synthesis/synthesize.h) cost and what it gave up on, as counts that
-// add up over passes: a stretch's totals are the sums of its passes' results.
+// What the tracking passes of synthesis (synthesis/synthesize.h) share: the solve options of a pass, made
+// from the common ones and the pass' own tracker, and what a pass cost and gave up on, as counts that add
+// up over passes (a stretch's totals are the sums of its passes' results).
 #include <cstddef>
 
 #include "homotopy/solve.h"
 
 namespace sixbar::synthesis {
+
+// `solve` (threads, lanes, progress, remote) tracking with `tracker`, in lock-step or not.
+inline homotopy::SolveOptions with_tracker(homotopy::SolveOptions solve, const homotopy::TrackerOptions& tracker,
+                                           bool lockstep) {
+  solve.tracker = tracker;
+  solve.lockstep = lockstep;
+  return solve;
+}
 
 // The work of one or more tracking passes.
 struct PassCost {

@@ -99,7 +99,8 @@ void SynthesisOptions::validate() const {
     throw std::invalid_argument("SynthesisOptions: the retries' step budgets must be positive");
 }
 
-SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& generic, const SynthesisOptions& options) {
+SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& generic,
+                           const SynthesisOptions& options) {
   options.validate();
   const auto started = std::chrono::steady_clock::now();
   const TrackingSpace space(generic);

@@ -18,7 +18,8 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // Final-stretch steps: the loosest target that lost nothing on planted tasks (docs/benchmarks.md), and a
 // budget for the paths to badly conditioned physical solutions, which need thousands of steps.
-inline constexpr homotopy::StepControl kCarefulSteps{.max_steps = 10000, .predictor_target = 1e-5, .max_first_correction = 1e-3};
+inline constexpr homotopy::StepControl kCarefulSteps{
+    .max_steps = 10000, .predictor_target = 1e-5, .max_first_correction = 1e-3};
 
 // The tests for infinity near a real task from the complete set: late and cautious enough that finite
 // endpoints at |x| ~ 1e2 that grow for a decade are not lost; past |x| = 100 a path gets 3000 more steps

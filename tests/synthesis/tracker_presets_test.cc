@@ -39,7 +39,8 @@ TEST(TrackerPresets, DerivedPresetsChangeTheirNamedPart) {
   EXPECT_GT(kFinalStretchTracker.divergence.stall_ratio, 0);
   // The cognates from a task-space set go past the stop norm; from the complete set they do not.
   EXPECT_TRUE(std::isinf(cognate_tracker(kTaskSpaceFinalTracker, true).divergence.stop_norm));
-  EXPECT_EQ(cognate_tracker(kFinalStretchTracker, false).divergence.stop_norm, kFinalStretchTracker.divergence.stop_norm);
+  EXPECT_EQ(cognate_tracker(kFinalStretchTracker, false).divergence.stop_norm,
+            kFinalStretchTracker.divergence.stop_norm);
 }
 
 TEST(TrackerPresets, SynthesisRefusesAnInvalidTracker) {
