@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "homotopy/deflated_newton.h"
+
 namespace sixbar::synthesis {
 namespace {
 
@@ -156,6 +158,14 @@ JumpPass jump_pass(const FinalStretchInput& in, const homotopy::TrackerOptions& 
       [&](const homotopy::Endpoint& e) { retracked[e.path] = e.result; });
   JumpPass out;
   std::vector<std::size_t> arrivals;  // retracked paths per orbit number
+  // A path that still arrives on a stored orbit may be the twin of a near-double pair that it missed:
+  // deflated Newton at the task searches next to the point it reached.
+  auto twin_of = [&](const homotopy::PathResult& r, std::size_t path) {
+    const auto root = homotopy::deflated_root_near(in.system, in.task_parameters, {r.x});
+    if (!root) return false;
+    const homotopy::PathResult refined = orbits.refine_at_task(root->data());
+    return homotopy::is_success(refined.code) && orbits.store(refined, path).inserted;
+  };
   for (std::size_t i = 0; i < jumped.size(); ++i) {
     const auto& r = retracked[i];
     if (r.code != PathCode::success) {
@@ -166,7 +176,11 @@ JumpPass jump_pass(const FinalStretchInput& in, const homotopy::TrackerOptions& 
     if (arrivals.size() <= id) arrivals.resize(id + 1, 0);
     const bool retracked_owner = std::binary_search(jumped.begin(), jumped.end(), orbits.owner(id));
     if (arrivals[id]++ > 0 || !retracked_owner) {
-      ++out.duplicate_paths;
+      if (twin_of(r, jumped[i])) {
+        ++out.twins_found;
+      } else {
+        ++out.duplicate_paths;
+      }
     } else {
       orbits.set_owner(id, jumped[i]);  // the owner may have been the path that jumped
     }

@@ -19,6 +19,8 @@ namespace sixbar::synthesis {
 // What every final-stretch pass reads.
 struct FinalStretchInput {
   const homotopy::Homotopy& homotopy;          // the final stretch, t = 1 (middle point) -> 0 (the task)
+  const homotopy::System& system;              // its system, and the task's parameters (its t = 0)
+  const std::vector<homotopy::Complex>& task_parameters;
   const std::vector<homotopy::Complex>& near;  // each path's start at the middle point (by path number)
   homotopy::SolveOptions solve;                // threads, lanes, progress, remote; each pass sets its tracker
   // The final tracker's norms tell a path that diverged from one that stopped short of the task.
@@ -96,10 +98,13 @@ struct JumpPass {
   PassCost cost;
   std::size_t retracked = 0;        // SynthesisSummary::jump_retracked
   std::size_t duplicate_paths = 0;  // SynthesisSummary::duplicate_paths
+  std::size_t twins_found = 0;      // SynthesisSummary::twins_found
 };
 // Both paths of every duplicate arrival so far, once more with `tracker`. Where the two now end in
 // different orbits, the one not stored yet is a solution the jump had hidden; paths that still share an
-// orbit (or meet another path's) stay duplicates; one that does not end finite keeps its first result.
+// orbit (or meet another path's) stay duplicates, unless deflated Newton at the task finds the missed twin
+// of a near-double pair next to the point reached (homotopy/deflated_newton.h); one that does not end
+// finite keeps its first result.
 JumpPass jump_pass(const FinalStretchInput& in, const homotopy::TrackerOptions& tracker, FiniteOrbits& orbits);
 
 }  // namespace sixbar::synthesis

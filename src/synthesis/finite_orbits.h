@@ -31,6 +31,8 @@ class FiniteOrbits {
   Stored store(const homotopy::PathResult& r, std::size_t path);
   // store(), recording a duplicate arrival where the orbit was another path's.
   void accept(const homotopy::PathResult& r, std::size_t path);
+  // Newton refinement of x at the task (t = 0) with the refiner's options.
+  homotopy::PathResult refine_at_task(const homotopy::Complex* x) { return refiner_.refine(x, 0.0); }
 
   std::size_t owner(std::size_t orbit) const { return orbit_path_[orbit]; }  // the path whose endpoint it is
   void set_owner(std::size_t orbit, std::size_t path) { orbit_path_[orbit] = path; }

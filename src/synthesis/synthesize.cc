@@ -79,6 +79,7 @@ void summarize(const FirstStretch& first, const FinalPasses& p, bool task_space,
   s.cognate_rescued = p.cognates.rescued;
   s.jump_retracked = p.jumps.retracked;
   s.duplicate_paths = p.jumps.duplicate_paths;
+  s.twins_found = p.jumps.twins_found;
   LostPaths lost = first.lost;
   for (const LostPaths& l : {p.careful.lost, p.retry.lost, p.cognates.lost}) lost += l;
   s.at_infinity = lost.at_infinity;
@@ -126,8 +127,9 @@ SynthesisResult synthesize(const mechanism::Parameters& task, const GenericSet& 
   const homotopy::TrackerOptions& final_tracker = task_space ? options.task_space_final_tracker : options.final_tracker;
   FiniteOrbits orbits(task, final_stretch, final_tracker, options);
   const FinalPasses passes = track_final_stretch(
-      {final_stretch, first.near, base_solve(options), final_tracker, task_space, options.final_stretch}, options,
-      first.arrived, orbits);
+      {final_stretch, space.system(), route.final_stretch.to, first.near, base_solve(options), final_tracker,
+       task_space, options.final_stretch},
+      options, first.arrived, orbits);
 
   SynthesisResult result;
   orbits.move_into(result);
