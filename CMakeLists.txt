@@ -21,6 +21,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS context)
 find_package(MPI REQUIRED COMPONENTS CXX)
 
 # Libraries, in dependency order (README.md, "Layout").
+add_subdirectory(src/concurrency)
 add_subdirectory(src/io)
 add_subdirectory(src/kinematics)
 add_subdirectory(src/trajectory)

@@ -1,4 +1,5 @@
 # One folder per library, mirroring src/.
+add_subdirectory(concurrency)
 add_subdirectory(io)
 add_subdirectory(kinematics)
 add_subdirectory(trajectory)

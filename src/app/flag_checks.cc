@@ -3,7 +3,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <thread>
+
+#include "concurrency/thread_count.h"
 
 namespace sixbar::app {
 namespace {
@@ -25,10 +26,7 @@ bool parse_unsigned(const std::string& text, std::uint64_t& value) {
 
 }  // namespace
 
-int available_cores() {
-  const unsigned hw = std::thread::hardware_concurrency();
-  return hw > 0 ? static_cast<int>(hw) : 1;
-}
+int available_cores() { return concurrency::available_cores(); }
 
 CLI::Validator non_empty() {
   return CLI::Validator([](std::string& s) { return s.empty() ? std::string("an empty value") : std::string(); },

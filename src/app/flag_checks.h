@@ -21,7 +21,7 @@ CLI::Validator unsigned_integer();
 // trackers down, and 100000 of them exhaust the machine before any work is done.
 CLI::Validator thread_count();
 
-// The cores the thread count is bounded by (std::thread::hardware_concurrency, at least 1).
+// The cores the thread count is bounded by (concurrency::available_cores).
 int available_cores();
 
 }  // namespace sixbar::app

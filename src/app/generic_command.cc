@@ -10,6 +10,7 @@
 #include "app/duration.h"
 #include "app/flag_checks.h"
 #include "app/mpi_context.h"
+#include "concurrency/thread_count.h"
 #include "homotopy/solve.h"
 #include "io/input_error.h"
 #include "io/output_folder.h"
@@ -210,7 +211,7 @@ void run_generic(const GenericFlags& flags) {
   options.remote = remote.get();
   if (remote)
     std::fprintf(stderr, "sixbar generic: MPI, %d threads here and %d workers on %d other ranks\n",
-                 homotopy::resolve_threads(options.threads), remote->slots(), remote->ranks());
+                 concurrency::resolve_threads(options.threads), remote->slots(), remote->ranks());
   synthesis::GenericSet set = synthesis::compute_generic_set(options);
   if (!flags.quiet) std::fputc('\n', stderr);
   save_unless_less_complete(flags, out, options.checkpoint, set);

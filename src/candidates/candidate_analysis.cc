@@ -4,23 +4,44 @@
 #include <atomic>
 #include <chrono>
 #include <numbers>
+#include <functional>
+#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 #include "candidates/cognate_motion.h"
 #include "candidates/motion_extent.h"
 #include "candidates/rotation_series.h"
+#include "concurrency/parallel_for.h"
+#include "concurrency/thread_count.h"
 #include "mechanism/linkage.h"
 
 namespace sixbar::candidates {
 
 namespace {
 
-int worker_count(int requested, std::size_t items) {
-  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  const int threads = requested > 0 ? std::min(requested, cores) : cores;
-  return static_cast<int>(std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(threads), items)));
-}
+// BatchOptions::progress at most every 250 ms, from whichever worker finds it due (one at a time).
+class ProgressTicker {
+ public:
+  explicit ProgressTicker(const std::function<void(std::size_t, std::size_t)>& report, std::size_t total)
+      : report_(report), total_(total), last_(std::chrono::steady_clock::now()) {}
+  void add(std::size_t items) {
+    const std::size_t done = done_ += items;
+    if (!report_) return;
+    std::unique_lock lock(mutex_, std::try_to_lock);
+    if (!lock.owns_lock()) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_ < std::chrono::milliseconds(250)) return;
+    last_ = now;
+    report_(done, total_);
+  }
+
+ private:
+  const std::function<void(std::size_t, std::size_t)>& report_;
+  std::size_t total_;
+  std::atomic<std::size_t> done_{0};
+  std::mutex mutex_;
+  std::chrono::steady_clock::time_point last_;
+};
 
 int tasks_on_branch(const mechanism::FunctionAnalysis& a, int branch) {
   int n = 0;
@@ -135,31 +156,15 @@ std::vector<CandidateMetrics> analyze_candidates(const CandidateSet& set, const 
   std::vector<CandidateMetrics> metrics(n);
   const std::vector<std::size_t> starts = unit_starts(set, options.share_cognates);
   const std::size_t units = starts.size() - 1;
-  std::atomic<std::size_t> next{0}, done{0};
-  auto work = [&] {
-    for (std::size_t u = next++; u < units; u = next++) {
+  ProgressTicker ticker(options.progress, n);
+  if (options.progress) options.progress(0, n);
+  // One unit (a triple, or one candidate) a claim: the units' costs differ by orders of magnitude.
+  concurrency::parallel_for(units, concurrency::resolve_threads(options.threads), 1, [&](std::size_t first, std::size_t last) {
+    for (std::size_t u = first; u < last; ++u) {
       analyze_triple(set, starts[u], starts[u + 1], spec, options.analysis, options.cognate_tolerance, metrics.data());
-      done += starts[u + 1] - starts[u];
+      ticker.add(starts[u + 1] - starts[u]);
     }
-  };
-  {
-    std::vector<std::jthread> workers;
-    const int threads = worker_count(options.threads, units);
-    for (int t = 1; t < threads; ++t) workers.emplace_back(work);
-    if (options.progress) {
-      // The calling thread reports while the workers run, then joins the work.
-      std::jthread reporter([&](std::stop_token stop) {
-        while (!stop.stop_requested() && done < n) {
-          options.progress(done.load(), n);
-          std::this_thread::sleep_for(std::chrono::milliseconds(250));
-        }
-      });
-      work();
-      reporter.request_stop();
-    } else {
-      work();
-    }
-  }
+  });
   if (options.progress) options.progress(n, n);
   return metrics;
 }

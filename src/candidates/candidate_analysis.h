@@ -42,7 +42,7 @@ struct BatchOptions {
   // to within `cognate_tolerance` (relative, per coordinate) is traced itself.
   bool share_cognates = true;
   double cognate_tolerance = 1e-8;
-  // Called now and then from one thread with (analysed so far, total).
+  // Called now and then, from one thread at a time, with (analysed so far, total).
   std::function<void(std::size_t, std::size_t)> progress;
   std::string validate() const;
 };

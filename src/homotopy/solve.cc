@@ -4,17 +4,18 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
 #include <exception>
-#include <mutex>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <unordered_map>
 
+#include "concurrency/ordered_pipeline.h"
+#include "concurrency/run_workers.h"
+#include "concurrency/thread_count.h"
 #include "homotopy/lane_group.h"
 #include "homotopy/lockstep_tracker.h"
 #include "homotopy/parameter_homotopy.h"
@@ -23,7 +24,6 @@
 #include "homotopy/scaling.h"
 #include "homotopy/scalar.h"
 #include "homotopy/total_degree.h"
-#include "homotopy/worker_threads.h"
 
 namespace sixbar::homotopy {
 namespace {
@@ -120,306 +120,284 @@ Complex gamma_from_seed(std::uint64_t seed) {
   return std::polar(1.0, 2 * std::numbers::pi * u);
 }
 
-int resolve_threads(int threads) {
-  if (threads > 0) return threads;
-  const unsigned hw = std::thread::hardware_concurrency();
-  return hw > 0 ? static_cast<int>(hw) : 1;
+namespace {
+
+// The pipeline's sink stage: the summary's counts, the distinct set, the caller's sink and the progress
+// line, in path order on one thread at a time.
+class EndpointTally {
+ public:
+  EndpointTally(const SolveOptions& options, int n_target, std::size_t num_paths, const EndpointSink& sink,
+                SolveSummary& summary, std::chrono::steady_clock::time_point t0)
+      : options_(options), distinct_(n_target, options.distinct_tolerance, options.seed), num_paths_(num_paths),
+        sink_(sink), summary_(summary), t0_(t0), last_print_(t0) {}
+
+  void operator()(Endpoint& e) {
+    ++emitted_;
+    const PathResult& r = e.result;
+    switch (r.code) {
+      case PathCode::success: {
+        e.duplicate = !distinct_.insert(r.x);
+        double scale = 1, imag = 0;
+        for (const Complex& v : r.x) scale = std::max(scale, std::abs(v)), imag = std::max(imag, std::abs(v.imag()));
+        e.is_real = imag <= options_.real_tolerance * scale;
+        if (!e.duplicate) {
+          ++summary_.nonsingular_finite;
+          if (e.is_real) ++summary_.real;
+        }
+        break;
+      }
+      case PathCode::singular: ++summary_.singular; break;
+      case PathCode::at_infinity: ++summary_.at_infinity; break;
+      default: ++summary_.failed; break;
+    }
+    if (r.used_double_double) ++summary_.double_double;
+    summary_.steps += static_cast<std::size_t>(r.steps) + static_cast<std::size_t>(r.rejected_steps);
+    if (sink_) sink_(e);
+    if (options_.progress) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_print_ > std::chrono::seconds(1)) {
+        last_print_ = now;
+        print_progress(emitted_, num_paths_, std::chrono::duration<double>(now - t0_).count(), false);
+      }
+    }
+  }
+
+ private:
+  const SolveOptions& options_;
+  DistinctSet distinct_;
+  std::size_t num_paths_, emitted_ = 0;
+  const EndpointSink& sink_;
+  SolveSummary& summary_;
+  std::chrono::steady_clock::time_point t0_, last_print_;
+};
+
+// One track_paths run as its workers see it: each worker claims paths from the ordered pipeline, tracks
+// them its way (one path, four lanes, four in lock-step, or a remote slot) and hands the endpoints back.
+class PathWorkers {
+ public:
+  PathWorkers(const Homotopy& h, const StartSolutionFn& start, const SolveOptions& options,
+              concurrency::OrderedPipeline<Endpoint>& pipeline)
+      : h_(h), start_(start), options_(options), pipeline_(pipeline), n_(h.num_variables()) {}
+
+  void single();
+  void lanes();
+  void lockstep();
+  void remote(int slot, concurrency::IndexRange reserved, std::size_t max_batch, bool in_lockstep);
+
+ private:
+  bool track_one(Tracker& tracker, std::size_t path, std::vector<Complex>& x0, Endpoint& done);
+  void deliver(std::size_t path, Endpoint& done) { pipeline_.deliver(path, std::span<Endpoint>(&done, 1)); }
+  // The next path, without waiting: nullopt while the reorder window is full.
+  std::optional<concurrency::IndexRange> try_claim() { return pipeline_.try_claim(1); }
+
+  const Homotopy& h_;
+  const StartSolutionFn& start_;
+  const SolveOptions& options_;
+  concurrency::OrderedPipeline<Endpoint>& pipeline_;
+  int n_;
+};
+
+// Tracks path `path` with `tracker` and delivers its endpoint; false (after fail()) on an exception.
+bool PathWorkers::track_one(Tracker& tracker, std::size_t path, std::vector<Complex>& x0, Endpoint& done) {
+  done.path = path;
+  try {
+    start_(path, x0.data());
+    done.result = tracker.track(x0.data(), options_.start_time ? options_.start_time(path) : Complex(1.0), 0.0);
+    h_.finish_endpoint(done.result);
+  } catch (...) {
+    pipeline_.fail();
+    return false;
+  }
+  deliver(path, done);
+  return true;
 }
 
-SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSolutionFn& start,
-                         const SolveOptions& options, const EndpointSink& sink) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const int n = h.num_variables();             // tracked coordinates
-  const int n_target = h.num_target_variables();  // reported ones (Homotopy::finish_endpoint)
-  const int num_threads = static_cast<int>(std::min<std::size_t>(resolve_threads(options.threads),
-                                                                 std::max<std::size_t>(num_paths, 1)));
-  // Remote slots take batches of consecutive paths (one round trip per batch); a batch is small enough
-  // that the slots and the local threads all stay busy to the end.
-  const auto* parameter_homotopy = dynamic_cast<const ParameterHomotopy*>(&h);
-  const int num_slots =
-      options.remote && parameter_homotopy && num_paths > 0 && !options.start_time ? options.remote->slots() : 0;
-  const std::size_t max_batch =
-      std::clamp<std::size_t>(num_paths / (8 * static_cast<std::size_t>(num_threads + num_slots)), 1, 64);
-  // The reorder buffer: a ring of `window` slots; a worker takes path i only once i < next + window.
-  const std::size_t window =
-      std::max<std::size_t>(options.reorder_window, 1) * static_cast<std::size_t>(num_threads + num_slots);
-  std::vector<std::optional<Endpoint>> ring(window);
-  std::mutex mutex;
-  std::condition_variable slot_free;
-  std::size_t next_claim = 0, next_emit = 0;
-  bool emitting = false, stop = false;
-  std::exception_ptr error;
+void PathWorkers::single() {
+  std::unique_ptr<Tracker> tracker;
+  std::vector<Complex> x0(n_);
+  Endpoint done;
+  try {
+    tracker = std::make_unique<Tracker>(h_, options_.tracker);
+  } catch (...) {
+    return pipeline_.fail();
+  }
+  for (;;) {
+    const concurrency::IndexRange claimed = pipeline_.claim(1);
+    if (claimed.empty() || !track_one(*tracker, claimed.first, x0, done)) return;
+  }
+}
 
-  SolveSummary summary;
-  summary.paths = num_paths;
-  summary.threads = num_threads;
-  DistinctSet distinct(n_target, options.distinct_tolerance, options.seed);
-  auto last_print = t0;
-
-  // Called with the lock held by the thread that owns `emitting`; releases it around the sink.
-  auto emit_ready = [&](std::unique_lock<std::mutex>& lock) {
-    while (next_emit < num_paths && ring[next_emit % window]) {
-      Endpoint e = std::move(*ring[next_emit % window]);
-      ring[next_emit % window].reset();
-      ++next_emit;
-      slot_free.notify_all();
-      lock.unlock();
-      const PathResult& r = e.result;
-      switch (r.code) {
-        case PathCode::success: {
-          e.duplicate = !distinct.insert(r.x);
-          double scale = 1, imag = 0;
-          for (const Complex& v : r.x) scale = std::max(scale, std::abs(v)), imag = std::max(imag, std::abs(v.imag()));
-          e.is_real = imag <= options.real_tolerance * scale;
-          if (!e.duplicate) {
-            ++summary.nonsingular_finite;
-            if (e.is_real) ++summary.real;
-          }
-          break;
-        }
-        case PathCode::singular: ++summary.singular; break;
-        case PathCode::at_infinity: ++summary.at_infinity; break;
-        default: ++summary.failed; break;
+// Four paths side by side on this thread (SolveOptions::lanes). A lane that finds the reorder window full
+// goes idle instead of blocking the thread: the path holding the window back may be in one of this
+// thread's other lanes. The thread blocks only when all its lanes are idle.
+void PathWorkers::lanes() {
+  LaneGroup group(n_);
+  std::vector<std::unique_ptr<Tracker>> trackers;
+  try {
+    for (int lane = 0; lane < LaneGroup::kLanes; ++lane)
+      trackers.push_back(std::make_unique<Tracker>(h_, options_.tracker, group.solver(lane)));
+  } catch (...) {
+    return pipeline_.fail();
+  }
+  auto body = [&](int lane) {
+    std::vector<Complex> x0(n_);
+    Endpoint done;
+    for (;;) {
+      const auto claimed = try_claim();
+      if (!claimed) {
+        group.idle(lane);
+        continue;
       }
-      if (r.used_double_double) ++summary.double_double;
-      summary.steps += static_cast<std::size_t>(r.steps) + static_cast<std::size_t>(r.rejected_steps);
-      try {
-        if (sink) sink(e);
-      } catch (...) {
-        lock.lock();
-        if (!error) error = std::current_exception();
-        stop = true;
-        slot_free.notify_all();
-        return;
-      }
-      if (options.progress) {
-        const auto now = std::chrono::steady_clock::now();
-        if (now - last_print > std::chrono::seconds(1)) {
-          last_print = now;
-          print_progress(next_emit, num_paths, std::chrono::duration<double>(now - t0).count(), false);
-        }
-      }
-      lock.lock();
+      if (claimed->empty() || !track_one(*trackers[lane], claimed->first, x0, done)) return;
     }
   };
+  try {
+    group.run(body, [&] { pipeline_.wait_for_window(); });
+  } catch (...) {
+    pipeline_.fail();
+  }
+}
 
-  auto fail = [&] {
-    std::lock_guard<std::mutex> guard(mutex);
-    if (!error) error = std::current_exception();
-    stop = true;
-    slot_free.notify_all();
-  };
-  // Claims the next up to `batch` paths (an empty range once all are claimed or on stop).
-  auto claimable = [&] { return stop || next_claim >= num_paths || next_claim < next_emit + window; };
-  auto claim_locked = [&](std::size_t batch) -> std::pair<std::size_t, std::size_t> {
-    if (stop || next_claim >= num_paths) return {0, 0};
-    const std::size_t first = next_claim;
-    next_claim = std::min({num_paths, first + batch, next_emit + window});
-    return {first, next_claim};
-  };
-  auto claim = [&](std::size_t batch) -> std::pair<std::size_t, std::size_t> {
-    std::unique_lock<std::mutex> lock(mutex);
-    slot_free.wait(lock, claimable);
-    return claim_locked(batch);
-  };
-  // As claim, without waiting: nullopt while the reorder window is full.
-  auto try_claim = [&](std::size_t batch) -> std::optional<std::pair<std::size_t, std::size_t>> {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (!claimable()) return std::nullopt;
-    return claim_locked(batch);
-  };
-  // Files the endpoints of paths first.. into the ring and emits what is ready.
-  auto deliver = [&](std::size_t first, std::vector<Endpoint>& endpoints) {
-    std::unique_lock<std::mutex> lock(mutex);
-    for (Endpoint& e : endpoints) ring[e.path % window] = std::move(e);
-    if (!emitting && first == next_emit) {
-      emitting = true;
-      emit_ready(lock);
-      emitting = false;
-    }
-  };
-
-  // Tracks path `path` with `tracker` and delivers its endpoint; false (after fail()) on an exception.
-  auto track_one = [&](Tracker& tracker, std::size_t path, std::vector<Complex>& x0, std::vector<Endpoint>& done) {
-    done[0].path = path;
+// Four paths a thread in lock-step (SolveOptions::lockstep), with a Tracker for what arrives and what does
+// not.
+void PathWorkers::lockstep() {
+  std::unique_ptr<Tracker> tracker;
+  std::unique_ptr<LockstepTracker> lockstep;
+  try {
+    tracker = std::make_unique<Tracker>(h_, options_.tracker);
+    lockstep = std::make_unique<LockstepTracker>(h_, options_.tracker);
+  } catch (...) {
+    return pipeline_.fail();
+  }
+  std::size_t path_of[LockstepTracker::kLanes] = {};
+  std::vector<Complex> x0(n_);
+  Endpoint done;
+  bool failed = false;
+  LockstepTracker::Callbacks callbacks;
+  callbacks.feed = [&](int lane, Complex* x) {
+    if (failed) return LockstepTracker::Feed::none;
+    const auto claimed = try_claim();
+    if (!claimed) return LockstepTracker::Feed::wait;
+    if (claimed->empty()) return LockstepTracker::Feed::none;
     try {
-      start(path, x0.data());
-      done[0].result = tracker.track(x0.data(), options.start_time ? options.start_time(path) : Complex(1.0), 0.0);
-      h.finish_endpoint(done[0].result);
+      start_(claimed->first, x);
     } catch (...) {
-      fail();
-      return false;
+      pipeline_.fail();
+      failed = true;
+      return LockstepTracker::Feed::none;
+    }
+    path_of[lane] = claimed->first;
+    return LockstepTracker::Feed::path;
+  };
+  callbacks.done = [&](int lane, const Complex* x, const LockstepTracker::Stop& ended) {
+    if (failed) return;
+    const std::size_t path = path_of[lane];
+    done.path = path;
+    try {
+      start_(path, x0.data());
+      done.result = conclude_lockstep_path(*tracker, x, ended, x0.data());
+      h_.finish_endpoint(done.result);
+    } catch (...) {
+      pipeline_.fail();
+      failed = true;
+      return;
     }
     deliver(path, done);
-    return true;
   };
+  callbacks.wait = [&] { pipeline_.wait_for_window(); };
+  try {
+    lockstep->run(callbacks);
+  } catch (...) {
+    pipeline_.fail();
+  }
+}
 
-  auto worker = [&]() {
-    std::unique_ptr<Tracker> tracker;
-    std::vector<Complex> x0(n);
-    std::vector<Endpoint> done(1);
+// One remote slot: batches of consecutive paths tracked there (PathJob of the same homotopy), the first
+// batch claimed before any thread starts.
+void PathWorkers::remote(int slot, concurrency::IndexRange reserved, std::size_t max_batch, bool in_lockstep) {
+  const auto& ph = static_cast<const ParameterHomotopy&>(h_);
+  std::vector<Complex> x0(max_batch * static_cast<std::size_t>(n_));
+  std::vector<PathJob> jobs(max_batch);
+  std::vector<PathResult> results(max_batch);
+  std::vector<Endpoint> done;
+  for (bool first_batch = true;; first_batch = false) {
+    const concurrency::IndexRange claimed = first_batch ? reserved : pipeline_.claim(max_batch);
+    if (claimed.empty()) return;
+    const std::size_t count = claimed.size();
     try {
-      tracker = std::make_unique<Tracker>(h, options.tracker);
-    } catch (...) {
-      return fail();
-    }
-    for (;;) {
-      const auto [first, last] = claim(1);
-      if (first == last || !track_one(*tracker, first, x0, done)) return;
-    }
-  };
-  // The same with four paths side by side on this thread (SolveOptions::lanes). A lane that finds the
-  // reorder window full goes idle instead of blocking the thread: the path holding the window back may be
-  // in one of this thread's other lanes. The thread blocks only when all its lanes are idle.
-  auto lane_worker = [&]() {
-    LaneGroup group(n);
-    std::vector<std::unique_ptr<Tracker>> trackers;
-    try {
-      for (int lane = 0; lane < LaneGroup::kLanes; ++lane)
-        trackers.push_back(std::make_unique<Tracker>(h, options.tracker, group.solver(lane)));
-    } catch (...) {
-      return fail();
-    }
-    auto body = [&](int lane) {
-      std::vector<Complex> x0(n);
-      std::vector<Endpoint> done(1);
-      for (;;) {
-        const auto claimed = try_claim(1);
-        if (!claimed) {
-          group.idle(lane);
-          continue;
-        }
-        const auto [first, last] = *claimed;
-        if (first == last || !track_one(*trackers[lane], first, x0, done)) return;
+      for (std::size_t k = 0; k < count; ++k) {
+        Complex* x = x0.data() + k * static_cast<std::size_t>(n_);
+        start_(claimed.first + k, x);
+        jobs[k] = {ph.p_start().data(), ph.p_target().data(), ph.gamma(), x};
       }
-    };
-    auto wait_for_window = [&] {
-      std::unique_lock<std::mutex> lock(mutex);
-      slot_free.wait(lock, claimable);
-    };
-    try {
-      group.run(body, wait_for_window);
+      options_.remote->track(slot, jobs.data(), count, options_.tracker, in_lockstep, results.data());
     } catch (...) {
-      fail();
+      return pipeline_.fail();
     }
-  };
-  // Four paths a thread in lock-step (SolveOptions::lockstep), with a Tracker for what arrives and what
-  // does not.
-  auto lockstep_worker = [&]() {
-    std::unique_ptr<Tracker> tracker;
-    std::unique_ptr<LockstepTracker> lockstep;
-    try {
-      tracker = std::make_unique<Tracker>(h, options.tracker);
-      lockstep = std::make_unique<LockstepTracker>(h, options.tracker);
-    } catch (...) {
-      return fail();
+    done.resize(count);
+    for (std::size_t k = 0; k < count; ++k) {
+      done[k].path = claimed.first + k;
+      done[k].result = std::move(results[k]);
     }
-    std::size_t path_of[LockstepTracker::kLanes] = {};
-    std::vector<Complex> x0(n);
-    std::vector<Endpoint> done(1);
-    bool failed = false;
-    LockstepTracker::Callbacks callbacks;
-    callbacks.feed = [&](int lane, Complex* x) {
-      if (failed) return LockstepTracker::Feed::none;
-      const auto claimed = try_claim(1);
-      if (!claimed) return LockstepTracker::Feed::wait;
-      const auto [first, last] = *claimed;
-      if (first == last) return LockstepTracker::Feed::none;
-      try {
-        start(first, x);
-      } catch (...) {
-        fail();
-        failed = true;
-        return LockstepTracker::Feed::none;
-      }
-      path_of[lane] = first;
-      return LockstepTracker::Feed::path;
-    };
-    callbacks.done = [&](int lane, const Complex* x, const LockstepTracker::Stop& ended) {
-      if (failed) return;
-      const std::size_t path = path_of[lane];
-      done[0].path = path;
-      try {
-        start(path, x0.data());
-        done[0].result = conclude_lockstep_path(*tracker, x, ended, x0.data());
-        h.finish_endpoint(done[0].result);
-      } catch (...) {
-        fail();
-        failed = true;
-        return;
-      }
-      deliver(path, done);
-    };
-    callbacks.wait = [&] {
-      std::unique_lock<std::mutex> lock(mutex);
-      slot_free.wait(lock, claimable);
-    };
-    try {
-      lockstep->run(callbacks);
-    } catch (...) {
-      fail();
-    }
-  };
+    pipeline_.deliver(claimed.first, std::span<Endpoint>(done));
+  }
+}
+
+enum class LocalStrategy { single, lanes, lockstep };
+
+// How the local threads track (SolveOptions::lanes, lockstep): lanes need the dense LU's batch form.
+LocalStrategy local_strategy(const Homotopy& h, const SolveOptions& options) {
   const bool use_lanes = options.lanes > 1 && [&] {
     const auto solver = h.make_linear_solver();
     return dynamic_cast<const DenseLU<Complex>*>(solver.get()) != nullptr;
   }();
-  const bool use_lockstep = use_lanes && options.lockstep && h.has_lanes() && !options.start_time;
-  auto local_worker = [&] { use_lockstep ? lockstep_worker() : use_lanes ? lane_worker() : worker(); };
+  if (!use_lanes) return LocalStrategy::single;
+  return options.lockstep && h.has_lanes() && !options.start_time ? LocalStrategy::lockstep : LocalStrategy::lanes;
+}
 
-  // One per remote slot: the same paths, tracked there (PathJob of the same homotopy). Each slot's first
-  // batch is claimed before any thread starts: four local lanes a thread claimed every path of a short
-  // run before a remote rank's first round trip, and the other ranks got none.
-  auto proxy = [&](int slot, std::pair<std::size_t, std::size_t> reserved) {
-    std::vector<Complex> x0(max_batch * static_cast<std::size_t>(n));
-    std::vector<PathJob> jobs(max_batch);
-    std::vector<PathResult> results(max_batch);
-    std::vector<Endpoint> done;
-    for (bool first_batch = true;; first_batch = false) {
-      const auto [first, last] = first_batch ? reserved : claim(max_batch);
-      if (first == last) return;
-      const std::size_t count = last - first;
-      try {
-        for (std::size_t k = 0; k < count; ++k) {
-          Complex* x = x0.data() + k * static_cast<std::size_t>(n);
-          start(first + k, x);
-          jobs[k] = {parameter_homotopy->p_start().data(), parameter_homotopy->p_target().data(),
-                     parameter_homotopy->gamma(), x};
+}  // namespace
+
+SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSolutionFn& start,
+                         const SolveOptions& options, const EndpointSink& sink) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int num_threads = static_cast<int>(std::min<std::size_t>(concurrency::resolve_threads(options.threads),
+                                                                 std::max<std::size_t>(num_paths, 1)));
+  // Remote slots take batches of consecutive paths (one round trip per batch); a batch is small enough
+  // that the slots and the local threads all stay busy to the end.
+  const bool remote_ok = options.remote && dynamic_cast<const ParameterHomotopy*>(&h) && num_paths > 0 && !options.start_time;
+  const int num_slots = remote_ok ? options.remote->slots() : 0;
+  const std::size_t max_batch =
+      std::clamp<std::size_t>(num_paths / (8 * static_cast<std::size_t>(num_threads + num_slots)), 1, 64);
+  const std::size_t window =
+      std::max<std::size_t>(options.reorder_window, 1) * static_cast<std::size_t>(num_threads + num_slots);
+
+  SolveSummary summary;
+  summary.paths = num_paths;
+  summary.threads = num_threads;
+  EndpointTally tally(options, h.num_target_variables(), num_paths, sink, summary, t0);
+  concurrency::OrderedPipeline<Endpoint> pipeline(num_paths, window, std::ref(tally));
+  PathWorkers workers(h, start, options, pipeline);
+  const LocalStrategy strategy = local_strategy(h, options);
+  // Each slot's first batch is claimed before any thread starts: four local lanes a thread claimed every
+  // path of a short run before a remote rank's first round trip, and the other ranks got none.
+  std::vector<concurrency::IndexRange> reserved(static_cast<std::size_t>(num_slots));
+  for (auto& batch : reserved) batch = pipeline.try_claim(max_batch).value_or(concurrency::IndexRange{});
+  // Worker 0 is the calling thread; 1 .. num_slots are the remote slots' proxies, then the local threads.
+  concurrency::run_workers(
+      num_slots + num_threads,
+      [&](int w) {
+        if (w >= 1 && w <= num_slots) {
+          return workers.remote(w - 1, reserved[static_cast<std::size_t>(w - 1)], max_batch,
+                                strategy == LocalStrategy::lockstep);
         }
-        options.remote->track(slot, jobs.data(), count, options.tracker, use_lockstep, results.data());
-      } catch (...) {
-        return fail();
-      }
-      done.resize(count);
-      for (std::size_t k = 0; k < count; ++k) {
-        done[k].path = first + k;
-        done[k].result = std::move(results[k]);
-      }
-      deliver(first, done);
-    }
-  };
-
-  std::vector<std::pair<std::size_t, std::size_t>> reserved(static_cast<std::size_t>(num_slots));
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    for (auto& batch : reserved) batch = claim_locked(max_batch);
-  }
-  WorkerThreads threads(num_slots + num_threads - 1, [&] {
-    std::lock_guard<std::mutex> guard(mutex);
-    stop = true;
-    slot_free.notify_all();
-  });
-  for (int slot = 0; slot < num_slots; ++slot)
-    threads.start([&proxy, slot, batch = reserved[static_cast<std::size_t>(slot)]] { proxy(slot, batch); });
-  for (int i = 1; i < num_threads; ++i) threads.start(local_worker);
-  local_worker();
-  threads.join();
-  if (error) std::rethrow_exception(error);
-  {  // a path finished while another thread was emitting may still wait in the ring
-    std::unique_lock<std::mutex> lock(mutex);
-    emit_ready(lock);
-  }
-  if (error) std::rethrow_exception(error);
+        switch (strategy) {
+          case LocalStrategy::single: return workers.single();
+          case LocalStrategy::lanes: return workers.lanes();
+          case LocalStrategy::lockstep: return workers.lockstep();
+        }
+      },
+      [&] { pipeline.stop(); });
+  pipeline.finish();
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (options.progress) print_progress(num_paths, num_paths, summary.seconds, true);
   return summary;

@@ -1,8 +1,9 @@
 #pragma once
-// Batches of paths on all cores (docs/equations.md §7): std::thread workers pull path indices, every path is
-// tracked independently of which thread takes it, and the endpoints reach the sink in path order through
-// a bounded reorder buffer, so millions of paths stream without being held in memory and the output is
-// identical for a fixed seed whatever the thread count. Paths of a parameter homotopy may also go to
+// Batches of paths on all cores (docs/equations.md §7): an ordered pipeline (concurrency/ordered_pipeline.h)
+// whose workers claim path indices in order, every path is tracked independently of which thread takes
+// it, and the endpoints reach the sink in path order through a bounded reorder window, so millions of
+// paths stream without being held in memory and the output is identical for a fixed seed whatever the
+// thread count. Paths of a parameter homotopy may also go to
 // another process (SolveOptions::remote, e.g. MPI ranks): they are tracked there exactly as here.
 #include <cstddef>
 #include <cstdint>
@@ -18,7 +19,7 @@
 namespace sixbar::homotopy {
 
 struct SolveOptions {
-  int threads = 0;  // 0 = all cores
+  int threads = 0;  // 0 = all cores (concurrency::resolve_threads)
   // Paths tracked side by side on each thread, their Jacobians factored together (homotopy/lane_group.h):
   // 4, or 1 for one path at a time. Endpoints are the same either way. Homotopies with their own linear
   // solver (not dense LU) are tracked one path at a time.
@@ -92,8 +93,6 @@ using StartSolutionFn = std::function<void(std::size_t path, Complex* x)>;
 Complex gamma_from_seed(std::uint64_t seed);
 // A per-path 64-bit random number derived from (seed, path) only (splitmix64).
 std::uint64_t path_seed(std::uint64_t seed, std::size_t path);
-// The number of worker threads `threads` resolves to (0 = all cores, at least 1).
-int resolve_threads(int threads);
 
 // Tracks `num_paths` paths of h from t = 1 to t = 0 on options.threads threads.
 SolveSummary track_paths(const Homotopy& h, std::size_t num_paths, const StartSolutionFn& start,

@@ -2,4 +2,4 @@
 # through homotopy::RemoteTracking. The homotopy library itself knows nothing of MPI.
 sixbar_library(parallel
   SOURCES mpi_session.cc messages.cc mpi_remote_tracking.cc serve_remote_tracking.cc
-  DEPS sixbar_homotopy MPI::MPI_CXX)
+  DEPS sixbar_homotopy sixbar_concurrency MPI::MPI_CXX)

@@ -5,10 +5,10 @@
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
 #include <mpi.h>
 
+#include "concurrency/thread_count.h"
 #include "parallel/messages.h"
 
 namespace sixbar::parallel {
@@ -63,8 +63,7 @@ int rank_threads(int threads) {
   if (threads > 0) return threads;
   int local_ranks = 1;
   if (const char* local = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE")) local_ranks = std::max(1, std::atoi(local));
-  const unsigned hw = std::thread::hardware_concurrency();
-  return std::max(1, static_cast<int>(hw > 0 ? hw : 1) / local_ranks);
+  return std::max(1, concurrency::available_cores() / local_ranks);
 }
 
 }  // namespace sixbar::parallel

@@ -5,6 +5,7 @@
 #include <exception>
 #include <memory>
 #include <string>
+#include <system_error>
 #include <thread>
 
 #include "homotopy/lockstep_tracker.h"
@@ -148,20 +149,34 @@ bool serve_remote_tracking(const std::vector<const homotopy::System*>& systems, 
       messages::send(hello.bytes(), 0, messages::kHelloTag);
       continue;
     }
-    const int workers = rank_threads(threads > 0 ? threads : asked_threads);
+    // The workers block on MPI receives, so each is a thread of its own. They start before the hello:
+    // a thread the machine cannot start is left out of the count rank 0 is told, not an abort.
+    const int planned = rank_threads(threads > 0 ? threads : asked_threads);
+    std::vector<std::jthread> pool;
+    std::string start_error;
+    for (int w = 0; w < planned; ++w) {
+      try {
+        pool.emplace_back([system, w] {
+          Worker worker(*system, w);
+          worker.run();
+        });
+      } catch (const std::system_error& e) {
+        start_error = e.what();
+        break;
+      }
+    }
+    if (pool.empty()) {
+      hello.put(std::int32_t{0});
+      hello.put(std::int32_t{0});
+      hello.put_string("cannot start any of " + std::to_string(planned) + " worker threads: " + start_error);
+      messages::send(hello.bytes(), 0, messages::kHelloTag);
+      continue;
+    }
     hello.put(std::int32_t{1});
-    hello.put(static_cast<std::int32_t>(workers));
+    hello.put(static_cast<std::int32_t>(pool.size()));
     hello.put_string(name);
     messages::send(hello.bytes(), 0, messages::kHelloTag);
-
-    std::vector<std::thread> pool;
-    for (int w = 0; w < workers; ++w)
-      pool.emplace_back([system, w] {
-        Worker worker(*system, w);
-        worker.run();
-      });
-    for (auto& t : pool) t.join();
-    return true;
+    return true;  // the jthreads join here, once rank 0 has shut every worker down
   }
 }
 

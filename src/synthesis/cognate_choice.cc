@@ -1,12 +1,10 @@
 #include "synthesis/cognate_choice.h"
 
 #include <algorithm>
-#include <atomic>
-#include <thread>
 
+#include "concurrency/parallel_for.h"
+#include "concurrency/thread_count.h"
 #include "homotopy/linear_solver.h"
-#include "homotopy/solve.h"
-#include "homotopy/worker_threads.h"
 #include "mechanism/symmetry.h"
 
 namespace sixbar::synthesis {
@@ -34,13 +32,12 @@ double condition_number(const homotopy::Homotopy& h, const Complex* x, Complex t
 
 void choose_best_conditioned_cognates(const homotopy::Homotopy& h, Complex t, std::vector<Complex>& points,
                                       const std::vector<std::size_t>& which, int threads) {
-  // Three LUs and thirty solves a point: a few hundred points a thread at least.
-  const int workers = std::max(1, std::min<int>(homotopy::resolve_threads(threads), static_cast<int>(which.size() / 256 + 1)));
-  auto work = [&](int w, const std::atomic<bool>& stop) {
+  // Three LUs and thirty solves a point: a few hundred points a chunk; each point is its own.
+  concurrency::parallel_for(which.size(), concurrency::resolve_threads(threads), 256, [&](std::size_t first, std::size_t last) {
     const mechanism::StephensonGroupAction group;
     ConditionScratch scratch(10);
     std::vector<Complex> orbit(60);
-    for (std::size_t j = static_cast<std::size_t>(w); j < which.size() && !stop; j += static_cast<std::size_t>(workers)) {
+    for (std::size_t j = first; j < last; ++j) {
       Complex* x = points.data() + 10 * which[j];
       if (!group.orbit(x, orbit.data())) continue;
       int best = 0;
@@ -51,12 +48,7 @@ void choose_best_conditioned_cognates(const homotopy::Homotopy& h, Complex t, st
       }
       if (best != 0) std::copy(orbit.begin() + 10 * best, orbit.begin() + 10 * best + 10, x);
     }
-  };
-  std::atomic<bool> stop{false};  // asked by a failed thread start (homotopy::WorkerThreads)
-  homotopy::WorkerThreads pool(workers - 1, [&] { stop = true; });
-  for (int w = 1; w < workers; ++w) pool.start([&work, &stop, w] { work(w, stop); });
-  work(0, stop);
-  pool.join();
+  });
 }
 
 }  // namespace sixbar::synthesis

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 
+#include "concurrency/thread_count.h"
 #include "homotopy/set_file.h"
 #include "homotopy/solve.h"
 #include "io/input_error.h"
@@ -87,7 +88,7 @@ GenericSet compute_generic_set(const GenericSetOptions& options) {
                     {"orbits_per_node", result.statistics.orbits_per_node},
                     {"verification_loops", result.statistics.verification_loops_done},
                     {"estimate_probes", result.statistics.estimate_returns},
-                    {"threads", homotopy::resolve_threads(options.threads)},
+                    {"threads", concurrency::resolve_threads(options.threads)},
                     {"remote_slots", options.remote ? options.remote->slots() : 0},
                     {"seed", options.seed}};
   return set;

@@ -1,5 +1,5 @@
 sixbar_test(homotopy_test
-  SOURCES double_double_test.cc dd_lanes_test.cc worker_threads_test.cc
+  SOURCES double_double_test.cc dd_lanes_test.cc
   DEPS sixbar_homotopy)
 sixbar_test(homotopy_input_test
   SOURCES bertini_parser_test.cc polynomial_system_test.cc
