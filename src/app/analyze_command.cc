@@ -38,70 +38,75 @@ struct AnalyzeOptions {
   double phi_draw = 0, phi_start = 0;
 };
 
-void run_analyze(const AnalyzeOptions& o) {
-  const std::string& linkage_option = o.linkage;
-  const std::string& tasks_option = o.tasks;
-  const std::string& out_option = o.out;
-  const double phi_draw = o.phi_draw;
-  if (!std::isfinite(phi_draw)) throw io::InputError("--phi: not a finite angle");
+void check_flags(const AnalyzeOptions& o) {
+  if (!std::isfinite(o.phi_draw)) throw io::InputError("--phi: not a finite angle");
   if (!std::isfinite(o.phi_start)) throw io::InputError("--phi-start: not a finite angle");
   if (o.functions.empty() != o.joint.empty())
     throw io::InputError("--functions and --joint go together: the target is one joint's function");
   if (!o.joint.empty() && (o.joint.size() != 1 || o.joint[0] < 'A' || o.joint[0] > 'D'))
     throw io::InputError("--joint: expected A, B, C or D, found '" + o.joint + "'");
-  const io::LinkageJoints joints = io::load_linkage_file(linkage_option);
-  const mechanism::Linkage linkage{joints.C, joints.D, joints.F, joints.G, joints.H};
-  const std::string why = mechanism::degeneracy(linkage);
-  if (!why.empty()) throw io::InputError(linkage_option + ": degenerate linkage: " + why);
+}
 
+// What the linkage is judged against: task positions (from --tasks, or 11 equally spaced in phi on the
+// target) and the target joint function, either or both or neither.
+struct AnalysisGoal {
   mechanism::TaskPositions tasks;
+  bool have_tasks = false;
   std::optional<mechanism::TargetFunction> target;
+};
+
+AnalysisGoal load_goal(const AnalyzeOptions& o) {
+  AnalysisGoal goal;
   if (!o.functions.empty()) {
     const auto functions = std::make_shared<trajectory::JointFunctions>(io::read_functions_file(o.functions));
     const auto joint = static_cast<trajectory::Joint>(o.joint[0] - 'A');
-    target = mechanism::TargetFunction{[functions, joint](double phi) { return (*functions)[joint].value(phi); },
-                                       o.phi_start};
-    // Without a tasks file the task positions come from the target: 11 equally spaced in phi.
-    if (tasks_option.empty()) tasks = mechanism::task_positions_from_function(target->f, {o.phi_start, {}});
+    goal.target = mechanism::TargetFunction{[functions, joint](double phi) { return (*functions)[joint].value(phi); },
+                                            o.phi_start};
+    if (o.tasks.empty()) goal.tasks = mechanism::task_positions_from_function(goal.target->f, {o.phi_start, {}});
   }
-  const bool have_tasks = !tasks_option.empty() || target.has_value();
-  if (!tasks_option.empty()) {
-    const io::TaskList list = io::load_tasks_file(tasks_option);
+  goal.have_tasks = !o.tasks.empty() || goal.target.has_value();
+  if (!o.tasks.empty()) {
+    const io::TaskList list = io::load_tasks_file(o.tasks);
     for (int j = 0; j < mechanism::kTaskPositions; ++j) {
-      tasks.phi[j] = list.phi[std::size_t(j)];
-      tasks.psi[j] = list.psi[std::size_t(j)];
+      goal.tasks.phi[j] = list.phi[std::size_t(j)];
+      goal.tasks.psi[j] = list.psi[std::size_t(j)];
     }
   }
-  io::OutputFolder out(out_option);  // checked before the analysis; published when every file is written
-  const mechanism::FunctionAnalysis a =
-      mechanism::analyze_function_generator(linkage, have_tasks ? &tasks : nullptr, target ? &*target : nullptr);
+  return goal;
+}
 
+// The task points' part of analysis.json: how many are reached, the defects and the structural error.
+void add_task_results(io::Json& json, const mechanism::FunctionAnalysis& a, const mechanism::TaskPositions& tasks) {
+  json["task_points_reached"] = a.task_points_reached;
+  json["defects"] = {{"circuit", a.defects.circuit},
+                     {"branch", a.defects.branch},
+                     {"order", a.defects.order},
+                     {"unreached", a.defects.unreached}};
+  json["structural_error_at_tasks"] = a.structural_error_at_tasks;
+  // Against the target function over the working branch when one is given, else at the task points.
+  json["structural_error"] = a.structural_error ? *a.structural_error : a.structural_error_at_tasks;
+  if (a.structural_error) json["structural_error_phi"] = a.structural_error_phi;
+  io::Json list = io::Json::array();
+  for (int j = 0; j < mechanism::kTaskPositions; ++j) {
+    const auto& t = a.tasks[std::size_t(j)];
+    list.push_back({{"phi", tasks.phi[j]},
+                    {"psi", tasks.psi[j]},
+                    {"reached", t.reached},
+                    {"branch", t.branch},
+                    {"circuit", t.circuit},
+                    {"psi_error", t.psi_error}});
+  }
+  json["tasks"] = list;
+}
+
+io::Json analysis_json(const io::LinkageJoints& joints, const mechanism::FunctionAnalysis& a, const AnalysisGoal& goal) {
   io::Json json;
   json["linkage"] = io::linkage_to_json(joints);
   json["crank_fully_rotates"] = a.crank_fully_rotates;
   json["working_branch"] = a.working_branch;
   json["num_circuits"] = a.turn.num_circuits;
-  if (have_tasks) {
-    json["task_points_reached"] = a.task_points_reached;
-    json["defects"] = {{"circuit", a.defects.circuit},
-                       {"branch", a.defects.branch},
-                       {"order", a.defects.order},
-                       {"unreached", a.defects.unreached}};
-    json["structural_error_at_tasks"] = a.structural_error_at_tasks;
-    // Against the target function over the working branch when one is given, else at the task points.
-    json["structural_error"] = a.structural_error ? *a.structural_error : a.structural_error_at_tasks;
-    if (a.structural_error) json["structural_error_phi"] = a.structural_error_phi;
-    io::Json list = io::Json::array();
-    for (int j = 0; j < mechanism::kTaskPositions; ++j) {
-      const auto& t = a.tasks[std::size_t(j)];
-      list.push_back({{"phi", tasks.phi[j]},
-                      {"psi", tasks.psi[j]},
-                      {"reached", t.reached},
-                      {"branch", t.branch},
-                      {"circuit", t.circuit},
-                      {"psi_error", t.psi_error}});
-    }
-    json["tasks"] = list;
+  if (goal.have_tasks) {
+    add_task_results(json, a, goal.tasks);
   } else {
     json["task_points_reached"] = nullptr;
     json["defects"] = nullptr;
@@ -119,9 +124,11 @@ void run_analyze(const AnalyzeOptions& o) {
   io::Json turning = io::Json::array();
   for (const auto& tp : a.turn.turning_points) turning.push_back({{"phi", tp.phi}, {"psi", tp.psi}});
   json["turning_points"] = turning;
-  io::save_json_file(out.file("analysis.json"), json);
+  return json;
+}
 
-  // The linkage at phi_draw on the working branch (or its initial configuration when phi_draw is off it).
+// The linkage at phi_draw on the working branch (or its initial configuration when phi_draw is off it).
+io::LinkageSketch linkage_sketch(const mechanism::Linkage& linkage, const mechanism::FunctionAnalysis& a, double phi_draw) {
   mechanism::Linkage shown = linkage;
   double phi_shown = 0;
   if (a.working_branch >= 0) {
@@ -134,10 +141,11 @@ void run_analyze(const AnalyzeOptions& o) {
   }
   char title[160];
   std::snprintf(title, sizeof title, "Stephenson II function generator at phi = %.1f deg", phi_shown * 180 / std::numbers::pi);
-  const io::LinkageSketch sketch{point(mechanism::Linkage::A), point(mechanism::Linkage::B), point(shown.C),
-                                 point(shown.D), point(shown.F), point(shown.G), point(shown.H), title};
-  io::linkage_svg(sketch).save(out.file("linkage.svg"));
+  return io::LinkageSketch{point(mechanism::Linkage::A), point(mechanism::Linkage::B), point(shown.C),
+                           point(shown.D), point(shown.F), point(shown.G), point(shown.H), title};
+}
 
+io::InputOutputCurves input_output_curves(const mechanism::FunctionAnalysis& a, const AnalysisGoal& goal) {
   io::InputOutputCurves curves;
   curves.title = "Input-output curve: every branch over a crank turn";
   for (const auto& b : a.turn.branches) {
@@ -145,14 +153,14 @@ void run_analyze(const AnalyzeOptions& o) {
     for (std::size_t k = 0; k < b.phi.size(); ++k) pts.push_back({b.phi[k], b.psi[k]});
     curves.branches.push_back(pts);
   }
-  if (have_tasks)
-    for (int j = 0; j < mechanism::kTaskPositions; ++j) curves.task_points.push_back({tasks.phi[j], tasks.psi[j]});
-  io::input_output_svg(curves).save(out.file("input_output.svg"));
-  out.publish();
-  const fs::path analysis_path = out.path("analysis.json"), linkage_figure = out.path("linkage.svg"),
-                 curve_figure = out.path("input_output.svg");
+  if (goal.have_tasks)
+    for (int j = 0; j < mechanism::kTaskPositions; ++j) curves.task_points.push_back({goal.tasks.phi[j], goal.tasks.psi[j]});
+  return curves;
+}
 
-  std::printf("sixbar analyze: %s\n", linkage_option.c_str());
+void print_analysis(const AnalyzeOptions& o, const mechanism::FunctionAnalysis& a, bool have_tasks,
+                    const io::OutputFolder& out) {
+  std::printf("sixbar analyze: %s\n", o.linkage.c_str());
   std::printf("  %zu branches on %d circuits, %zu turning points (sextic solved at %d crank angles)\n",
               a.turn.branches.size(), a.turn.num_circuits, a.turn.turning_points.size(), a.turn.samples);
   std::printf("  crank fully rotates on the working branch: %s\n", a.crank_fully_rotates ? "yes" : "no");
@@ -168,8 +176,25 @@ void run_analyze(const AnalyzeOptions& o) {
   std::printf("  transmission angle %.1f..%.1f deg, link-length ratio %.2f, footprint %.2f x %.2f |AB|\n",
               a.transmission.min * 180 / std::numbers::pi, a.transmission.max * 180 / std::numbers::pi, a.link_length_ratio,
               a.footprint.width(), a.footprint.height());
-  std::printf("  wrote %s\n        %s\n        %s\n", analysis_path.string().c_str(), linkage_figure.string().c_str(),
-              curve_figure.string().c_str());
+  std::printf("  wrote %s\n        %s\n        %s\n", out.path("analysis.json").string().c_str(),
+              out.path("linkage.svg").string().c_str(), out.path("input_output.svg").string().c_str());
+}
+
+void run_analyze(const AnalyzeOptions& o) {
+  check_flags(o);
+  const io::LinkageJoints joints = io::load_linkage_file(o.linkage);
+  const mechanism::Linkage linkage{joints.C, joints.D, joints.F, joints.G, joints.H};
+  const std::string why = mechanism::degeneracy(linkage);
+  if (!why.empty()) throw io::InputError(o.linkage + ": degenerate linkage: " + why);
+  const AnalysisGoal goal = load_goal(o);
+  io::OutputFolder out(o.out);  // checked before the analysis; published when every file is written
+  const mechanism::FunctionAnalysis a = mechanism::analyze_function_generator(
+      linkage, goal.have_tasks ? &goal.tasks : nullptr, goal.target ? &*goal.target : nullptr);
+  io::save_json_file(out.file("analysis.json"), analysis_json(joints, a, goal));
+  io::linkage_svg(linkage_sketch(linkage, a, o.phi_draw)).save(out.file("linkage.svg"));
+  io::input_output_svg(input_output_curves(a, goal)).save(out.file("input_output.svg"));
+  out.publish();
+  print_analysis(o, a, goal.have_tasks, out);
 }
 
 const CommandRegistration registration({"analyze", 40, [](CLI::App& app) {

@@ -1,6 +1,7 @@
 // `sixbar solve-system FILE`: all isolated solutions of a polynomial system in Bertini's input format,
 // from a total-degree start system, or by a parameter homotopy from given start parameters and start
 // solutions (issue 3, item 5). Flags and files only; the numerics are in the homotopy library.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -52,74 +53,90 @@ io::Json complex_array(const std::vector<Complex>& v) {
   return out;
 }
 
-void run_solve_system(const SolveSystemFlags& flags) {
-  homotopy::ParsedSystem parsed = homotopy::parse_bertini_file(flags.file);
-  // Checked before the system is compiled: setting up the Jacobian's programs grows as n^3 to n^4 in time
-  // and memory (docs/solve-system.md, "Sizes").
+// The parsed system, refused before it is compiled when too large: setting up the Jacobian's programs
+// grows as n^3 to n^4 in time and memory (docs/solve-system.md, "Sizes").
+homotopy::ParsedSystem parse_system(const std::string& file) {
+  homotopy::ParsedSystem parsed = homotopy::parse_bertini_file(file);
   if (parsed.variables.size() > kMaxVariables)
-    throw io::InputError(flags.file + ": variable_group: " + std::to_string(parsed.variables.size()) +
+    throw io::InputError(file + ": variable_group: " + std::to_string(parsed.variables.size()) +
                          " variables, more than the " + std::to_string(kMaxVariables) +
                          " solve-system is for (docs/solve-system.md, \"Sizes\")");
-  homotopy::PolynomialSystem system(std::move(parsed));
-  const int n = system.num_variables(), m = system.num_parameters();
-  for (const auto& note : system.parsed().notes) std::fprintf(stderr, "sixbar: note: %s: %s\n", flags.file.c_str(), note.c_str());
+  return parsed;
+}
 
-  // Target parameters: from --parameters, else the file's defaults.
-  std::vector<Complex> target;
+// Target parameters: from --parameters, else the file's defaults.
+std::vector<Complex> target_parameters(const SolveSystemFlags& flags, const homotopy::PolynomialSystem& system) {
+  const int m = system.num_parameters();
   if (!flags.parameters.empty()) {
     if (m == 0) throw io::InputError(flags.file + " declares no parameters, but --parameters was given");
-    target = io::read_parameters_text(flags.parameters, m);
-  } else if (m > 0) {
-    auto defaults = system.default_parameters();
-    if (!defaults) {
-      std::string missing;
-      for (int l = 0; l < m; ++l)
-        if (!system.parsed().parameter_defaults[l]) missing += (missing.empty() ? "'" : ", '") + system.parameter_names()[l] + "'";
-      throw io::InputError(flags.file + ": parameter " + missing + " has no value: give --parameters FILE (" +
-                           std::to_string(m) + " lines \"re im\") or a default such as \"p = 1.5;\" in the file");
-    }
-    target = *defaults;
+    return io::read_parameters_text(flags.parameters, m);
   }
+  if (m == 0) return {};
+  auto defaults = system.default_parameters();
+  if (!defaults) {
+    std::string missing;
+    for (int l = 0; l < m; ++l)
+      if (!system.parsed().parameter_defaults[l]) missing += (missing.empty() ? "'" : ", '") + system.parameter_names()[l] + "'";
+    throw io::InputError(flags.file + ": parameter " + missing + " has no value: give --parameters FILE (" +
+                         std::to_string(m) + " lines \"re im\") or a default such as \"p = 1.5;\" in the file");
+  }
+  return *defaults;
+}
 
-  const bool parameter_homotopy = !flags.start_parameters.empty() || !flags.start_solutions.empty();
-  std::vector<Complex> start_parameters;
-  std::vector<std::vector<Complex>> start_solutions;
-  std::string start_kind = "total_degree";
+// Where the paths start: a parameter homotopy's start pair, or the total-degree start system.
+struct StartSystem {
+  bool parameter_homotopy = false;
+  std::vector<Complex> parameters;
+  std::vector<std::vector<Complex>> solutions;
+  const char* kind() const { return parameter_homotopy ? "parameter_homotopy" : "total_degree"; }
+};
+
+// The total-degree start needs a polynomial system whose every equation has degree 1 or more and a Bezout
+// number small enough to track every path.
+void check_total_degree(const std::string& file, const homotopy::PolynomialSystem& system) {
+  if (!system.is_polynomial())
+    throw io::InputError(file + ": an equation divides by an expression in the variables, so there is no " +
+                         "total-degree start system; use a parameter homotopy (--start-parameters, --start-solutions)");
   double bezout = 1;
-  if (parameter_homotopy) {
-    if (flags.start_parameters.empty() || flags.start_solutions.empty())
-      throw io::InputError("a parameter homotopy needs both --start-parameters and --start-solutions");
-    if (m == 0) throw io::InputError(flags.file + " declares no parameters: a parameter homotopy needs some");
-    start_parameters = io::read_parameters_text(flags.start_parameters, m);
-    start_solutions = io::read_solutions_text(flags.start_solutions, n);
-    start_kind = "parameter_homotopy";
-  } else {
-    if (!system.is_polynomial())
-      throw io::InputError(flags.file + ": an equation divides by an expression in the variables, so there is no " +
-                           "total-degree start system; use a parameter homotopy (--start-parameters, --start-solutions)");
-    for (int i = 0; i < n; ++i) {
-      const int d = system.degrees()[static_cast<std::size_t>(i)];
-      if (d < 1)
-        throw io::InputError(flags.file + ": " + system.parsed().functions[static_cast<std::size_t>(i)] +
-                             ": is a constant (degree " + std::to_string(d) + "): a square system's every " +
-                             "equation needs degree at least 1");
-      bezout *= d;
-    }
-    if (bezout > 1e12)
-      throw io::InputError(flags.file + ": the total degree (Bezout number " + std::to_string(bezout) +
-                           ") is too large to track every path");
+  for (int i = 0; i < system.num_variables(); ++i) {
+    const int d = system.degrees()[static_cast<std::size_t>(i)];
+    if (d < 1)
+      throw io::InputError(file + ": " + system.parsed().functions[static_cast<std::size_t>(i)] +
+                           ": is a constant (degree " + std::to_string(d) + "): a square system's every " +
+                           "equation needs degree at least 1");
+    bezout *= d;
   }
+  if (bezout > 1e12)
+    throw io::InputError(file + ": the total degree (Bezout number " + std::to_string(bezout) +
+                         ") is too large to track every path");
+}
 
-  // Every file is written into the folder's staging area and published only when all are complete: a
-  // failed or killed run leaves the files of the previous run, not stubs (io/output_folder.h).
-  io::OutputFolder folder(flags.out.empty() ? fs::path("out") / system.name() : fs::path(flags.out));
-  const fs::path& out = folder.folder();
-  io::SolutionTextWriter finite(folder.file("finite_solutions"), n),
-      nonsingular(folder.file("nonsingular_solutions"), n), real(folder.file("real_solutions"), n),
-      singular(folder.file("singular_solutions"), n);
-  io::SolutionCsvWriter csv(folder.file("solutions.csv"), system.variable_names());
-  double max_residual = 0;
-  auto sink = [&](const homotopy::Endpoint& e) {
+StartSystem start_system(const SolveSystemFlags& flags, const homotopy::PolynomialSystem& system) {
+  StartSystem start;
+  start.parameter_homotopy = !flags.start_parameters.empty() || !flags.start_solutions.empty();
+  if (!start.parameter_homotopy) {
+    check_total_degree(flags.file, system);
+    return start;
+  }
+  if (flags.start_parameters.empty() || flags.start_solutions.empty())
+    throw io::InputError("a parameter homotopy needs both --start-parameters and --start-solutions");
+  if (system.num_parameters() == 0)
+    throw io::InputError(flags.file + " declares no parameters: a parameter homotopy needs some");
+  start.parameters = io::read_parameters_text(flags.start_parameters, system.num_parameters());
+  start.solutions = io::read_solutions_text(flags.start_solutions, system.num_variables());
+  return start;
+}
+
+// The solution files of the output folder, filled in path order by the solver's sink.
+struct SolutionFiles {
+  SolutionFiles(io::OutputFolder& folder, const homotopy::PolynomialSystem& system)
+      : finite(folder.file("finite_solutions"), system.num_variables()),
+        nonsingular(folder.file("nonsingular_solutions"), system.num_variables()),
+        real(folder.file("real_solutions"), system.num_variables()),
+        singular(folder.file("singular_solutions"), system.num_variables()),
+        csv(folder.file("solutions.csv"), system.variable_names()) {}
+
+  void add(const homotopy::Endpoint& e) {
     const homotopy::PathResult& r = e.result;
     csv.add(e.path, classification(r), r.residual, r.condition, r.x.data(), e.is_real, e.duplicate);
     if (r.code == homotopy::PathCode::success && !e.duplicate) {
@@ -131,32 +148,32 @@ void run_solve_system(const SolveSystemFlags& flags) {
       finite.add(r.x.data());
       singular.add(r.x.data());
     }
-  };
-
-  homotopy::SolveOptions options;
-  options.threads = flags.threads;
-  options.seed = flags.seed;
-  options.progress = flags.progress;
-  homotopy::SolveSummary summary;
-  try {
-    summary = parameter_homotopy
-                  ? homotopy::solve_parameter_homotopy(system, start_parameters, target, start_solutions, options, sink)
-                  : homotopy::solve_total_degree(system, target, options, sink);
-  } catch (const std::invalid_argument& e) {
-    throw io::InputError(flags.file + ": " + e.what());
   }
-  finite.close();
-  nonsingular.close();
-  real.close();
-  singular.close();
-  csv.close();
+  void close() {
+    finite.close();
+    nonsingular.close();
+    real.close();
+    singular.close();
+    csv.close();
+  }
 
+  io::SolutionTextWriter finite, nonsingular, real, singular;
+  io::SolutionCsvWriter csv;
+  double max_residual = 0;
+};
+
+double paths_per_second(const homotopy::SolveSummary& summary) {
+  return summary.seconds > 0 ? static_cast<double>(summary.paths) / summary.seconds : 0.0;
+}
+
+io::Json summary_json(const SolveSystemFlags& flags, const homotopy::PolynomialSystem& system, const StartSystem& start,
+                      const std::vector<Complex>& target, const homotopy::SolveSummary& summary, double max_residual) {
   io::Json json = {
       {"system", system.name()},
       {"file", flags.file},
       {"variables", system.variable_names()},
       {"parameters", system.parameter_names()},
-      {"start", start_kind},
+      {"start", start.kind()},
       {"paths", summary.paths},
       {"nonsingular_finite", summary.nonsingular_finite},
       {"singular", summary.singular},
@@ -166,25 +183,55 @@ void run_solve_system(const SolveSystemFlags& flags) {
       {"double_double_paths", summary.double_double},
       {"max_residual", max_residual},
       {"seconds", summary.seconds},
-      {"paths_per_second", summary.seconds > 0 ? static_cast<double>(summary.paths) / summary.seconds : 0.0},
+      {"paths_per_second", paths_per_second(summary)},
       {"threads", summary.threads},
       {"seed", flags.seed},
   };
-  if (!parameter_homotopy) json["degrees"] = system.degrees();
-  if (m > 0) json["target_parameters"] = complex_array(target);
-  io::save_json_file(folder.file("summary.json"), json);
-  folder.publish();
+  if (!start.parameter_homotopy) json["degrees"] = system.degrees();
+  if (system.num_parameters() > 0) json["target_parameters"] = complex_array(target);
+  return json;
+}
 
-  if (flags.quiet) return;
+void print_summary(const homotopy::PolynomialSystem& system, const StartSystem& start,
+                   const homotopy::SolveSummary& summary, double max_residual, const fs::path& out) {
   std::printf("%s: %zu paths (%s) in %.3f s on %d threads, %.0f paths/s\n", system.name().c_str(), summary.paths,
-              parameter_homotopy ? "parameter homotopy" : "total degree", summary.seconds, summary.threads,
-              summary.seconds > 0 ? static_cast<double>(summary.paths) / summary.seconds : 0.0);
+              start.parameter_homotopy ? "parameter homotopy" : "total degree", summary.seconds, summary.threads,
+              paths_per_second(summary));
   std::printf("  nonsingular finite %zu (real %zu), max residual %.1e\n", summary.nonsingular_finite, summary.real,
               max_residual);
   std::printf("  singular %zu, at infinity %zu, failed %zu\n", summary.singular, summary.at_infinity, summary.failed);
   std::printf("  wrote %s/{summary.json, solutions.csv, finite_solutions, nonsingular_solutions, real_solutions, "
               "singular_solutions}\n",
               out.string().c_str());
+}
+
+void run_solve_system(const SolveSystemFlags& flags) {
+  homotopy::PolynomialSystem system(parse_system(flags.file));
+  for (const auto& note : system.parsed().notes) std::fprintf(stderr, "sixbar: note: %s: %s\n", flags.file.c_str(), note.c_str());
+  const std::vector<Complex> target = target_parameters(flags, system);
+  const StartSystem start = start_system(flags, system);
+
+  // Every file is written into the folder's staging area and published only when all are complete: a
+  // failed or killed run leaves the files of the previous run, not stubs (io/output_folder.h).
+  io::OutputFolder folder(flags.out.empty() ? fs::path("out") / system.name() : fs::path(flags.out));
+  SolutionFiles files(folder, system);
+  homotopy::SolveOptions options;
+  options.threads = flags.threads;
+  options.seed = flags.seed;
+  options.progress = flags.progress;
+  const auto sink = [&](const homotopy::Endpoint& e) { files.add(e); };
+  homotopy::SolveSummary summary;
+  try {
+    summary = start.parameter_homotopy
+                  ? homotopy::solve_parameter_homotopy(system, start.parameters, target, start.solutions, options, sink)
+                  : homotopy::solve_total_degree(system, target, options, sink);
+  } catch (const std::invalid_argument& e) {
+    throw io::InputError(flags.file + ": " + e.what());
+  }
+  files.close();
+  io::save_json_file(folder.file("summary.json"), summary_json(flags, system, start, target, summary, files.max_residual));
+  folder.publish();
+  if (!flags.quiet) print_summary(system, start, summary, files.max_residual, folder.folder());
 }
 
 const CommandRegistration registration{{

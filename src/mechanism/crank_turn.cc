@@ -213,21 +213,17 @@ CrankTurn trace_crank_turn(const Linkage& linkage, const CrankTurnOptions& optio
 
 namespace {
 
-// Segments (runs of real samples in one slot) chained into branches, and branches joined into circuits.
-CrankTurn assemble_turn(const Linkage& linkage, const CrankSamples& trace, CrankTurn turn,
-                        const std::vector<TurningRecord>& records) {
-  const auto& phis = trace.phis;
+// Segments: runs of real samples in one slot, each with the turning points at its ends and, on a complete
+// trace, the segment that continues it past phi = 2 pi.
+std::vector<Segment> find_segments(const CrankSamples& trace, const std::vector<TurningRecord>& records) {
   const auto& slots = trace.slots;
-  const auto& wrap = trace.wrap;
-  const int L = int(phis.size()) - 1;
+  const int L = int(trace.phis.size()) - 1;
   auto record_for = [&](int interval, int slot) {
     for (std::size_t r = 0; r < records.size(); ++r)
       if (records[r].interval == interval && (records[r].slot_a == slot || records[r].slot_b == slot))
         return int(r);
     return -1;
   };
-
-  // Segments: runs of real samples in one slot.
   std::vector<Segment> segments;
   for (int i = 0; i < kSlots; ++i) {
     int k = 0;
@@ -250,85 +246,88 @@ CrankTurn assemble_turn(const Linkage& linkage, const CrankSamples& trace, Crank
   for (auto& s : segments) {
     if (s.k1 != L || !trace.complete) continue;
     for (std::size_t t = 0; t < segments.size(); ++t)
-      if (segments[t].slot == wrap[s.slot] && segments[t].k0 == 0) {
+      if (segments[t].slot == trace.wrap[s.slot] && segments[t].k0 == 0) {
         s.next = int(t);
         segments[t].has_prev = true;
       }
   }
+  return segments;
+}
 
-  // Chains of segments are branches: open ones first, then the cycles (closed branches).
-  std::vector<bool> used(segments.size(), false);
-  auto build = [&](int first, bool cyclic) {
-    Branch b;
-    std::size_t length = 2;  // the samples of the chain, and its turning points
-    for (int u = first, hops = 0; u >= 0 && hops <= int(segments.size()); u = segments[u].next, ++hops) {
-      length += std::size_t(segments[u].k1 - segments[u].k0 + 1);
-      if (segments[u].next == first) break;
-    }
-    b.phi.reserve(length);
-    b.psi.reserve(length);
-    b.configurations.reserve(length);
-    double offset = 0;
-    int s = first;
-    if (!cyclic && segments[s].start_tp >= 0) {
-      const TurningPoint& tp = turn.turning_points[segments[s].start_tp];
-      b.start_turning_point = segments[s].start_tp;
-      b.phi.push_back(tp.phi);  // moved before the first sample below
-      b.psi.push_back(tp.psi);
-      b.configurations.push_back(configuration_at(linkage, tp.phi, std::polar(1.0, tp.psi), 1.0));
-    }
-    int end_tp = -1;
-    while (true) {
-      used[s] = true;
-      const Segment& seg = segments[s];
-      for (int k = seg.k0; k <= seg.k1; ++k) {
-        if (k == 0 && !b.phi.empty() && offset > 0) continue;  // phi = 2 pi repeated as phi = 0
-        b.phi.push_back(phis[k] + offset);
-        b.psi.push_back(slots[k][seg.slot].psi());
-        b.configurations.push_back(slots[k][seg.slot]);
-      }
-      end_tp = seg.end_tp;
-      if (seg.next < 0) break;
-      offset += kTwoPi;
-      s = seg.next;
-      if (s == first) {
-        b.closed = true;
-        break;
-      }
-      if (used[s]) break;
-    }
-    if (b.closed) {
-      b.turns = int(std::lround(offset / kTwoPi));
-    } else if (end_tp >= 0) {
-      const TurningPoint& tp = turn.turning_points[end_tp];
-      b.end_turning_point = end_tp;
-      double phi_end = tp.phi + offset;
-      while (phi_end < b.phi.back()) phi_end += kTwoPi;
-      b.phi.push_back(phi_end);
-      b.psi.push_back(tp.psi);
-      b.configurations.push_back(configuration_at(linkage, tp.phi, std::polar(1.0, tp.psi), 1.0));
-    }
-    if (b.start_turning_point >= 0) {
-      // The turning point sits before the first sample.
-      double phi0 = turn.turning_points[b.start_turning_point].phi;
-      while (phi0 > b.phi[1]) phi0 -= kTwoPi;
-      b.phi[0] = phi0;
-    }
-    for (std::size_t k = 1; k < b.psi.size(); ++k) b.psi[k] = b.psi[k - 1] + wrap_angle(b.psi[k] - b.psi[k - 1]);
-    turn.branches.push_back(std::move(b));
-  };
-  for (std::size_t s = 0; s < segments.size(); ++s)
-    if (!used[s] && !segments[s].has_prev) build(int(s), false);
-  for (std::size_t s = 0; s < segments.size(); ++s)
-    if (!used[s]) build(int(s), true);
-  // A canonical order, independent of how roots were numbered: by the first crank angle, then (branches
-  // born at one turning point) by the first psi past it.
-  std::sort(turn.branches.begin(), turn.branches.end(), [](const Branch& u, const Branch& v) {
-    if (u.phi.front() != v.phi.front()) return u.phi.front() < v.phi.front();
-    return u.psi[std::min<std::size_t>(1, u.psi.size() - 1)] < v.psi[std::min<std::size_t>(1, v.psi.size() - 1)];
-  });
+// The samples a chain of segments from `first` holds, and its turning points (for reserving).
+std::size_t chain_length(const std::vector<Segment>& segments, int first) {
+  std::size_t length = 2;
+  for (int u = first, hops = 0; u >= 0 && hops <= int(segments.size()); u = segments[u].next, ++hops) {
+    length += std::size_t(segments[u].k1 - segments[u].k0 + 1);
+    if (segments[u].next == first) break;
+  }
+  return length;
+}
 
-  // Circuits: branches sharing a turning point.
+// The point of a branch at a turning point (its crank angle phi moved by the caller).
+void push_turning_point(Branch& b, const Linkage& linkage, const TurningPoint& tp, double phi) {
+  b.phi.push_back(phi);
+  b.psi.push_back(tp.psi);
+  b.configurations.push_back(configuration_at(linkage, tp.phi, std::polar(1.0, tp.psi), 1.0));
+}
+
+// The branch of the chain of segments from `first` (marked used), closed when the chain returns to it,
+// with its end turning points; psi unwrapped along it.
+Branch build_branch(const Linkage& linkage, const CrankSamples& trace, const CrankTurn& turn,
+                    const std::vector<Segment>& segments, std::vector<bool>& used, int first, bool cyclic) {
+  Branch b;
+  const std::size_t length = chain_length(segments, first);
+  b.phi.reserve(length);
+  b.psi.reserve(length);
+  b.configurations.reserve(length);
+  double offset = 0;
+  int s = first;
+  if (!cyclic && segments[s].start_tp >= 0) {
+    b.start_turning_point = segments[s].start_tp;
+    const TurningPoint& tp = turn.turning_points[segments[s].start_tp];
+    push_turning_point(b, linkage, tp, tp.phi);  // moved before the first sample below
+  }
+  int end_tp = -1;
+  while (true) {
+    used[s] = true;
+    const Segment& seg = segments[s];
+    for (int k = seg.k0; k <= seg.k1; ++k) {
+      if (k == 0 && !b.phi.empty() && offset > 0) continue;  // phi = 2 pi repeated as phi = 0
+      b.phi.push_back(trace.phis[k] + offset);
+      b.psi.push_back(trace.slots[k][seg.slot].psi());
+      b.configurations.push_back(trace.slots[k][seg.slot]);
+    }
+    end_tp = seg.end_tp;
+    if (seg.next < 0) break;
+    offset += kTwoPi;
+    s = seg.next;
+    if (s == first) {
+      b.closed = true;
+      break;
+    }
+    if (used[s]) break;
+  }
+  if (b.closed) {
+    b.turns = int(std::lround(offset / kTwoPi));
+  } else if (end_tp >= 0) {
+    const TurningPoint& tp = turn.turning_points[end_tp];
+    b.end_turning_point = end_tp;
+    double phi_end = tp.phi + offset;
+    while (phi_end < b.phi.back()) phi_end += kTwoPi;
+    push_turning_point(b, linkage, tp, phi_end);
+  }
+  if (b.start_turning_point >= 0) {
+    // The turning point sits before the first sample.
+    double phi0 = turn.turning_points[b.start_turning_point].phi;
+    while (phi0 > b.phi[1]) phi0 -= kTwoPi;
+    b.phi[0] = phi0;
+  }
+  for (std::size_t k = 1; k < b.psi.size(); ++k) b.psi[k] = b.psi[k - 1] + wrap_angle(b.psi[k] - b.psi[k - 1]);
+  return b;
+}
+
+// Circuits: branches sharing a turning point, numbered in branch order.
+void join_circuits(CrankTurn& turn) {
   const int nb = int(turn.branches.size());
   std::vector<int> parent(nb);
   std::iota(parent.begin(), parent.end(), 0);
@@ -347,6 +346,26 @@ CrankTurn assemble_turn(const Linkage& linkage, const CrankSamples& trace, Crank
     if (circuit_of[r] < 0) circuit_of[r] = turn.num_circuits++;
     turn.branches[u].circuit = circuit_of[r];
   }
+}
+
+// Segments (runs of real samples in one slot) chained into branches, and branches joined into circuits.
+CrankTurn assemble_turn(const Linkage& linkage, const CrankSamples& trace, CrankTurn turn,
+                        const std::vector<TurningRecord>& records) {
+  const std::vector<Segment> segments = find_segments(trace, records);
+  // Chains of segments are branches: open ones first, then the cycles (closed branches).
+  std::vector<bool> used(segments.size(), false);
+  for (std::size_t s = 0; s < segments.size(); ++s)
+    if (!used[s] && !segments[s].has_prev)
+      turn.branches.push_back(build_branch(linkage, trace, turn, segments, used, int(s), false));
+  for (std::size_t s = 0; s < segments.size(); ++s)
+    if (!used[s]) turn.branches.push_back(build_branch(linkage, trace, turn, segments, used, int(s), true));
+  // A canonical order, independent of how roots were numbered: by the first crank angle, then (branches
+  // born at one turning point) by the first psi past it.
+  std::sort(turn.branches.begin(), turn.branches.end(), [](const Branch& u, const Branch& v) {
+    if (u.phi.front() != v.phi.front()) return u.phi.front() < v.phi.front();
+    return u.psi[std::min<std::size_t>(1, u.psi.size() - 1)] < v.psi[std::min<std::size_t>(1, v.psi.size() - 1)];
+  });
+  join_circuits(turn);
   return turn;
 }
 
