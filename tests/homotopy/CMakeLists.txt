@@ -10,7 +10,7 @@ sixbar_test(solve_system_test
 
 # Monodromy, solution store and set files (issue 5).
 sixbar_test(monodromy_test
-  SOURCES monodromy_test.cc solution_store_test.cc set_file_test.cc distinct_endpoints_test.cc
+  SOURCES monodromy_test.cc capture_recapture_test.cc solution_store_test.cc set_file_test.cc distinct_endpoints_test.cc
   DEPS sixbar_homotopy
   SLOW_TESTS Monodromy.EveryUsableGraphShapeClosesAtTheSameCount)
 
