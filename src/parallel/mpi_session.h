@@ -29,7 +29,7 @@ class MpiSession {
 };
 
 // Worker threads for one rank: `threads` when positive, else the rank's share of its machine's cores,
-// hardware_concurrency / (ranks on this machine, OpenMPI's OMPI_COMM_WORLD_LOCAL_SIZE), at least 1.
+// concurrency::available_cores() / (ranks on this machine, OpenMPI's OMPI_COMM_WORLD_LOCAL_SIZE), at least 1.
 int rank_threads(int threads);
 
 }  // namespace sixbar::parallel
