@@ -22,7 +22,7 @@ CLI::Validator unsigned_integer();
 // before any work is done (docs/robustness.md, "Threads").
 CLI::Validator thread_count();
 
-// The cores of this machine (std::thread::hardware_concurrency, at least 1).
+// The cores of this machine (concurrency::available_cores).
 int available_cores();
 // The most threads a --threads flag accepts: kThreadsPerCore a core, and never fewer than kMinThreadCeiling.
 inline constexpr int kThreadsPerCore = 4;

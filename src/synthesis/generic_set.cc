@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 
+#include "concurrency/thread_count.h"
 #include "homotopy/set_file.h"
 #include "homotopy/solve.h"
 #include "io/input_error.h"
@@ -72,7 +73,7 @@ MonodromyRunStatistics monodromy_run_statistics(const homotopy::MonodromyResult&
                                 r.orbits_per_node,
                                 r.verification_loops_done,
                                 r.estimate_returns,
-                                homotopy::resolve_threads(options.threads),
+                                concurrency::resolve_threads(options.threads),
                                 options.remote ? options.remote->slots() : 0,
                                 options.seed};
 }

@@ -4,6 +4,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "concurrency/thread_count.h"
 #include "homotopy/monodromy.h"
 #include "mechanism/symmetry.h"
 #include "mechanism/task_space_system.h"

@@ -1,5 +1,5 @@
 sixbar_test(homotopy_test
-  SOURCES double_double_test.cc dd_lanes_test.cc worker_threads_test.cc
+  SOURCES double_double_test.cc dd_lanes_test.cc
   DEPS sixbar_homotopy)
 sixbar_test(homotopy_input_test
   SOURCES bertini_parser_test.cc polynomial_system_test.cc
@@ -13,7 +13,7 @@ sixbar_test(deflated_newton_test
 
 # Monodromy, solution store and set files (issue 5).
 sixbar_test(monodromy_test
-  SOURCES monodromy_test.cc solution_store_test.cc set_file_test.cc distinct_endpoints_test.cc
+  SOURCES monodromy_test.cc capture_recapture_test.cc solution_store_test.cc set_file_test.cc distinct_endpoints_test.cc
   DEPS sixbar_homotopy
   SLOW_TESTS Monodromy.EveryUsableGraphShapeClosesAtTheSameCount)
 
