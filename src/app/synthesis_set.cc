@@ -14,9 +14,8 @@ namespace fs = std::filesystem;
 synthesis::GenericSet provide_synthesis_set(int threads, bool progress) {
   const fs::path path = synthesis::default_task_space_set_path();
   if (fs::exists(path)) return synthesis::load_generic_set(path);
-  // Monodromy within the task space, no complete set first (synthesis::compute_task_space_set); a
-  // checkpoint of an interrupted run, or of a closing of a derived set (the same system and base point),
-  // is continued.
+  // Monodromy within the task space, no complete set first (synthesis::compute_task_space_set); the
+  // checkpoint of an interrupted run is continued.
   synthesis::GenericSetOptions options;
   options.threads = threads;
   options.checkpoint = path.string() + ".checkpoint";
