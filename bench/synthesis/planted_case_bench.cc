@@ -2,7 +2,9 @@
 // task positions they generate, so that a case outside the project's own planting can be replayed, and a
 // miss followed back to the path that lost it.
 //
-// Usage: planted_case_bench SET CASES.jsonl [--threads T] [--seed S] [--only K]
+// Usage: planted_case_bench SET CASES.jsonl [--threads T] [--seed S] [--only K] [--exact-only]
+// --exact-only prints, per case, the exact solution of the task as rounded to double (the planted linkage
+// refined there in double-double) and its distance from the planted linkage, without synthesizing.
 // Each line of CASES.jsonl: {"linkage": {"C": [re, im], ..., "H": [re, im]}, "phi": [11], "psi": [11]}
 // (the files of `sixbar analyze` and `sixbar synthesize`, joined). Per case it prints the path counts, found
 // or MISSED, the nearest physical solution to the planted linkage's orbit, every duplicate arrival, and for
@@ -18,9 +20,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "homotopy/deflated_newton.h"
 #include "homotopy/solution_store.h"
 #include "io/linkage_file.h"
 #include "mechanism/symmetry.h"
+#include "mechanism/synthesis_system.h"
 #include "mechanism/task_positions.h"
 #include "synthesis/generic_set.h"
 #include "support/planted_preimage.h"
@@ -121,12 +125,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   int threads = 2, only = -1;
+  bool exact_only = false;
   std::uint64_t seed = 1;
   for (int i = 3; i < argc; ++i) {
     const bool has_value = i + 1 < argc;
     if (!std::strcmp(argv[i], "--threads") && has_value) threads = std::stoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--seed") && has_value) seed = std::stoull(argv[++i]);
     else if (!std::strcmp(argv[i], "--only") && has_value) only = std::stoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--exact-only")) exact_only = true;
     else {
       std::fprintf(stderr, "unknown argument %s\n", argv[i]);
       return 2;
@@ -153,6 +159,28 @@ int main(int argc, char** argv) {
     const synthesis::PlantedPreimage exact = synthesis::planted_preimage(task, cases[c].linkage, set, options.seed, false);
     const mechanism::Unknowns planted =
         homotopy::is_success(exact.at_task.code) ? exact.linkage().unknowns() : cases[c].linkage.unknowns();
+    if (exact_only) {
+      const mechanism::Linkage e = mechanism::linkage_from_unknowns(planted);
+      std::printf("%4zu  exact solution %s, condition %.1e, %.1e from the planted linkage: C %.15g %.15g D %.15g %.15g "
+                  "F %.15g %.15g G %.15g %.15g H %.15g %.15g\n",
+                  c, homotopy::to_string(exact.at_task.code), exact.at_task.condition, joint_distance(e, cases[c].linkage),
+                  e.C.real(), e.C.imag(), e.D.real(), e.D.imag(), e.F.real(), e.F.imag(), e.G.real(), e.G.imag(),
+                  e.H.real(), e.H.imag());
+      // A second root next to it would make the pair a near-double one: deflated Newton looks for it.
+      const mechanism::SynthesisSystem system;
+      const auto twin = homotopy::deflated_root_near(system, std::vector<Complex>(task.begin(), task.end()),
+                                                     {std::vector<Complex>(planted.begin(), planted.end())});
+      if (twin) {
+        mechanism::Unknowns u;
+        std::copy_n(twin->begin(), 10, u.begin());
+        std::printf("      a second root next to it, %.1e away%s\n",
+                    joint_distance(mechanism::linkage_from_unknowns(u), e),
+                    mechanism::is_physical(u, 1e-6) ? " (physical)" : " (not physical)");
+      } else {
+        std::printf("      no second root next to it (deflated Newton from 8 starts at 1e-3 and 1e-2)\n");
+      }
+      continue;
+    }
     const synthesis::SynthesisResult result = synthesis::synthesize(task, set, options);
     const double nearest = nearest_to_orbit(result, planted);
     const bool hit = nearest < 1e-8;
