@@ -189,7 +189,8 @@ int main(int argc, char** argv) {
     std::printf("%4zu %9zu %8zu %6zu %6zu %6zu %5zu %6zu %8zu %8.1f  %s (%.1e, %.1e)\n", c, s.finite_nonsingular,
                 s.physical, s.at_infinity, s.singular, s.failed, s.duplicate_paths, s.cognate_rescued, s.double_double,
                 s.seconds + pilot.seconds, hit ? "found" : "MISSED", exact.at_task.condition, nearest);
-    std::printf("     %zu duplicates retracked, %zu twins found by deflation\n", s.jump_retracked, s.twins_found);
+    std::printf("     %zu duplicates retracked, %zu twins found by deflation, %zu orbits found through %zu members\n",
+                s.jump_retracked, s.twins_found, s.jumps_found_through_members, s.jump_members_tracked);
     for (const auto& d : result.duplicates)
       std::printf("     duplicate: path %zu on the point of path %zu, distance %.1e, condition %.1e\n", d.path,
                   d.other_path, d.distance, d.condition);

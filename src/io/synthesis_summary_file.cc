@@ -16,6 +16,8 @@ void write_synthesis_summary(const std::filesystem::path& path, const SynthesisS
                         {"duplicate_paths", s.duplicate_paths},
                         {"jump_retracked", s.jump_retracked},
                         {"twins_found", s.twins_found},
+                        {"jump_members_tracked", s.jump_members_tracked},
+                        {"jumps_found_through_members", s.jumps_found_through_members},
                         {"cognate_rescued", s.cognate_rescued},
                         {"first_retracked", s.first_retracked},
                         {"first_colliding", s.first_colliding},

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "homotopy/deflated_newton.h"
+#include "mechanism/symmetry.h"
 
 namespace sixbar::synthesis {
 namespace {
@@ -142,6 +143,40 @@ CognatePass cognate_pass(const FinalStretchInput& in, const homotopy::TrackerOpt
   return out;
 }
 
+namespace {
+
+// Paths that still share an orbit after their retrack: the other five members of each one's orbit at the
+// middle point are tracked too. The group acts along the whole arc, so the members of a path that jumped
+// need not jump with it, and one that ends in an orbit not stored is a solution the jump hid. Returns the
+// orbits so found (each resolves one duplicate).
+std::size_t track_members(const FinalStretchInput& in, const homotopy::TrackerOptions& tracker,
+                          const std::vector<std::size_t>& sharing, FiniteOrbits& orbits, PassCost& cost) {
+  const mechanism::StephensonGroupAction group;
+  std::vector<Complex> starts, orbit(mechanism::kOrbitValues);
+  std::vector<std::size_t> owner;
+  for (const std::size_t path : sharing) {
+    if (!group.orbit(in.near.data() + mechanism::kNumUnknowns * path, orbit.data())) continue;
+    for (int k = 1; k < mechanism::kOrbitSize; ++k) {
+      starts.insert(starts.end(), orbit.begin() + mechanism::kNumUnknowns * k,
+                    orbit.begin() + mechanism::kNumUnknowns * (k + 1));
+      owner.push_back(path);
+    }
+  }
+  std::size_t found = 0;
+  const homotopy::SolveSummary s = homotopy::track_paths(
+      in.homotopy, owner.size(),
+      [&](std::size_t i, Complex* x) {
+        std::copy_n(starts.begin() + static_cast<std::ptrdiff_t>(mechanism::kNumUnknowns * i), mechanism::kNumUnknowns, x);
+      },
+      with_tracker(in.solve, tracker, false), [&](const homotopy::Endpoint& e) {
+        if (e.result.code == PathCode::success && orbits.store(e.result, owner[e.path]).inserted) ++found;
+      });
+  cost += PassCost::of(s);
+  return found;
+}
+
+}  // namespace
+
 JumpPass jump_pass(const FinalStretchInput& in, const homotopy::TrackerOptions& tracker, FiniteOrbits& orbits) {
   std::vector<std::size_t> jumped, arrived_twice;  // both paths of every duplicate; the second of each
   for (const DuplicateArrival& d : orbits.duplicates()) {
@@ -158,6 +193,7 @@ JumpPass jump_pass(const FinalStretchInput& in, const homotopy::TrackerOptions& 
       [&](const homotopy::Endpoint& e) { retracked[e.path] = e.result; });
   JumpPass out;
   std::vector<std::size_t> arrivals;  // retracked paths per orbit number
+  std::vector<std::size_t> sharing;   // both paths of each duplicate that the retrack left
   // A path that still arrives on a stored orbit may be the twin of a near-double pair that it missed:
   // deflated Newton at the task searches next to the point it reached.
   auto twin_of = [&](const homotopy::PathResult& r, std::size_t path) {
@@ -169,7 +205,10 @@ JumpPass jump_pass(const FinalStretchInput& in, const homotopy::TrackerOptions& 
   for (std::size_t i = 0; i < jumped.size(); ++i) {
     const auto& r = retracked[i];
     if (r.code != PathCode::success) {
-      if (std::binary_search(arrived_twice.begin(), arrived_twice.end(), jumped[i])) ++out.duplicate_paths;
+      if (std::binary_search(arrived_twice.begin(), arrived_twice.end(), jumped[i])) {
+        ++out.duplicate_paths;
+        sharing.push_back(jumped[i]);
+      }
       continue;
     }
     const std::size_t id = orbits.store(r, jumped[i]).orbit;
@@ -180,6 +219,8 @@ JumpPass jump_pass(const FinalStretchInput& in, const homotopy::TrackerOptions& 
         ++out.twins_found;
       } else {
         ++out.duplicate_paths;
+        sharing.push_back(jumped[i]);
+        sharing.push_back(orbits.owner(id));
       }
     } else {
       orbits.set_owner(id, jumped[i]);  // the owner may have been the path that jumped
@@ -187,6 +228,11 @@ JumpPass jump_pass(const FinalStretchInput& in, const homotopy::TrackerOptions& 
   }
   out.retracked = jumped.size();
   out.cost = PassCost::of(s);
+  std::sort(sharing.begin(), sharing.end());
+  sharing.erase(std::unique(sharing.begin(), sharing.end()), sharing.end());
+  out.members_tracked = (mechanism::kOrbitSize - 1) * sharing.size();
+  out.found_through_members = std::min(out.duplicate_paths, track_members(in, tracker, sharing, orbits, out.cost));
+  out.duplicate_paths -= out.found_through_members;
   return out;
 }
 

@@ -99,12 +99,15 @@ struct JumpPass {
   std::size_t retracked = 0;        // SynthesisSummary::jump_retracked
   std::size_t duplicate_paths = 0;  // SynthesisSummary::duplicate_paths
   std::size_t twins_found = 0;      // SynthesisSummary::twins_found
+  std::size_t members_tracked = 0;        // SynthesisSummary::jump_members_tracked
+  std::size_t found_through_members = 0;  // SynthesisSummary::jumps_found_through_members
 };
 // Both paths of every duplicate arrival so far, once more with `tracker`. Where the two now end in
 // different orbits, the one not stored yet is a solution the jump had hidden; paths that still share an
 // orbit (or meet another path's) stay duplicates, unless deflated Newton at the task finds the missed twin
-// of a near-double pair next to the point reached (homotopy/deflated_newton.h); one that does not end
-// finite keeps its first result.
+// of a near-double pair next to the point reached (homotopy/deflated_newton.h), or the other members of
+// their orbits at the middle point, tracked too, reach an orbit not stored; one that does not end finite
+// keeps its first result.
 JumpPass jump_pass(const FinalStretchInput& in, const homotopy::TrackerOptions& tracker, FiniteOrbits& orbits);
 
 }  // namespace sixbar::synthesis

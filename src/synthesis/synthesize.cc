@@ -80,6 +80,8 @@ void summarize(const FirstStretch& first, const FinalPasses& p, bool task_space,
   s.jump_retracked = p.jumps.retracked;
   s.duplicate_paths = p.jumps.duplicate_paths;
   s.twins_found = p.jumps.twins_found;
+  s.jump_members_tracked = p.jumps.members_tracked;
+  s.jumps_found_through_members = p.jumps.found_through_members;
   LostPaths lost = first.lost;
   for (const LostPaths& l : {p.careful.lost, p.retry.lost, p.cognates.lost}) lost += l;
   s.at_infinity = lost.at_infinity;

@@ -97,6 +97,10 @@ struct SynthesisSummary {
   // Duplicates resolved by deflated Newton at the task (homotopy/deflated_newton.h): the second solution
   // of a near-double pair found next to the point both paths reached; not counted in duplicate_paths.
   std::size_t twins_found = 0;
+  // Then the other five orbit members (at the middle point) of both paths of each remaining duplicate
+  // are tracked: the orbits they reach that were not stored (jumps_found_through_members), each
+  // resolving one duplicate.
+  std::size_t jump_members_tracked = 0, jumps_found_through_members = 0;
   // Paths that ended singular or stopped short of the task (or at infinity, from a task-space set) in the
   // member of their orbit that they tracked, and finite nonsingular in one of its cognates
   // (synthesis/cognate_rescue.h); counted in finite_nonsingular.
