@@ -16,7 +16,8 @@ TEST(NinePointMonodromy, FindsAll1442OrbitsAnd8652VerifiedSolutions) {
   options.form = NinePointForm::eliminated;
   options.seed = 1;
   options.threads = 2;
-  options.time_budget_seconds = 120;  // a safety net: the run takes about 10-20 s on 2 cores
+  // No time budget: it made the result depend on the machine's speed (under the sanitizers, beside other
+  // work, the run passed 120 s); ctest's timeout is the safety net. The run takes 10-20 s on 2 cores.
   const NinePointSolveResult r = solve_nine_point(options);
   EXPECT_EQ(r.monodromy.status, homotopy::MonodromyStatus::saturated);
   EXPECT_EQ(r.monodromy.group_order, 6);
