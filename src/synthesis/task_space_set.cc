@@ -48,6 +48,13 @@ std::vector<std::vector<Complex>> starts_at_base(const mechanism::TaskSpaceSyste
   return starts;
 }
 
+// The set's point for `seed`, in SynthesisSystem's parameters: one function, so that the derived and the
+// direct set of one seed share it by construction.
+std::vector<Complex> base_point(std::uint64_t seed) {
+  const std::vector<Complex> u = random_task_space_point(seed);
+  return mechanism::embed_task_space(u.data());
+}
+
 }  // namespace
 
 std::vector<Complex> random_task_space_point(std::uint64_t seed) {
@@ -59,8 +66,7 @@ std::vector<Complex> random_task_space_point(std::uint64_t seed) {
 
 GenericSet derive_task_space_set(const GenericSet& full, const TaskSpaceSetOptions& options) {
   if (full.task_space) throw std::invalid_argument("derive_task_space_set: the set is a task-space set already");
-  const std::vector<Complex> u = random_task_space_point(options.seed);
-  const std::vector<Complex> p = mechanism::embed_task_space(u.data());
+  const std::vector<Complex> p = base_point(options.seed);
   mechanism::Parameters point{};
   std::copy(p.begin(), p.end(), point.begin());
 
@@ -97,9 +103,7 @@ GenericSet compute_task_space_set(const GenericSetOptions& options) {
     x = std::move(pair.x);
     w = std::move(pair.parameters);
   };
-  // The base point of derive_task_space_set for the same seed.
-  const std::vector<Complex> u = random_task_space_point(options.seed);
-  const std::vector<Complex> p = mechanism::embed_task_space(u.data());
+  const std::vector<Complex> p = base_point(options.seed);  // derive_task_space_set's for the same seed
   const std::vector<Complex> w = mechanism::task_space_coordinates(p);
   const std::vector<std::vector<Complex>> starts =
       options.resume ? std::vector<std::vector<Complex>>{} : starts_at_base(system, w, options.seed);
