@@ -3,6 +3,7 @@
 #include "concurrency/parallel_for.h"
 
 #include <atomic>
+#include <chrono>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -46,10 +47,13 @@ TEST(ParallelFor, RunsOnSeveralThreadsWhenThereAreChunksForThem) {
 
 TEST(ParallelFor, AnExceptionInABodyReachesTheCallerAndStopsTheClaims) {
   std::atomic<std::size_t> visited{0};
+  // Each chunk takes at least 100 us, so the other thread would need half a second to claim them all: far
+  // longer than a throw takes to reach the stop, even on a loaded machine (empty bodies made this a race).
   EXPECT_THROW(parallel_for(10000, 2, 1,
                             [&](std::size_t first, std::size_t) {
                               ++visited;
                               if (first == 10) throw std::runtime_error("chunk 10 failed");
+                              std::this_thread::sleep_for(std::chrono::microseconds(100));
                             }),
                std::runtime_error);
   EXPECT_LT(visited.load(), 10000u);
