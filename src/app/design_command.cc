@@ -29,6 +29,9 @@ const CommandRegistration registration({"design", 5, [](CLI::App& app) {
   command->add_option("--seed", flags->seed, "seed of the sets' phases")->capture_default_str()->check(unsigned_integer());
   command->add_option("--tolerance", flags->tolerance, "structural error over the turn that meets the target (rad)")
       ->capture_default_str();
+  command->add_option("--refine", flags->refine, "best candidates of each joint refined over the turn (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
   command->add_option("--threads", flags->threads, "worker threads (0: all cores)")->check(thread_count());
   command->add_option("--steps", flags->steps, "simulation steps a crank turn")->capture_default_str();
   command->add_flag("!--no-progress", flags->progress, "no progress lines on stderr");

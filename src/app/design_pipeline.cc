@@ -60,6 +60,7 @@ candidates::SearchOptions search_options(const DesignFlags& flags, int threads) 
   o.seed = flags.seed;
   o.tolerance = flags.tolerance;
   o.threads = threads;
+  o.refine_candidates = flags.refine;
   if (const std::string why = o.validate(); !why.empty()) throw io::InputError(why);
   if (flags.progress) o.log = [](const std::string& line) { say("%s", line.c_str()); };
   return o;
@@ -81,7 +82,7 @@ JointDesign generator_stage(Run& run, io::StageLedger& ledger, Joint joint) {
   const auto& s = run.search;
   const std::string key =
       io::sweep_key(run.motion_key, trajectory::joint_letter(joint), s.sets, s.budget_seconds, s.seed, s.tolerance,
-                    s.evaluation.ranking.min_transmission_margin, candidates::kChoiceRevision);
+                    candidates::choice_signature(s));
   const fs::path folder = run.dir / name;
   if (ledger.done(name, key)) {
     say("%s: reused from %s", name.c_str(), folder.string().c_str());
@@ -111,9 +112,7 @@ JointDesign generator_stage(Run& run, io::StageLedger& ledger, Joint joint) {
 device::Packaging device_stage(Run& run, const std::array<JointDesign, 4>& joints) {
   std::array<device::GeneratorDesign, 4> designs;
   for (Joint j : trajectory::kJoints) {
-    const io::GeneratorFile& g = joints[static_cast<std::size_t>(j)].generator;
-    designs[static_cast<std::size_t>(j)] = {j, {g.linkage.C, g.linkage.D, g.linkage.F, g.linkage.G, g.linkage.H},
-                                            g.phi_start, g.psi_start, g.target};
+    designs[static_cast<std::size_t>(j)] = generator_design(joints[static_cast<std::size_t>(j)].generator);
   }
   const device::PackagingOptions options = *device::packaging_preset("default");
   device::Packaging packaging = device::package_device(run.motion, designs, options);

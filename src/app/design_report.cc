@@ -72,19 +72,24 @@ report::Generator generator_entry(const DesignRecord& r, Joint joint) {
   const io::GeneratorFile& g = r.joints[static_cast<std::size_t>(joint)].generator;
   report::Generator out;
   out.joint = joint;
-  out.linkage = {point2(g.linkage.C), point2(g.linkage.D), point2(g.linkage.F), point2(g.linkage.G), point2(g.linkage.H)};
-  out.phi_start = g.phi_start;
-  out.psi_start = g.psi_start;
+  const io::LinkageJoints& l = g.built_linkage();
+  out.linkage = {point2(l.C), point2(l.D), point2(l.F), point2(l.G), point2(l.H)};
+  out.phi_start = g.built_phi_start();
+  out.psi_start = g.built_psi_start();
   out.k = g.k;
-  out.structural_error = g.structural_error;
-  out.transmission_min = g.transmission_min;
-  out.transmission_max = g.transmission_max;
-  out.drawing = io::LinkageSketch{{0, 0}, {1, 0}, point2(g.linkage.C), point2(g.linkage.D), point2(g.linkage.F),
-                                  point2(g.linkage.G), point2(g.linkage.H), std::string("f_") + trajectory::joint_letter(joint)};
+  out.structural_error = g.built_structural_error();
+  out.transmission_min = g.refined ? g.refined->transmission_min : g.transmission_min;
+  out.transmission_max = g.refined ? g.refined->transmission_max : g.transmission_max;
+  if (g.refined) {
+    out.synthesized_structural_error = g.structural_error;
+    out.refined_meets = static_cast<int>(g.refined->meet_phi.size());
+  }
+  out.drawing = io::LinkageSketch{{0, 0}, {1, 0}, point2(l.C), point2(l.D), point2(l.F), point2(l.G), point2(l.H),
+                                  std::string("f_") + trajectory::joint_letter(joint)};
   if (r.packaging && r.packaging->ok()) {
     const auto table = device::dimension_table(r.packaging->device, r.packaging->checks);
     const auto& d = table.generators[static_cast<std::size_t>(joint)];
-    for (const auto& l : d.links) out.link_lengths.push_back({l.name, l.length});
+    for (const auto& link : d.links) out.link_lengths.push_back({link.name, link.length});
     for (const auto& p : d.pivots) out.joints.push_back({std::string(1, p.name), {p.x, p.y}});
     out.transmission_min = d.transmission_min;
     out.transmission_max = d.transmission_max;

@@ -11,6 +11,7 @@
 
 #include "app/command.h"
 #include "app/flag_checks.h"
+#include "app/sweep_files.h"
 #include "device/dimension_table.h"
 #include "device/fabrication_outline.h"
 #include "device/packaging.h"
@@ -54,12 +55,7 @@ std::array<device::GeneratorDesign, 4> read_designs(const std::vector<std::strin
     if (!(*file_of)[i].empty())
       throw io::InputError(file + ": joint: " + letter + " is already driven by " + (*file_of)[i]);
     (*file_of)[i] = file;
-    device::GeneratorDesign& d = designs[i];
-    d.joint = g.joint;
-    d.linkage = {g.linkage.C, g.linkage.D, g.linkage.F, g.linkage.G, g.linkage.H};
-    d.phi_start = g.phi_start;
-    d.psi_start = g.psi_start;
-    d.target = g.target;
+    designs[i] = generator_design(g);
     const double distance = io::function_distance(g.target, functions[g.joint]);
     if (!(distance <= io::kTargetTolerance))
       throw io::InputError(file + ": target: differs from the motion's f_" + std::string(1, letter) + " by up to " +

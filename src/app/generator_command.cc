@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 
 struct GeneratorFlags {
   std::string functions, joint, generic, out = "out/generator", budget = "15m";
-  int sets = 6, threads = 0;
+  int sets = 6, threads = 0, refine = 6;
   std::uint64_t seed = 1;
   double tolerance = 0.02;
   bool progress = true;
@@ -39,6 +39,7 @@ candidates::SearchOptions search_options(const GeneratorFlags& flags) {
   o.seed = flags.seed;
   o.tolerance = flags.tolerance;
   o.threads = local_threads(flags.threads);
+  o.refine_candidates = flags.refine;
   if (const std::string why = o.validate(); !why.empty()) throw io::InputError(why);
   if (flags.progress) o.log = [](const std::string& line) { std::fprintf(stderr, "sixbar generator: %s\n", line.c_str()); };
   return o;
@@ -51,7 +52,7 @@ fs::path generic_path(const std::string& flag) {
                                                               : synthesis::default_generic_set_path();
   if (!fs::exists(path))
     throw io::InputError("no generic solution set at " + path.string() +
-                         ": compute it once with `sixbar generic`, then `sixbar generic --task-space --close` "
+                         ": compute it once with `sixbar generic --task-space` "
                          "(docs/generic-set.md), or pass --generic FILE");
   return path;
 }
@@ -96,6 +97,9 @@ const CommandRegistration registration({"generator", 57, [](CLI::App& app) {
   command->add_option("--seed", flags->seed, "Seed of the sets' phases")->capture_default_str()->check(unsigned_integer());
   command->add_option("--tolerance", flags->tolerance, "Structural error over the turn that meets the target (rad)")
       ->capture_default_str();
+  command->add_option("--refine", flags->refine, "Best candidates refined over the turn (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
   command->add_option("--generic", flags->generic, "Generic or task-space set (default: the cached one)");
   command->add_option("--threads", flags->threads, "Worker threads (0: all cores)")->check(thread_count());
   command->add_option("--out", flags->out, "Output folder")->capture_default_str()->check(non_empty());

@@ -60,7 +60,27 @@ io::GeneratorFile generator_record(const candidates::ChosenGenerator& g) {
   f.transmission_min = m.transmission.min;
   f.transmission_max = m.transmission.max;
   f.link_length_ratio = m.link_length_ratio;
+  if (g.refined) {
+    const candidates::RefinedGenerator& r = *g.refined;
+    io::GeneratorRefinement& out = f.refined.emplace();
+    out.linkage = {r.linkage.C, r.linkage.D, r.linkage.F, r.linkage.G, r.linkage.H};
+    out.phi_start = r.phi_start;
+    out.psi_start = r.psi_start;
+    out.structural_error = r.after.structural_error;
+    out.rms_error = r.after.rms_error;
+    out.transmission_min = r.after.transmission.min;
+    out.transmission_max = r.after.transmission.max;
+    out.link_length_ratio = r.after.link_length_ratio;
+    out.meet_phi = r.meet_phi;
+    out.meet_psi = r.meet_psi;
+    out.iterations = r.iterations;
+  }
   return f;
+}
+
+device::GeneratorDesign generator_design(const io::GeneratorFile& g) {
+  const io::LinkageJoints& l = g.built_linkage();
+  return {g.joint, {l.C, l.D, l.F, l.G, l.H}, g.built_phi_start(), g.built_psi_start(), g.target};
 }
 
 void write_sweep_files(io::OutputFolder& out, const candidates::SearchResult& result,

@@ -36,13 +36,53 @@ void log_line(const SearchOptions& o, const char* format, auto... args) {
   o.log(line);
 }
 
+// Refines the best-ranked candidates that turn fully (one per triple) and chooses the one nearest the target
+// afterwards; the rank-order choice stands when no refinement lowered its error.
+void choose_refined(SearchResult& result, const SearchOptions& o, ChosenGenerator& chosen) {
+  std::vector<std::pair<std::size_t, int>> triples;  // (trial, triple) already refined
+  std::optional<std::size_t> best;
+  std::optional<RefinedGenerator> best_refined;
+  RefinementOptions ro = o.refinement;
+  ro.threads = o.threads;
+  ro.min_transmission_margin = std::max(ro.min_transmission_margin, o.evaluation.ranking.min_transmission_margin);
+  for (std::size_t r : result.ranked) {
+    if (int(triples.size()) >= o.refine_candidates) break;
+    const PooledCandidate& p = result.pool[r];
+    if (tier_of(p.metrics, o.evaluation.ranking) > Tier::fully_rotating) continue;
+    const std::pair<std::size_t, int> triple{p.trial, p.candidate.triple};
+    if (std::find(triples.begin(), triples.end(), triple) != triples.end()) continue;
+    triples.push_back(triple);
+    RefinedGenerator g = refine_generator(p.candidate.linkage, result.trials[p.trial].spec, ro);
+    log_line(o, "refined candidate %zu: structural error %.4g -> %.4g rad in %d steps", triples.size(),
+             g.before.structural_error, g.after.structural_error, g.iterations);
+    if (g.improved() && (!best_refined || g.after.structural_error < best_refined->after.structural_error)) {
+      best = r;
+      best_refined = std::move(g);
+    }
+  }
+  if (!best || !(best_refined->after.structural_error < chosen.metrics.structural_error)) return;
+  const PooledCandidate& p = result.pool[*best];
+  chosen = {chosen.joint, p.candidate.linkage, result.trials[p.trial].spec, p.metrics, std::move(best_refined), false};
+}
+
 }  // namespace
+
+std::string choice_signature(const SearchOptions& o) {
+  const RefinementOptions& r = o.refinement;
+  char text[200];
+  std::snprintf(text, sizeof text, "r%d margin %.17g refine %d %d %d %d %.17g %.17g", kChoiceRevision,
+                o.evaluation.ranking.min_transmission_margin, o.refine_candidates, r.samples,
+                r.reweightings, r.max_iterations, r.min_transmission_margin, r.max_link_length_ratio_growth);
+  return text;
+}
 
 std::string SearchOptions::validate() const {
   if (sets < 1 || sets > 1000) return "--sets must lie in [1, 1000]";
   if (!(budget_seconds > 0 && budget_seconds < 1e7)) return "--budget must be positive and below 1e7 s";
   if (!(tolerance > 0 && tolerance < std::numbers::pi)) return "--tolerance must lie in (0, pi) rad";
   if (threads < 0) return "--threads must be 0 (all cores) or more";
+  if (refine_candidates < 0 || refine_candidates > 1000) return "--refine must lie in [0, 1000]";
+  if (const std::string why = refinement.validate(); !why.empty()) return why;
   return evaluation.validate();
 }
 
@@ -98,8 +138,10 @@ SearchResult search_generator(trajectory::Joint joint, const trajectory::Fourier
   result.ranked = rank_candidates(metrics, options.evaluation.ranking);
   if (!result.ranked.empty()) {
     const PooledCandidate& best = result.pool[result.ranked.front()];
-    ChosenGenerator chosen{joint, best.candidate.linkage, result.trials[best.trial].spec, best.metrics, false};
-    chosen.meets_target = meets(chosen.metrics, options);
+    ChosenGenerator chosen{joint, best.candidate.linkage, result.trials[best.trial].spec, best.metrics, {}, false};
+    if (options.refine_candidates > 0) choose_refined(result, options, chosen);
+    chosen.meets_target = chosen.refined ? chosen.refined->after.structural_error <= options.tolerance
+                                         : meets(chosen.metrics, options);
     result.chosen = chosen;
   }
   result.seconds = since(start);

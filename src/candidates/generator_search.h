@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "candidates/evaluation.h"
+#include "candidates/refinement.h"
 #include "synthesis/generic_set.h"
 #include "synthesis/synthesize.h"
 
@@ -16,7 +17,7 @@ namespace sixbar::candidates {
 
 // The revision of the analysis, rank order and sweep that choose a generator. Raise it with any change to
 // them that can change a choice: `sixbar design` then sweeps again instead of reusing an older folder.
-inline constexpr int kChoiceRevision = 1;
+inline constexpr int kChoiceRevision = 2;  // 2: the choice refines the best candidates
 
 struct SearchOptions {
   int sets = 6;                   // task-position sets at most
@@ -25,6 +26,11 @@ struct SearchOptions {
   double tolerance = 0.02;        // radians: a usable generator with this structural error meets the target
   int threads = 0;
   EvaluationOptions evaluation;
+  // After the sweep, the best-ranked candidates whose crank turns fully (one per cognate triple, at most
+  // `refine_candidates`; 0: none) are refined over the turn, and the one that ends nearest the target is
+  // chosen.
+  RefinementOptions refinement;
+  int refine_candidates = 6;
   // Called when a set starts (index, sets) and with each stage's line of progress text.
   std::function<void(const std::string&)> log;
   std::string validate() const;
@@ -50,10 +56,16 @@ struct PooledCandidate {
 
 struct ChosenGenerator {
   trajectory::Joint joint = trajectory::Joint::A;
-  mechanism::Linkage linkage;
+  mechanism::Linkage linkage;  // as synthesized
   TaskSpec spec;            // phi_start, psi_start, target and the task positions it was made for
   CandidateMetrics metrics;
+  // The synthesized linkage refined over the turn, when refinement lowered its structural error: the
+  // generator to build.
+  std::optional<RefinedGenerator> refined;
+  // The generator to build (refined or synthesized) turns its crank fully and keeps the transmission
+  // margin with a structural error within the tolerance; the synthesized one also meets all 11 positions.
   bool meets_target = false;
+  double structural_error() const { return refined ? refined->after.structural_error : metrics.structural_error; }
 };
 
 struct SearchResult {
@@ -69,6 +81,10 @@ using Synthesizer = std::function<synthesis::SynthesisResult(const mechanism::Ta
 
 SearchResult search_generator(trajectory::Joint joint, const trajectory::FourierSeries& f, const Synthesizer& synthesize,
                               const SearchOptions& options);
+
+// What decides the choice besides the sweep's own settings, as text for the design's stage key: the
+// revision, the rank order's margin and the refinement's settings.
+std::string choice_signature(const SearchOptions& options);
 
 // The synthesizer from a generic (or task-space) set with the given options.
 Synthesizer generic_set_synthesizer(const synthesis::GenericSet& generic, const synthesis::SynthesisOptions& options);

@@ -4,7 +4,9 @@
 // writes and `sixbar device` reads. Reading refuses unknown keys, missing keys, non-finite numbers and a
 // degenerate linkage (mechanism::degeneracy), naming the file and the key.
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "io/functions_file.h"
 #include "io/json_file.h"
@@ -21,6 +23,18 @@ struct GeneratorDefects {
   int unreached = 0;
 };
 
+// The synthesized linkage refined over the turn (docs/generator-file.md, "refined"): when present, the
+// generator to build.
+struct GeneratorRefinement {
+  LinkageJoints linkage;
+  double phi_start = 0, psi_start = 0;
+  double structural_error = 0, rms_error = 0;
+  double transmission_min = 0, transmission_max = 0;  // radians
+  double link_length_ratio = 0;
+  std::vector<double> meet_phi, meet_psi;  // where psi meets the target: from 0, increasing
+  int iterations = 0;
+};
+
 struct GeneratorFile {
   trajectory::Joint joint = trajectory::Joint::A;
   LinkageJoints linkage;  // A = 0, B = 1, initial configuration = task position 0
@@ -33,6 +47,13 @@ struct GeneratorFile {
   double structural_error = 0, structural_error_at_tasks = 0;
   double transmission_min = 0, transmission_max = 0;  // radians
   double link_length_ratio = 0;
+  std::optional<GeneratorRefinement> refined;
+
+  // What to build: the refined linkage and its phi_start, psi_start when there is one, else the synthesized.
+  const LinkageJoints& built_linkage() const { return refined ? refined->linkage : linkage; }
+  double built_phi_start() const { return refined ? refined->phi_start : phi_start; }
+  double built_psi_start() const { return refined ? refined->psi_start : psi_start; }
+  double built_structural_error() const { return refined ? refined->structural_error : structural_error; }
 };
 
 GeneratorFile parse_generator(const Json& json, const std::string& origin);

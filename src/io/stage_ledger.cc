@@ -26,11 +26,11 @@ std::string file_fingerprint(const std::filesystem::path& path) {
 }
 
 std::string sweep_key(const std::string& motion_fingerprint, char joint, int sets, double budget_seconds,
-                      std::uint64_t seed, double tolerance, double transmission_margin, int choice_revision) {
-  char settings[260];
-  std::snprintf(settings, sizeof settings, " %c %d %.17g %llu %.17g %.17g r%d", joint, sets, budget_seconds,
-                static_cast<unsigned long long>(seed), tolerance, transmission_margin, choice_revision);
-  return fingerprint(motion_fingerprint + settings);
+                      std::uint64_t seed, double tolerance, const std::string& choice) {
+  char settings[200];
+  std::snprintf(settings, sizeof settings, " %c %d %.17g %llu %.17g ", joint, sets, budget_seconds,
+                static_cast<unsigned long long>(seed), tolerance);
+  return fingerprint(motion_fingerprint + settings + choice);
 }
 
 StageLedger::StageLedger(std::filesystem::path dir) : file_(std::move(dir) / "stages.json") {

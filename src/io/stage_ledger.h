@@ -14,11 +14,11 @@ std::string fingerprint(const std::string& text);
 // The fingerprint of a file's bytes; throws io::InputError naming the file when it cannot be read.
 std::string file_fingerprint(const std::filesystem::path& path);
 
-// The key of one joint's generator sweep: the motion file's fingerprint, the sweep's settings, the rank
-// order's transmission margin (which decides the choice) and the revision of the code that makes the
-// choice (candidates::kChoiceRevision), so that a folder made by an older analysis is not reused.
+// The key of one joint's generator sweep: the motion file's fingerprint, the sweep's settings, and what else
+// decides the choice (candidates::choice_signature: the code's revision, the rank order's margin, the
+// refinement), so that a folder made by an older analysis or other settings is not reused.
 std::string sweep_key(const std::string& motion_fingerprint, char joint, int sets, double budget_seconds,
-                      std::uint64_t seed, double tolerance, double transmission_margin, int choice_revision);
+                      std::uint64_t seed, double tolerance, const std::string& choice);
 
 class StageLedger {
  public:

@@ -47,10 +47,12 @@ struct NamedPoint {
 // One chosen generator (docs/generator-file.md) with its dimensions placed in the machine.
 struct Generator {
   trajectory::Joint joint = trajectory::Joint::A;
-  std::array<Point2, 5> linkage{};  // C, D, F, G, H with A = 0, B = 1 (its own frame)
+  std::array<Point2, 5> linkage{};  // C, D, F, G, H with A = 0, B = 1 (its own frame), of the linkage built
   double phi_start = 0, psi_start = 0;
-  int k = 0;                                // task points met in order on the working branch
-  std::optional<double> structural_error;  // radians
+  int k = 0;                                // task points met in order on the working branch, as synthesized
+  std::optional<double> structural_error;  // radians, of the linkage built (the refined one when refined)
+  std::optional<double> synthesized_structural_error;  // before refinement, when it was refined
+  std::optional<int> refined_meets;        // points where the refined linkage meets the target
   double transmission_min = 0, transmission_max = 0;  // radians
   std::vector<NamedLength> link_lengths;  // in the motion's units
   std::vector<NamedPoint> joints;         // every pivot in the initial configuration, the motion's units

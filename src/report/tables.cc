@@ -116,7 +116,18 @@ std::string generators_section(const std::vector<Generator>& generators, const s
   add_row("\u03c6<sub>start</sub>", [](const Generator& g) { return fixed(g.phi_start, 4); });
   add_row("\u03c8<sub>start</sub>", [](const Generator& g) { return fixed(g.psi_start, 4); });
   add_row("k (task points in order)", [](const Generator& g) { return std::to_string(g.k); });
-  add_row("structural error (rad)", [](const Generator& g) { return fixed_or_dash(g.structural_error, 5); });
+  const bool refined = std::any_of(generators.begin(), generators.end(),
+                                   [](const Generator& g) { return g.synthesized_structural_error.has_value(); });
+  if (refined) {
+    add_row("structural error as synthesized (rad)", [](const Generator& g) {
+      return fixed_or_dash(g.synthesized_structural_error ? g.synthesized_structural_error : g.structural_error, 5);
+    });
+    add_row("refined: points meeting f", [](const Generator& g) {
+      return g.refined_meets ? std::to_string(*g.refined_meets) : std::string("\u2014 (not refined)");
+    });
+  }
+  add_row(refined ? "structural error, built (rad)" : "structural error (rad)",
+          [](const Generator& g) { return fixed_or_dash(g.structural_error, 5); });
   add_row("transmission angle", [](const Generator& g) {
     return degrees(g.transmission_min) + " \u2013 " + degrees(g.transmission_max);
   });

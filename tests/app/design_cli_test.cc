@@ -62,8 +62,7 @@ void plant_sweeps(const fs::path& dir, const trajectory::JointFunctions& f, int 
     t.fully_rotating = 3;
     io::save_table4_file(folder / "table4.json", t);
     ledger.finish(folder.filename().string(), io::sweep_key(motion, trajectory::joint_letter(j), 2, 600, 1, 0.02,
-                                                                candidates::RankingOptions{}.min_transmission_margin,
-                                                                candidates::kChoiceRevision));
+                                                                candidates::choice_signature(candidates::SearchOptions{})));
   }
 }
 

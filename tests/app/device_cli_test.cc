@@ -194,6 +194,27 @@ TEST(DeviceCli, ALockingGeneratorIsRefusedNamingItsFileAndTheCrankAngle) {
   EXPECT_FALSE(fs::exists(dir / "device" / "device.json"));
 }
 
+// A generator file with a refined linkage: the device builds the refined one, not the synthesized one
+// (docs/generator-file.md): a refined linkage that locks stops the device, a sound one does not.
+TEST(DeviceCli, TheRefinedLinkageIsTheOneBuilt) {
+  const fs::path dir = scratch("refined");
+  const std::string generators = write_generators(dir);
+  Json c = Json::parse(slurp(dir / "C.json"));
+  Json refined = {{"linkage", locking_linkage()}, {"phi_start", c["phi_start"]}, {"psi_start", c["psi_start"]},
+                  {"structural_error", 0.001}, {"rms_error", 0.0005}, {"transmission", c["transmission"]},
+                  {"link_length_ratio", 5.0}, {"meets", {{"phi", {0.0, 1.0}}, {"psi", {0.0, 0.1}}}}, {"iterations", 3}};
+  c["refined"] = refined;
+  std::ofstream(dir / "C.json") << c.dump();
+  const Result locked = run_device(dir, generators);
+  EXPECT_EQ(locked.exit_code, 2) << locked.output;
+  EXPECT_TRUE(contains(locked.output, "C.json: generator C locks at crank angle theta = ")) << locked.output;
+  refined["linkage"] = c["linkage"];  // the synthesized linkage, which turns fully, as the refined one
+  c["refined"] = refined;
+  std::ofstream(dir / "C.json") << c.dump();
+  const Result sound = run_device(dir, generators);
+  EXPECT_EQ(sound.exit_code, 0) << sound.output;
+}
+
 // A device file whose generator C locks: simulate writes the rows up to the stop and fails naming it.
 TEST(DeviceCli, SimulatingALockingDeviceReportsTheGeneratorAndCrankAngle) {
   const fs::path dir = scratch("locking_simulation");

@@ -6,4 +6,5 @@ sixbar_test(candidates_test
     evaluation_test.cc
     generator_search_test.cc
     cognate_analysis_test.cc
+    refinement_test.cc
   DEPS sixbar_candidates sixbar_test_support)

@@ -41,6 +41,42 @@ TEST(GeneratorSearch, APlantedFunctionGivesAGeneratorAtRoundOff) {
   EXPECT_LT(mechanism::relative_residual(r.chosen->linkage.unknowns(), mechanism::task_parameters(r.chosen->spec.tasks)), 1e-10);
 }
 
+// A function the planted linkage follows only roughly (low harmonics changed): the sweep's best candidate is
+// that linkage, and refinement brings it closer; with --refine 0 the synthesized one stands.
+TEST(GeneratorSearch, TheBestCandidatesAreRefinedAndTheNearestIsChosen) {
+  auto d = testing::planted_design(42);
+  std::vector<double> a = d.spec.target.a(), b = d.spec.target.b();
+  a[1] += 0.004;
+  b[2] -= 0.003;
+  const trajectory::FourierSeries f(d.spec.target.constant(), a, b);
+  const Synthesizer always = [&d](const mechanism::TaskPositions&) {
+    synthesis::SynthesisResult r;
+    r.linkages.push_back({d.linkage});
+    std::mt19937_64 rng(3);
+    for (int i = 0; i < 4; ++i) r.linkages.push_back({mechanism::random_linkage(rng)});
+    return r;
+  };
+  SearchOptions o;
+  o.sets = 1;
+  o.threads = 2;
+  o.tolerance = 1e-6;
+  const SearchResult r = search_generator(trajectory::Joint::C, f, always, o);
+  ASSERT_TRUE(r.chosen.has_value());
+  ASSERT_TRUE(r.chosen->refined.has_value());
+  const RefinedGenerator& g = *r.chosen->refined;
+  EXPECT_EQ(g.before.structural_error, r.chosen->metrics.structural_error);
+  EXPECT_LT(g.after.structural_error, 0.8 * g.before.structural_error);
+  EXPECT_EQ(r.chosen->structural_error(), g.after.structural_error);
+  EXPECT_FALSE(r.chosen->meets_target);  // 1e-6 is out of reach for this linkage
+  EXPECT_GE(g.after.transmission_margin(), o.evaluation.ranking.min_transmission_margin);
+  o.refine_candidates = 0;
+  const SearchResult plain = search_generator(trajectory::Joint::C, f, always, o);
+  ASSERT_TRUE(plain.chosen.has_value());
+  EXPECT_FALSE(plain.chosen->refined.has_value());
+  EXPECT_EQ(plain.chosen->structural_error(), plain.chosen->metrics.structural_error);
+  EXPECT_NE(choice_signature(o), choice_signature(SearchOptions{}));
+}
+
 TEST(GeneratorSearch, SetsAreSeededAndReproducible) {
   EXPECT_EQ(search_selection(0, 1).spacing, Spacing::equal);
   EXPECT_EQ(search_selection(1, 1).spacing, Spacing::arclength);

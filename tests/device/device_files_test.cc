@@ -121,6 +121,68 @@ TEST(GeneratorFile, RefusesUnknownMissingAndNonFiniteNamingTheKey) {
   }
 }
 
+GeneratorFile refined_generator() {
+  GeneratorFile g = sample_generator();
+  GeneratorRefinement& r = g.refined.emplace();
+  r.linkage = {{0.31, 0.2}, {1.2, 0.81}, {1.6, 0.1}, {0.9, 1.41}, {1.5, 1.2}};
+  r.phi_start = 0.36;
+  r.psi_start = -0.51;
+  r.structural_error = 0.0007;
+  r.rms_error = 0.0003;
+  r.transmission_min = 0.6;
+  r.transmission_max = 2.5;
+  r.link_length_ratio = 6.3;
+  r.meet_phi = {0, 0.7, 1.9, 3.3};
+  r.meet_psi = {0, 0.02, -0.01, 0.05};
+  r.iterations = 17;
+  return g;
+}
+
+TEST(GeneratorFile, RoundTripsARefinementAndBuildsIt) {
+  const fs::path path = scratch_file("refined.json");
+  write_generator_file(path, refined_generator());
+  const GeneratorFile g = read_generator_file(path);
+  ASSERT_TRUE(g.refined.has_value());
+  const GeneratorFile expected = refined_generator();
+  const GeneratorRefinement& e = *expected.refined;
+  EXPECT_EQ(g.refined->linkage.G, e.linkage.G);
+  EXPECT_EQ(g.refined->meet_phi, e.meet_phi);
+  EXPECT_EQ(g.refined->meet_psi, e.meet_psi);
+  EXPECT_EQ(g.refined->iterations, 17);
+  EXPECT_EQ(g.refined->transmission_max, 2.5);
+  EXPECT_EQ(g.built_linkage().C, e.linkage.C);
+  EXPECT_EQ(g.built_phi_start(), 0.36);
+  EXPECT_EQ(g.built_psi_start(), -0.51);
+  EXPECT_EQ(g.built_structural_error(), 0.0007);
+  EXPECT_EQ(g.structural_error, 0.0012);  // the synthesized one's, kept
+  const GeneratorFile plain = sample_generator();
+  EXPECT_EQ(plain.built_linkage().C, plain.linkage.C);
+  EXPECT_FALSE(generator_to_json(plain).contains("refined"));
+}
+
+TEST(GeneratorFile, RefusesABadRefinementNamingTheKey) {
+  const Json good = generator_to_json(refined_generator());
+  EXPECT_EQ(refusal(good), "(accepted)");
+  Json j = good;
+  j["refined"]["gain"] = 1;
+  EXPECT_EQ(refusal(j), "gen.json: refined: unknown field 'gain'");
+  j = good;
+  j["refined"]["meets"]["phi"] = {0.0, 0.7, 0.5, 3.3};
+  EXPECT_EQ(refusal(j), "gen.json: refined: meets.phi[2]: expected angles increasing from 0");
+  j = good;
+  j["refined"]["meets"]["psi"] = {0.0, 0.1};
+  EXPECT_NE(refusal(j).find("gen.json: refined: meets: phi and psi differ in length"), std::string::npos) << refusal(j);
+  j = good;
+  j["refined"]["meets"]["phi"][0] = 0.1;
+  EXPECT_EQ(refusal(j), "gen.json: refined: meets: the first meeting point must be (0, 0)");
+  j = good;
+  j["refined"]["linkage"]["G"] = j["refined"]["linkage"]["D"];
+  EXPECT_NE(refusal(j).find("gen.json: refined: linkage: degenerate linkage"), std::string::npos) << refusal(j);
+  j = good;
+  j["refined"].erase("psi_start");
+  EXPECT_EQ(refusal(j), "gen.json: refined: missing field 'psi_start'");
+}
+
 TEST(DeviceFile, RoundTripsADevice) {
   const trajectory::Motion motion = read_motion_file(std::string(SIXBAR_SOURCE_DIR) + "/data/magpie/motion.json");
   const trajectory::JointFunctionFit fit = trajectory::fit_joint_functions(motion);
