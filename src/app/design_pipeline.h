@@ -4,11 +4,13 @@
 #include <cstdint>
 #include <string>
 
+#include "candidates/generator_search.h"
+
 namespace sixbar::app {
 
 struct DesignFlags {
   std::string motion, out = "out/design", budget = "10m";
-  int sets = 2, threads = 0, steps = 720, refine = 6;
+  int sets = 2, threads = 0, steps = 720, refine = candidates::kRefineCandidates;
   std::uint64_t seed = 1;
   double tolerance = 0.02;
   bool progress = true;

@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 
 struct GeneratorFlags {
   std::string functions, joint, generic, out = "out/generator", budget = "15m";
-  int sets = 6, threads = 0, refine = 6;
+  int sets = 6, threads = 0, refine = candidates::kRefineCandidates;
   std::uint64_t seed = 1;
   double tolerance = 0.02;
   bool progress = true;

@@ -36,12 +36,15 @@ void log_line(const SearchOptions& o, const char* format, auto... args) {
   o.log(line);
 }
 
-// Refines the best-ranked candidates that turn fully (one per triple) and chooses the one nearest the target
-// afterwards; the rank-order choice stands when no refinement lowered its error.
+// Among refined generators whose errors are within this factor of the smallest, the one with the smallest
+// link-length ratio is chosen: a few per cent of error is worth less than a buildable linkage.
+constexpr double kRatioPreferenceSlack = 1.2;
+
+// Refines the best-ranked candidates that turn fully (one per triple) and chooses among them by error and
+// link-length ratio; the rank-order choice stands when no refinement got below its error.
 void choose_refined(SearchResult& result, const SearchOptions& o, ChosenGenerator& chosen) {
   std::vector<std::pair<std::size_t, int>> triples;  // (trial, triple) already refined
-  std::optional<std::size_t> best;
-  std::optional<RefinedGenerator> best_refined;
+  std::vector<std::pair<std::size_t, RefinedGenerator>> refined;  // (pool index, refinement) that improved
   RefinementOptions ro = o.refinement;
   ro.threads = o.threads;
   ro.min_transmission_margin = std::max(ro.min_transmission_margin, o.evaluation.ranking.min_transmission_margin);
@@ -53,16 +56,21 @@ void choose_refined(SearchResult& result, const SearchOptions& o, ChosenGenerato
     if (std::find(triples.begin(), triples.end(), triple) != triples.end()) continue;
     triples.push_back(triple);
     RefinedGenerator g = refine_generator(p.candidate.linkage, result.trials[p.trial].spec, ro);
-    log_line(o, "refined candidate %zu: structural error %.4g -> %.4g rad in %d steps", triples.size(),
-             g.before.structural_error, g.after.structural_error, g.iterations);
-    if (g.improved() && (!best_refined || g.after.structural_error < best_refined->after.structural_error)) {
-      best = r;
-      best_refined = std::move(g);
-    }
+    log_line(o, "refined candidate %zu of %d: structural error %.4g -> %.4g rad, link-length ratio %.3g, %d steps",
+             triples.size(), o.refine_candidates, g.before.structural_error, g.after.structural_error,
+             g.after.link_length_ratio, g.iterations);
+    if (g.improved()) refined.emplace_back(r, std::move(g));
   }
-  if (!best || !(best_refined->after.structural_error < chosen.metrics.structural_error)) return;
-  const PooledCandidate& p = result.pool[*best];
-  chosen = {chosen.joint, p.candidate.linkage, result.trials[p.trial].spec, p.metrics, std::move(best_refined), false};
+  double least = chosen.metrics.structural_error;
+  for (const auto& [r, g] : refined) least = std::min(least, g.after.structural_error);
+  const std::pair<std::size_t, RefinedGenerator>* pick = nullptr;
+  for (const auto& entry : refined)
+    if (entry.second.after.structural_error <= kRatioPreferenceSlack * least &&
+        (!pick || entry.second.after.link_length_ratio < pick->second.after.link_length_ratio))
+      pick = &entry;
+  if (!pick || !(pick->second.after.structural_error < chosen.metrics.structural_error)) return;
+  const PooledCandidate& p = result.pool[pick->first];
+  chosen = {chosen.joint, p.candidate.linkage, result.trials[p.trial].spec, p.metrics, pick->second, false};
 }
 
 }  // namespace

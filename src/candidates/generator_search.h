@@ -19,6 +19,9 @@ namespace sixbar::candidates {
 // them that can change a choice: `sixbar design` then sweeps again instead of reusing an older folder.
 inline constexpr int kChoiceRevision = 2;  // 2: the choice refines the best candidates
 
+// The candidates refined after a sweep unless told otherwise (docs/candidates.md, "Refinement").
+inline constexpr int kRefineCandidates = 16;
+
 struct SearchOptions {
   int sets = 6;                   // task-position sets at most
   double budget_seconds = 900;    // no new set is started past this (wall clock)
@@ -27,10 +30,10 @@ struct SearchOptions {
   int threads = 0;
   EvaluationOptions evaluation;
   // After the sweep, the best-ranked candidates whose crank turns fully (one per cognate triple, at most
-  // `refine_candidates`; 0: none) are refined over the turn, and the one that ends nearest the target is
-  // chosen.
+  // `refine_candidates`; 0: none) are refined over the turn; of those that end within 20 % of the least
+  // structural error, the one with the smallest link-length ratio is chosen (docs/candidates.md).
   RefinementOptions refinement;
-  int refine_candidates = 6;
+  int refine_candidates = kRefineCandidates;
   // Called when a set starts (index, sets) and with each stage's line of progress text.
   std::function<void(const std::string&)> log;
   std::string validate() const;

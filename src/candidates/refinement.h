@@ -19,7 +19,7 @@ namespace sixbar::candidates {
 struct RefinementOptions {
   int samples = 256;         // crank angles, equally spaced over the turn, where psi - target is measured
   int reweightings = 6;      // Lawson stages after the least-squares one
-  int max_iterations = 80;   // Levenberg-Marquardt steps over all stages
+  int max_iterations = 200;  // Levenberg-Marquardt steps over all stages
   double min_transmission_margin = 0.366;  // radians: as RankingOptions, kept at every accepted step
   double max_link_length_ratio_growth = 1.5;  // the link-length ratio may grow to this times the start's
   int threads = 0;           // for the Jacobian's columns; 0: all cores
