@@ -115,5 +115,33 @@ TEST(TasksCli, WritesElevenPositionsOnTheFittedFunctionAndRefusesAnUnknownJoint)
   EXPECT_FALSE(fs::exists(dir / "z.json"));
 }
 
+// `sixbar generator` refuses bad flags and inputs before any synthesis, naming the flag or file, and
+// writes nothing (its sweep itself is tested with planted answers in tests/candidates).
+TEST(GeneratorCli, BadInputStopsBeforeAnyWorkAndWritesNothing) {
+  const fs::path dir = test::scratch_dir("candidates_cli", "generator_bad");
+  auto run = test::run_sixbar("fit --out '" + (dir / "fit").string() + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::string functions = test::shell_quoted(dir / "fit" / "functions.json");
+  const fs::path out = dir / "generator";
+  const struct {
+    std::string flags, named;
+  } cases[] = {
+      {functions + " --joint E", "--joint"},
+      {functions + " --joint A --budget 0s", "--budget"},
+      {functions + " --joint A --tolerance 4", "--tolerance"},
+      {functions + " --joint A --refine -1", "--refine"},
+      {functions + " --joint A --refine 2000", "--refine"},
+      {functions + " --joint A --sets 0", "--sets"},
+      {test::shell_quoted(dir / "none.json") + " --joint A", "none.json"},
+      {functions + " --joint A --generic " + test::shell_quoted(dir / "no-set.sxs"), "no-set.sxs"},
+  };
+  for (const auto& c : cases) {
+    run = test::run_sixbar("generator " + c.flags + " --out " + test::shell_quoted(out));
+    EXPECT_EQ(run.exit_code, 2) << c.flags << "\n" << run.output;
+    EXPECT_NE(run.output.find(c.named), std::string::npos) << c.flags << "\n" << run.output;
+    EXPECT_FALSE(fs::exists(out / "generator.json")) << c.flags;
+  }
+}
+
 }  // namespace
 }  // namespace sixbar

@@ -18,6 +18,14 @@ struct CommandRun {
   std::string output;  // stdout and stderr together
 };
 
+// A path in single quotes for the shell.
+inline std::string shell_quoted(const std::filesystem::path& p) {
+  std::string s = "'";  // built by appends: GCC 12 warns falsely (-Wrestrict) on "literal" + temporary
+  s += p.string();
+  s += "'";
+  return s;
+}
+
 inline std::string sixbar_binary() { return std::string(SIXBAR_BINARY_DIR) + "/sixbar"; }
 
 // `environment`: assignments for the command's shell line, such as "SIXBAR_CACHE_DIR='/tmp/x' ".

@@ -30,12 +30,7 @@ using Result = sixbar::test::CommandRun;
 Result sixbar(const std::string& arguments) { return sixbar::test::run_sixbar(arguments); }
 fs::path scratch(const std::string& name) { return sixbar::test::scratch_dir("sixbar_device_cli_test", name); }
 
-std::string shell_quoted(const fs::path& p) {
-  std::string s = "'";  // built by appends: GCC 12 warns falsely (-Wrestrict) on "literal" + temporary
-  s += p.string();
-  s += "'";
-  return s;
-}
+using sixbar::test::shell_quoted;
 std::string magpie() { return std::string(SIXBAR_SOURCE_DIR) + "/data/magpie/motion.json"; }
 std::string slurp(const fs::path& path) {
   std::ifstream in(path);

@@ -20,12 +20,7 @@ namespace fs = std::filesystem;
 using test::CommandRun;
 using test::run_sixbar;
 
-std::string shell_quoted(const fs::path& p) {
-  std::string s = "'";  // built by appends: GCC 12 warns falsely (-Wrestrict) on "literal" + temporary
-  s += p.string();
-  s += "'";
-  return s;
-}
+using test::shell_quoted;
 
 fs::path scratch(const std::string& name) { return test::scratch_dir("hostile_cli_test", name); }
 
@@ -139,7 +134,13 @@ TEST(HostileCli, BertiniParserBoundsNestingAndRefusesOverflow) {
   big += ";\nfunction f0";
   for (int i = 1; i < 101; ++i) big += ", f" + std::to_string(i);
   big += ";\n";
-  for (int i = 0; i < 101; ++i) big += "f" + std::to_string(i) + " = x" + std::to_string(i) + " - 1;\n";
+  for (int i = 0; i < 101; ++i) {  // by appends: GCC 12 warns falsely (-Wrestrict) on "literal" + temporary
+    big += "f";
+    big += std::to_string(i);
+    big += " = x";
+    big += std::to_string(i);
+    big += " - 1;\n";
+  }
   expect_bad_input(solve("big", big + "END;\n"), "big.input: variable_group: 101 variables, more than the 100");
   // The count line of a parameter file is checked, not ignored.
   const fs::path with_parameter =
