@@ -74,8 +74,6 @@ struct SynthesisOptions {
   }
   // Throws std::invalid_argument for a tracker or a count out of range (homotopy::TrackerOptions::validate).
   void validate() const;
-  // From a task back to the generic parameters (synthesis::planted_preimage): kPreimageTracker.
-  static homotopy::TrackerOptions preimage_tracker_options() { return kPreimageTracker; }
 };
 
 struct SynthesisSummary {

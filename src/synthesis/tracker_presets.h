@@ -102,18 +102,6 @@ inline constexpr homotopy::TrackerOptions kTaskSpaceJumpTracker = [] {
   d.large_norm_steps = kJumpTracker.divergence.large_norm_steps;
   return kJumpTracker.with(d);
 }();
-// From a task back to the generic parameters (synthesis::planted_preimage): the final-stretch tracker with
-// its double-double pass and 20,000 steps, without the stop norm and the stall test (a generic target has
-// no endpoint at infinity).
-inline constexpr homotopy::TrackerOptions kPreimageTracker = [] {
-  homotopy::TrackerOptions o = kFinalStretchTracker;
-  o.step.max_steps = 20000;
-  o.divergence.stop_norm = presets_detail::kInfinity;
-  o.divergence.stall_ratio = 0;
-  o.precision.double_double_pass = true;
-  return o;
-}();
-
 // A final-stretch tracker for paths retried from where they stopped: its double-double pass, resumed
 // there, with `max_steps` a pass.
 constexpr homotopy::TrackerOptions retry_tracker(homotopy::TrackerOptions final_tracker, int max_steps) {

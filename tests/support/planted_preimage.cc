@@ -27,20 +27,20 @@ PlantedPreimage planted_preimage(const mechanism::Parameters& task, const mechan
   std::vector<homotopy::ParameterHomotopy> back;
   for (const Leg* leg : {&route.final_stretch, &route.first_stretch})
     back.emplace_back(space.system(), leg->to, leg->from, 1.0 / leg->gamma);
-  homotopy::Tracker refine(back.front(), SynthesisOptions::preimage_tracker_options());
+  homotopy::Tracker refine(back.front(), kPreimageTracker);
   const mechanism::Unknowns x = planted.unknowns();
   PlantedPreimage out;
   out.at_task = refine.refine(x.data(), 1.0);
   if (!track_preimage) return out;
   std::vector<Complex> at = out.at_task.x;
   for (const auto& leg : back) {
-    homotopy::Tracker tracker(leg, SynthesisOptions::preimage_tracker_options());
+    homotopy::Tracker tracker(leg, kPreimageTracker);
     out.preimage = tracker.track(at.data());
     if (!homotopy::is_success(out.preimage.code)) {
       // Once more with the jump tracker's step control (steps aimed 100 times tighter), the preimage
       // tracker's lack of tests for infinity, and no step budget beyond |x| = 100: a planted path
       // (condition 4e11 at its task) that stopped at the start took 115,000 such steps (about 3 s).
-      const homotopy::TrackerOptions preimage = SynthesisOptions::preimage_tracker_options();
+      const homotopy::TrackerOptions preimage = kPreimageTracker;
       homotopy::TrackerOptions tight = kJumpTracker;
       tight.divergence.stop_norm = preimage.divergence.stop_norm;
       tight.divergence.stall_ratio = preimage.divergence.stall_ratio;

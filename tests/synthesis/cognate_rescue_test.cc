@@ -95,7 +95,7 @@ struct FinalStretch {
         homotopy(space.system(), route.final_stretch.from, route.final_stretch.to, route.final_stretch.gamma) {
     const homotopy::ParameterHomotopy back(space.system(), route.final_stretch.to, route.final_stretch.from,
                                            1.0 / route.final_stretch.gamma);
-    homotopy::Tracker tracker(back, SynthesisOptions::preimage_tracker_options());
+    homotopy::Tracker tracker(back, kPreimageTracker);
     const homotopy::PathResult r = tracker.track(o.members.data() + 10 * o.worst);
     EXPECT_TRUE(homotopy::is_success(r.code));
     middle = r.x;

@@ -1,4 +1,4 @@
-// The synthesis trackers (synthesis/tracker_presets.h): each is valid, and each derived preset differs from
+// The synthesis trackers (synthesis/tracker_presets.h, and the tests' preimage tracker): each is valid, and each derived preset differs from
 // the one it is derived from in the named part only.
 #include "synthesis/tracker_presets.h"
 
@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/planted_preimage.h"
 #include "synthesis/synthesize.h"
 
 namespace sixbar::synthesis {
