@@ -15,6 +15,8 @@
 #include "io/output_folder.h"
 #include "io/device_simulation_file.h"
 #include "io/input_error.h"
+#include "io/motion_file.h"
+#include "trajectory/joint_function_fit.h"
 
 namespace sixbar::app {
 namespace {
@@ -54,7 +56,10 @@ void run_simulate(const SimulateOptions& o) {
     return out.file(name);
   };
   const io::DeviceFile file = io::read_device_file(o.device);
-  const device::SimulationTarget target = device::simulation_target(file.device.motion, file.fit);
+  const trajectory::JointFunctionFit fit = trajectory::fit_joint_functions(file.device.motion);
+  io::throw_if_failed(fit, file.device.motion, o.device + ": motion");
+  io::check_targets(file.device, fit.functions, o.device);
+  const device::SimulationTarget target = device::simulation_target(file.device.motion, fit);
   const device::SimulationResult result = device::simulate(file.device, target, options);
 
   io::write_simulation_csv(stage("simulation.csv"), result);

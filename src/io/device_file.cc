@@ -52,17 +52,17 @@ GeneratorUnit parse_unit(const Json& json, const std::string& where) {
   return u;
 }
 
-void check_targets(const DeviceFile& file, const std::string& origin) {
+}  // namespace
+
+void check_targets(const device::Device& device, const trajectory::JointFunctions& functions, const std::string& origin) {
   for (Joint j : trajectory::kJoints) {
-    const double d = function_distance(file.device[j].target, file.fit.functions[j]);
+    const double d = function_distance(device[j].target, functions[j]);
     if (!(d <= kTargetTolerance))
       throw InputError(origin + ": generators." + trajectory::joint_letter(j) + ".target: differs from the motion's f_" +
                        trajectory::joint_letter(j) + " by up to " + std::to_string(d) +
                        " rad: the generator was chosen for another motion");
   }
 }
-
-}  // namespace
 
 double function_distance(const trajectory::FourierSeries& f, const trajectory::FourierSeries& g) {
   double worst = 0;
@@ -94,9 +94,6 @@ DeviceFile parse_device(const Json& json, const std::string& origin) {
     file.device[j] = parse_unit(require_field(generators, name, origin + ": generators"), origin + ": generators." + name);
   }
   if (const auto issue = device::validate(file.device)) throw InputError(origin + ": " + issue->item + ": " + issue->what);
-  file.fit = trajectory::fit_joint_functions(file.device.motion);
-  throw_if_failed(file.fit, file.device.motion, origin + ": motion");
-  check_targets(file, origin);
   return file;
 }
 
