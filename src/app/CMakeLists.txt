@@ -17,6 +17,7 @@ add_executable(sixbar
   candidate_figures.cc
   generator_command.cc
   sweep_files.cc
+  device_files.cc
   monodromy_progress.cc
   synthesis_set.cc
   design_report.cc

@@ -6,22 +6,19 @@
 
 #include "app/command.h"
 #include "app/design_report.h"
+#include "app/device_files.h"
 #include "app/duration.h"
 #include "app/mpi_context.h"
 #include "io/stage_ledger.h"
 #include "app/sweep_files.h"
 #include "app/synthesis_set.h"
 #include "candidates/generator_search.h"
-#include "device/dimension_table.h"
-#include "device/fabrication_outline.h"
 #include "device/packaging.h"
 #include "device/simulation.h"
 #include "io/candidates_file.h"
-#include "io/device_dimensions_file.h"
 #include "io/device_figures.h"
 #include "io/device_file.h"
 #include "io/device_simulation_file.h"
-#include "io/dxf_file.h"
 #include "io/functions_file.h"
 #include "io/generator_file.h"
 #include "io/input_error.h"
@@ -117,15 +114,8 @@ device::Packaging device_stage(Run& run, const std::array<JointDesign, 4>& joint
   const device::PackagingOptions options = *device::packaging_preset("default");
   device::Packaging packaging = device::package_device(run.motion, designs, options);
   if (packaging.issue) return packaging;
-  const device::DimensionTable table = device::dimension_table(packaging.device, packaging.checks);
   io::OutputFolder out(run.dir / "device");
-  io::write_device_file(out.file("device.json"), packaging.device, {packaging.envelope, options.min_transmission});
-  io::write_dimensions_json(out.file("dimensions.json"), table);
-  io::write_links_csv(out.file("links.csv"), table);
-  io::write_pivots_csv(out.file("pivots.csv"), table);
-  for (const device::GeneratorDimensions& g : table.generators)
-    io::write_dxf_file(out.file(std::string("generator_") + trajectory::joint_letter(g.joint) + ".dxf"),
-                       io::outline_drawing(device::link_outlines(g)));
+  write_device_files(out, packaging, options.min_transmission);
   out.publish();
   say("device: four generators on one crank, envelope %.4g -> %s", packaging.envelope, out.folder().string().c_str());
   return packaging;

@@ -10,12 +10,10 @@
 #include <vector>
 
 #include "app/command.h"
+#include "app/device_files.h"
 #include "app/flag_checks.h"
 #include "app/sweep_files.h"
-#include "device/dimension_table.h"
-#include "device/fabrication_outline.h"
 #include "device/packaging.h"
-#include "io/device_dimensions_file.h"
 #include "io/device_file.h"
 #include "io/output_folder.h"
 #include "io/generator_file.h"
@@ -74,11 +72,6 @@ void run_device(const DeviceOptions& o) {
     options->min_transmission = o.min_transmission_degrees * std::numbers::pi / 180;
   }
   io::OutputFolder out(o.out);  // writable, before any long work; published only when every file is written
-  std::vector<std::string> names;
-  auto stage = [&](const std::string& name) {
-    names.push_back(name);
-    return out.file(name);
-  };
   const fs::path motion_path = o.motion.empty() ? fs::path(data_path("magpie/motion.json")) : fs::path(o.motion);
   const trajectory::Motion motion = io::read_motion_file(motion_path);
   const trajectory::JointFunctionFit fit = trajectory::fit_joint_functions(motion);
@@ -95,15 +88,7 @@ void run_device(const DeviceOptions& o) {
     const std::string origin = generator ? file_of[std::size_t(issue->item[11] - 'A')] : motion_path.string();
     throw io::InputError(origin + ": " + issue->item + ": " + issue->what);
   }
-  const device::DimensionTable table = device::dimension_table(packaging.device, packaging.checks);
-
-  io::write_device_file(stage("device.json"), packaging.device, {packaging.envelope, options->min_transmission});
-  io::write_dimensions_json(stage("dimensions.json"), table);
-  io::write_links_csv(stage("links.csv"), table);
-  io::write_pivots_csv(stage("pivots.csv"), table);
-  for (const device::GeneratorDimensions& g : table.generators)
-    io::write_dxf_file(stage(std::string("generator_") + trajectory::joint_letter(g.joint) + ".dxf"),
-                       io::outline_drawing(device::link_outlines(g)));
+  const std::vector<std::string> names = write_device_files(out, packaging, options->min_transmission);
   out.publish();
 
   std::printf("sixbar device: %s, envelope %.4g, minimum transmission angle %.1f deg\n", motion_path.string().c_str(),
