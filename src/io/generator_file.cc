@@ -78,15 +78,6 @@ Json refinement_to_json(const GeneratorRefinement& r) {
 
 }  // namespace
 
-void refuse_unknown_keys(const Json& object, std::initializer_list<const char*> known, const std::string& where) {
-  if (!object.is_object()) throw InputError(where + ": expected an object");
-  for (const auto& [key, value] : object.items()) {
-    bool found = false;
-    for (const char* k : known) found = found || key == k;
-    if (!found) throw InputError(where + ": unknown field '" + key + "'");
-  }
-}
-
 GeneratorFile parse_generator(const Json& json, const std::string& origin) {
   refuse_unknown_keys(json, {"format", "joint", "linkage", "phi_start", "psi_start", "target", "tasks",
                              "crank_fully_rotates", "k", "defects", "structural_error",

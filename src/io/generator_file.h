@@ -63,7 +63,4 @@ Json generator_to_json(const GeneratorFile& generator);
 void write_generator_file(const std::filesystem::path& path, const GeneratorFile& generator);
 
 
-// Throws InputError("WHERE: unknown field 'KEY'") for a key of `object` not in `known`.
-void refuse_unknown_keys(const Json& object, std::initializer_list<const char*> known, const std::string& where);
-
 }  // namespace sixbar::io

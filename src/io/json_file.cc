@@ -153,6 +153,11 @@ void require_known_fields(const Json& object, const std::vector<std::string>& kn
   }
 }
 
+void refuse_unknown_keys(const Json& object, std::initializer_list<const char*> known, const std::string& where) {
+  if (!object.is_object()) throw InputError(where + ": expected an object");
+  require_known_fields(object, std::vector<std::string>(known.begin(), known.end()), where);
+}
+
 bool has_field(const Json& object, const std::string& name) {
   return object.is_object() && object.contains(name);
 }

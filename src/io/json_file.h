@@ -1,6 +1,7 @@
 #pragma once
 // Reading JSON input files with errors that name the file, the position and the offending field.
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,8 @@ const Json& require_field(const Json& object, const std::string& name, const std
 bool has_field(const Json& object, const std::string& name);
 // Refuses every key of `object` not in `known`: "WHERE: unknown field 'x' (known: a, b)".
 void require_known_fields(const Json& object, const std::vector<std::string>& known, const std::string& where);
+// The same for a value that must be an object: anything else is refused as "WHERE: expected an object".
+void refuse_unknown_keys(const Json& object, std::initializer_list<const char*> known, const std::string& where);
 // The item `name` inside `where`: "FILE: name" at the top of a file, "FILE: chain.name" below it (the item
 // is never glued onto the file name).
 std::string field_path(const std::string& where, const std::string& name);

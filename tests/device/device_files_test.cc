@@ -86,10 +86,10 @@ TEST(GeneratorFile, RefusesUnknownMissingAndNonFiniteNamingTheKey) {
   EXPECT_EQ(refusal(good), "(accepted)");
   Json j = good;
   j["defects"]["cusp"] = true;
-  EXPECT_EQ(refusal(j), "gen.json: defects: unknown field 'cusp'");
+  EXPECT_EQ(refusal(j).rfind("gen.json: defects: unknown field 'cusp' (known: ", 0), 0u) << refusal(j);
   j = good;
   j["linkage"]["E"] = {0, 0};
-  EXPECT_EQ(refusal(j), "gen.json: linkage: unknown field 'E'");
+  EXPECT_EQ(refusal(j).rfind("gen.json: linkage: unknown field 'E' (known: ", 0), 0u) << refusal(j);
   j = good;
   j.erase("target");
   EXPECT_EQ(refusal(j), "gen.json: missing field 'target'");
@@ -165,7 +165,7 @@ TEST(GeneratorFile, RefusesABadRefinementNamingTheKey) {
   EXPECT_EQ(refusal(good), "(accepted)");
   Json j = good;
   j["refined"]["gain"] = 1;
-  EXPECT_EQ(refusal(j), "gen.json: refined: unknown field 'gain'");
+  EXPECT_EQ(refusal(j).rfind("gen.json: refined: unknown field 'gain' (known: ", 0), 0u) << refusal(j);
   j = good;
   j["refined"]["meets"]["phi"] = {0.0, 0.7, 0.5, 3.3};
   EXPECT_EQ(refusal(j), "gen.json: refined: meets.phi[2]: expected angles increasing from 0");
