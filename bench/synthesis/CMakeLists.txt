@@ -12,3 +12,9 @@ sixbar_configure_target(planted_synthesis_bench)
 add_executable(planted_case_bench planted_case_bench.cc)
 target_link_libraries(planted_case_bench PRIVATE sixbar_test_support sixbar_synthesis sixbar_mechanism sixbar_homotopy sixbar_io)
 sixbar_configure_target(planted_case_bench)
+
+# Badly conditioned planted cases (random linkages of a wider box, conditions 1e11-1e13) for the above.
+add_executable(hard_cases hard_cases.cc)
+target_link_libraries(hard_cases PRIVATE sixbar_mechanism nlohmann_json::nlohmann_json Eigen3::Eigen)
+sixbar_configure_target(hard_cases)
+sixbar_eigen_sources(hard_cases.cc)

@@ -30,6 +30,14 @@ LinkageJoints parse_checked_linkage(const Json& json, const std::string& where) 
   return l;
 }
 
+// "transmission": {"min", "max"} of `json`, in radians.
+void parse_transmission(const Json& json, const std::string& where, double* min, double* max) {
+  const Json& transmission = require_field(json, "transmission", where);
+  refuse_unknown_keys(transmission, {"min", "max"}, where + ": transmission");
+  *min = require_number(transmission, "min", where + ": transmission");
+  *max = require_number(transmission, "max", where + ": transmission");
+}
+
 GeneratorRefinement parse_refinement(const Json& json, const std::string& where) {
   refuse_unknown_keys(json, {"linkage", "phi_start", "psi_start", "structural_error", "rms_error", "transmission",
                              "link_length_ratio", "meets", "iterations"},
@@ -40,10 +48,7 @@ GeneratorRefinement parse_refinement(const Json& json, const std::string& where)
   r.psi_start = require_number(json, "psi_start", where);
   r.structural_error = require_number(json, "structural_error", where);
   r.rms_error = require_number(json, "rms_error", where);
-  const Json& transmission = require_field(json, "transmission", where);
-  refuse_unknown_keys(transmission, {"min", "max"}, where + ": transmission");
-  r.transmission_min = require_number(transmission, "min", where + ": transmission");
-  r.transmission_max = require_number(transmission, "max", where + ": transmission");
+  parse_transmission(json, where, &r.transmission_min, &r.transmission_max);
   r.link_length_ratio = require_number(json, "link_length_ratio", where);
   r.iterations = require_integer(json, "iterations", where);
   const Json& meets = require_field(json, "meets", where);
@@ -105,10 +110,7 @@ GeneratorFile parse_generator(const Json& json, const std::string& origin) {
                require_bool(defects, "order", dw), require_integer(defects, "unreached", dw)};
   g.structural_error = require_number(json, "structural_error", origin);
   g.structural_error_at_tasks = require_number(json, "structural_error_at_tasks", origin);
-  const Json& transmission = require_field(json, "transmission", origin);
-  refuse_unknown_keys(transmission, {"min", "max"}, origin + ": transmission");
-  g.transmission_min = require_number(transmission, "min", origin + ": transmission");
-  g.transmission_max = require_number(transmission, "max", origin + ": transmission");
+  parse_transmission(json, origin, &g.transmission_min, &g.transmission_max);
   g.link_length_ratio = require_number(json, "link_length_ratio", origin);
   if (json.contains("refined")) g.refined = parse_refinement(json["refined"], origin + ": refined");
   return g;
