@@ -77,6 +77,24 @@ TEST(Report, TablesPrintTheValuesTheyAreGiven) {
   for (double d : input.errors->wingtip_distances) EXPECT_TRUE(contains(page, "<td>" + fixed(d, 3) + "</td>")) << d;
 }
 
+// A refined generator: the table gives the error as synthesized, the points where the refined one meets f
+// and the error of the one built; a joint that was not refined says so. Without refinement, neither row.
+TEST(Report, RefinedGeneratorsShowTheirErrorBeforeAndAfter) {
+  ReportInput input = test::synthetic_report();
+  std::string page = render_report(input);
+  EXPECT_FALSE(contains(page, "structural error as synthesized"));
+  EXPECT_FALSE(contains(page, "points meeting f"));
+  input.generators[1].synthesized_structural_error = 0.123456;
+  input.generators[1].refined_meets = 13;
+  input.generators[1].structural_error = 0.004321;
+  page = render_report(input);
+  EXPECT_TRUE(contains(page, "structural error as synthesized"));
+  EXPECT_TRUE(contains(page, "<td>0.12346</td>")) << page;
+  EXPECT_TRUE(contains(page, "<td>13</td>"));
+  EXPECT_TRUE(contains(page, "<td>0.00432</td>"));
+  EXPECT_EQ(occurrences(page, "(not refined)"), input.generators.size() - 1);
+}
+
 TEST(Report, TextIsEscaped) {
   ReportInput input;
   input.title = "<b>&\"";
