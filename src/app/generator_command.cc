@@ -84,6 +84,11 @@ void run_generator(const GeneratorFlags& flags) {
               "%.1f..%.1f deg\n", trajectory::joint_letter(joint), r.chosen->meets_target ? "target met" : "best found",
               r.trials.size(), r.seconds, m.k, m.crank_fully_rotates ? "turns fully" : "does not turn fully",
               m.structural_error, m.transmission.min * 57.29577951308232, m.transmission.max * 57.29577951308232);
+  if (const auto& g = r.chosen->refined)
+    std::printf("refined (built): structural error %.4g rad, meets f at %zu points, transmission %.1f..%.1f deg, "
+                "link-length ratio %.3g\n", g->after.structural_error, g->meet_phi.size(),
+                g->after.transmission.min * 57.29577951308232, g->after.transmission.max * 57.29577951308232,
+                g->after.link_length_ratio);
   std::printf("written: %s (generator.json, tasks.json, candidates.csv, sets.csv)\n", flags.out.c_str());
 }
 
