@@ -203,6 +203,10 @@ void print_design_summary(const DesignRecord& r) {
     std::printf("  %c: k = %d, crank %s, structural error %.4g rad, transmission %.1f..%.1f deg\n",
                 trajectory::joint_letter(j), g.k, g.crank_fully_rotates ? "turns fully" : "does not turn fully",
                 g.structural_error, g.transmission_min * 180 / std::numbers::pi, g.transmission_max * 180 / std::numbers::pi);
+    if (g.refined)
+      std::printf("     refined (built): structural error %.4g rad, meets f at %zu points, transmission %.1f..%.1f deg\n",
+                  g.refined->structural_error, g.refined->meet_phi.size(), g.refined->transmission_min * 180 / std::numbers::pi,
+                  g.refined->transmission_max * 180 / std::numbers::pi);
   }
   if (!r.simulation) return;
   const auto& sim = *r.simulation;
