@@ -12,7 +12,6 @@
 #include "app/command.h"
 #include "app/device_files.h"
 #include "app/flag_checks.h"
-#include "app/sweep_files.h"
 #include "device/packaging.h"
 #include "io/device_file.h"
 #include "io/output_folder.h"

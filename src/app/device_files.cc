@@ -11,6 +11,11 @@
 
 namespace sixbar::app {
 
+device::GeneratorDesign generator_design(const io::GeneratorFile& g) {
+  const io::LinkageJoints& l = g.built_linkage();
+  return {g.joint, {l.C, l.D, l.F, l.G, l.H}, g.built_phi_start(), g.built_psi_start(), g.target};
+}
+
 std::vector<std::string> write_device_files(io::OutputFolder& out, const device::Packaging& packaging,
                                             double min_transmission) {
   std::vector<std::string> names;

@@ -78,11 +78,6 @@ io::GeneratorFile generator_record(const candidates::ChosenGenerator& g) {
   return f;
 }
 
-device::GeneratorDesign generator_design(const io::GeneratorFile& g) {
-  const io::LinkageJoints& l = g.built_linkage();
-  return {g.joint, {l.C, l.D, l.F, l.G, l.H}, g.built_phi_start(), g.built_psi_start(), g.target};
-}
-
 void write_sweep_files(io::OutputFolder& out, const candidates::SearchResult& result,
                        const candidates::RankingOptions& ranking) {
   write_pool_csv(out.file("candidates.csv"), result, ranking);

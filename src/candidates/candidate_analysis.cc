@@ -130,9 +130,7 @@ std::vector<std::size_t> unit_starts(const CandidateSet& set, bool by_triple) {
 
 }  // namespace
 
-double CandidateMetrics::transmission_margin() const {
-  return std::min(transmission.min, std::numbers::pi - transmission.max);
-}
+double CandidateMetrics::transmission_margin() const { return transmission.margin(); }
 
 std::string BatchOptions::validate() const {
   if (threads < 0) return "threads must be 0 (all cores) or more";

@@ -11,6 +11,7 @@
 #include "concurrency/parallel_for.h"
 #include "concurrency/thread_count.h"
 #include "mechanism/crank_turn.h"
+#include "mechanism/transmission_angle.h"
 
 namespace sixbar::candidates {
 
@@ -29,10 +30,15 @@ mechanism::Linkage linkage_of(const Parameters& x) {
   return {{x[0], x[1]}, {x[2], x[3]}, {x[4], x[5]}, {x[6], x[7]}, {x[8], x[9]}};
 }
 
-// The target displacement psi must follow at the linkage's crank angle phi, for a given phi_start.
-double target_at(const TaskSpec& spec, double phi_start, double phi) {
-  return rotation_series_value(spec.target, phi_start + phi) - rotation_series_value(spec.target, phi_start);
-}
+// The target displacement psi must follow at the linkage's crank angle phi, for a given phi_start:
+// f(phi_start + phi) - f(phi_start), with f(phi_start) evaluated once.
+struct TargetDisplacement {
+  const trajectory::FourierSeries& f;
+  double phi_start, f0;
+  TargetDisplacement(const TaskSpec& spec, double start)
+      : f(spec.target), phi_start(start), f0(rotation_series_value(spec.target, start)) {}
+  double operator()(double phi) const { return rotation_series_value(f, phi_start + phi) - f0; }
+};
 
 // One point of the search: the linkage's analysis over the turn, and at the samples psi - target (rows
 // 0..n-1) and a penalty that grows as the transmission margin comes within kCushion of its limit (rows
@@ -51,13 +57,10 @@ struct Limits {
   double min_margin = 0, max_ratio = 0;
 };
 
-// min over the dyads at G and H of the angle's distance from 0 and pi (pi / 2 at best).
+// The worst transmission angle's distance from a lock at the configuration (phi, psi) (pi / 2 at best).
 double margin_at(const mechanism::Linkage& L, double phi, double psi) {
-  const mechanism::Complex Q = std::polar(1.0, phi);
   const mechanism::Configuration c = mechanism::configuration_at(L, phi, std::polar(1.0, psi));
-  const mechanism::Linkage m = mechanism::moved(L, Q, c.R, c.S);
-  const double g = std::abs(std::arg((m.D - m.G) / (m.C - m.G))), h = std::abs(std::arg((m.F - m.H) / (m.C - m.H)));
-  return std::min({g, std::numbers::pi - g, h, std::numbers::pi - h});
+  return mechanism::transmission_angle(L, phi, c).worst();
 }
 
 Point evaluate(const Parameters& x, const TaskSpec& spec, int samples, const Limits& limits) {
@@ -72,13 +75,14 @@ Point evaluate(const Parameters& x, const TaskSpec& spec, int samples, const Lim
   const mechanism::FunctionAnalysis& a = p.analysis;
   p.structural_error = a.structural_error.value_or(std::numbers::pi);
   if (!a.crank_fully_rotates || a.turn.branches[std::size_t(a.working_branch)].turns != 1) return p;
-  if (std::min(a.transmission.min, std::numbers::pi - a.transmission.max) < limits.min_margin) return p;
+  if (a.transmission.margin() < limits.min_margin) return p;
   if (a.link_length_ratio > limits.max_ratio) return p;
+  const TargetDisplacement displacement(spec, phi_start);
   Eigen::VectorXd r(2 * samples);
   for (int i = 0; i < samples; ++i) {
     const double phi = kTwoPi * i / samples;
     const double psi = mechanism::branch_psi(a.turn, a.working_branch, L, phi);
-    r[i] = mechanism::wrap_angle(psi - target_at(spec, phi_start, phi));
+    r[i] = mechanism::wrap_angle(psi - displacement(phi));
     r[samples + i] = std::max(0.0, limits.min_margin + kCushion - margin_at(L, phi, psi));
     if (!std::isfinite(r[i]) || !std::isfinite(r[samples + i])) return p;
   }
@@ -105,9 +109,10 @@ Eigen::MatrixXd jacobian(const Point& at, const TaskSpec& spec, int samples, con
     }
   });
   const double h = 1e-6, s = at.x[10];
+  const TargetDisplacement ahead(spec, s + h), behind(spec, s - h);
   for (int i = 0; i < samples; ++i) {
     const double phi = kTwoPi * i / samples;
-    J(i, kParameters - 1) = -(target_at(spec, s + h, phi) - target_at(spec, s - h, phi)) / (2 * h);
+    J(i, kParameters - 1) = -(ahead(phi) - behind(phi)) / (2 * h);
   }
   return J;
 }
@@ -157,24 +162,24 @@ Point minimize(Search& s, Point current, const Eigen::VectorXd& w) {
 // phi = 0, where both are 0 by construction.
 void find_meets(const Point& p, const TaskSpec& spec, int samples, RefinedGenerator* out) {
   const mechanism::Linkage L = linkage_of(p.x);
-  const double phi_start = p.x[10];
+  const TargetDisplacement displacement(spec, p.x[10]);
   auto error = [&](double phi) {
     const double psi = mechanism::branch_psi(p.analysis.turn, p.analysis.working_branch, L, phi);
-    return mechanism::wrap_angle(psi - target_at(spec, phi_start, phi));
+    return mechanism::wrap_angle(psi - displacement(phi));
   };
   out->meet_phi = {0.0};
   out->meet_psi = {0.0};
-  for (int i = 1; i < samples; ++i) {
-    double a = kTwoPi * i / samples, b = kTwoPi * (i + 1) / samples;
-    double ea = p.residual[i], eb = i + 1 < samples ? p.residual[i + 1] : 0.0;
-    if (i + 1 == samples || !(ea * eb < 0)) continue;
+  // The last interval ends at 2 pi, which is phi = 0 again (error 0 there): no crossing to look for.
+  for (int i = 1; i + 1 < samples; ++i) {
+    double a = kTwoPi * i / samples, b = kTwoPi * (i + 1) / samples, ea = p.residual[i];
+    if (!(ea * p.residual[i + 1] < 0)) continue;
     for (int k = 0; k < 60 && b - a > 1e-15; ++k) {
       const double m = 0.5 * (a + b), em = error(m);
       if ((em < 0) == (ea < 0)) a = m, ea = em; else b = m;
     }
     const double phi = 0.5 * (a + b);
     out->meet_phi.push_back(phi);
-    out->meet_psi.push_back(target_at(spec, phi_start, phi));
+    out->meet_psi.push_back(displacement(phi));
   }
 }
 
@@ -205,9 +210,7 @@ std::string RefinementOptions::validate() const {
   return {};
 }
 
-double RefinedMetrics::transmission_margin() const {
-  return std::min(transmission.min, std::numbers::pi - transmission.max);
-}
+double RefinedMetrics::transmission_margin() const { return transmission.margin(); }
 
 RefinedGenerator refine_generator(const mechanism::Linkage& linkage, const TaskSpec& spec,
                                   const RefinementOptions& options) {

@@ -14,8 +14,6 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kMaxStep = 2 * kPi / 180;  // the prediction is linear: keep steps small enough for it
 
-double angle_between(Complex u, Complex v) { return std::abs(std::arg(v / u)); }
-
 // Configurations compared on S and R together, so that two branches with the same output angle and
 // different coupler angles stay apart (as in mechanism/crank_turn.cc).
 double distance(const mechanism::Configuration& a, const mechanism::Configuration& b) {
@@ -27,16 +25,6 @@ double distance(const mechanism::Configuration& a, const mechanism::Configuratio
 
 const char* follow_event_name(FollowEventKind kind) {
   return kind == FollowEventKind::kDeadPoint ? "dead point" : "branch point";
-}
-
-double TransmissionAngle::worst() const {
-  return std::min({G, kPi - G, H, kPi - H});
-}
-
-TransmissionAngle transmission_angle(const mechanism::Linkage& linkage, double phi,
-                                     const mechanism::Configuration& c) {
-  const mechanism::Linkage m = mechanism::moved(linkage, std::polar(1.0, phi), c.R, c.S);  // paper eq. 27-28
-  return {angle_between(m.C - m.G, m.D - m.G), angle_between(m.C - m.H, m.F - m.H)};
 }
 
 BranchFollower::BranchFollower(const mechanism::Linkage& linkage, const AssemblyConfiguration& assembly,

@@ -7,6 +7,7 @@
 
 #include "device/device.h"
 #include "mechanism/position_analysis.h"
+#include "mechanism/transmission_angle.h"
 
 namespace sixbar::device {
 
@@ -30,14 +31,9 @@ struct FollowEvent {
   double psi = 0;  // the output angle there (unwrapped)
 };
 
-// Transmission angles of one configuration: at G between G->C and G->D, at H between H->C and H->F, in
-// [0, pi] (docs/mechanism.md).
-struct TransmissionAngle {
-  double G = 0, H = 0;
-  double worst() const;  // the one farther from pi/2, as min(mu, pi - mu): 0 is a locked dyad
-};
-TransmissionAngle transmission_angle(const mechanism::Linkage& linkage, double phi,
-                                     const mechanism::Configuration& configuration);
+// The transmission angles of one configuration (mechanism/transmission_angle.h), as the device names them.
+using mechanism::TransmissionAngle;
+using mechanism::transmission_angle;
 
 struct FollowState {
   double phi = 0;  // cumulative crank angle

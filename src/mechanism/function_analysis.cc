@@ -44,6 +44,8 @@ struct AngleExtremes {
 
 }  // namespace
 
+double TransmissionAngles::margin() const { return std::min(min, std::numbers::pi - max); }
+
 int ordered_task_count(const std::vector<double>& branch_phi, double period) {
   const std::size_t n = branch_phi.size();
   if (n == 0) return 0;

@@ -45,6 +45,8 @@ struct TransmissionAngles {
   // over the working branch; 90 degrees is ideal, 0 or 180 is a locked dyad.
   double min = 0, max = 0;
   double min_G = 0, max_G = 0, min_H = 0, max_H = 0;
+  // min(min, pi - max): how far the dyads stay from a locked position (pi / 2 at best).
+  double margin() const;
 };
 
 struct Footprint {

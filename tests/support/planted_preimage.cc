@@ -40,10 +40,9 @@ PlantedPreimage planted_preimage(const mechanism::Parameters& task, const mechan
       // Once more with the jump tracker's step control (steps aimed 100 times tighter), the preimage
       // tracker's lack of tests for infinity, and no step budget beyond |x| = 100: a planted path
       // (condition 4e11 at its task) that stopped at the start took 115,000 such steps (about 3 s).
-      const homotopy::TrackerOptions preimage = kPreimageTracker;
       homotopy::TrackerOptions tight = kJumpTracker;
-      tight.divergence.stop_norm = preimage.divergence.stop_norm;
-      tight.divergence.stall_ratio = preimage.divergence.stall_ratio;
+      tight.divergence.stop_norm = kPreimageTracker.divergence.stop_norm;
+      tight.divergence.stall_ratio = kPreimageTracker.divergence.stall_ratio;
       tight.divergence.large_norm = std::numeric_limits<double>::infinity();
       tight.step.max_steps = 200000;
       homotopy::Tracker retry(leg, tight);
