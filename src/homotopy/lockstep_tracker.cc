@@ -124,121 +124,145 @@ unsigned LockstepTracker::correct(const Lanes& t, unsigned lanes, Vector& first)
 }
 
 void LockstepTracker::run(const Callbacks& cb) {
-  const int n = n_;
-  unsigned active = 0, have_k1 = 0;
-  double s[kLanes] = {}, step[kLanes] = {};
-  int steps[kLanes] = {}, rejected[kLanes] = {}, noisy_rejected[kLanes] = {};
-  std::vector<Complex> xl(n);
-  const double cap = o_.step.max_step;  // the segment t = 1 -> 0 has length 1
-  auto take_lane = [&](int l) {
-    for (int i = 0; i < n; ++i) xl[i] = x_[i].lane(l);
-    return xl.data();
-  };
-  auto finish = [&](int l, Ending ending, PathCode code = PathCode::success) {
-    active &= ~(1u << l);
-    const Stop stop{ending, ending == Ending::arrived ? 0.0 : 1.0 - s[l], code, steps[l], rejected[l], step[l],
-                    has(noisy_, l)};
-    cb.done(l, take_lane(l), stop);
-  };
+  Run r;
+  r.xl.resize(n_);
   for (;;) {
-    bool waiting = false, none = true;
-    for (int l = 0; l < kLanes; ++l) {
-      if (has(active, l)) continue;
-      const Feed f = cb.feed(l, xl.data());
-      if (f == Feed::wait) waiting = true;
-      if (f != Feed::path) continue;
-      none = false;
-      for (int i = 0; i < n; ++i) {
-        x_[i].set_lane(l, xl[i]);
-        w2_[i][l] = std::max(1.0, std::norm(xl[i]));
-      }
-      active |= 1u << l;
-      have_k1 &= ~(1u << l);
-      s[l] = 0;
-      step[l] = o_.step.initial_step;
-      steps[l] = rejected[l] = noisy_rejected[l] = 0;
-      noisy_ &= ~(1u << l);
-    }
-    if (!active) {
-      if (!waiting && none) return;
+    bool waiting = false;
+    const bool fed = admit(cb, r, waiting);
+    if (!r.active) {
+      if (!waiting && !fed) return;
       if (waiting) cb.wait();
       continue;
     }
-    // The first stage at a path's start (later ones come from the corrector's factorization).
-    if (const unsigned need = active & ~have_k1) {
-      Vector t0;
-      for (int l = 0; l < kLanes; ++l) t0[l] = 1.0 - s[l];
-      Lanes* k1 = k2_.data();  // scratch
-      const unsigned ok = velocity(x_.data(), real_lanes(t0), k1, need);
-      const Mask m = mask_of(ok & need);
-      for (int i = 0; i < n; ++i) k1_[i] = select(m, k1[i], k1_[i]);
-      have_k1 |= ok & need;
-      for (int l = 0; l < kLanes; ++l)
-        if (has(need & ~ok, l)) finish(l, Ending::failed, PathCode::newton_failed);
-      if (!active) continue;
+    if (const unsigned need = r.active & ~r.have_k1) {
+      first_stages(cb, r, need);
+      if (!r.active) continue;
     }
     for (int l = 0; l < kLanes; ++l)
-      if (has(active, l) && steps[l] + rejected[l] >= o_.step.max_steps) finish(l, Ending::failed, PathCode::too_many_steps);
-    if (!active) continue;
-    Vector t, dt, t_new;
-    bool last[kLanes];
-    double hs[kLanes];
-    for (int l = 0; l < kLanes; ++l) {
-      const step_rule::Proposal proposal = step_rule::propose(s[l], step[l], cap, 1.0);
-      hs[l] = proposal.fraction;
-      last[l] = proposal.last;
-      t[l] = 1.0 - s[l];
-      dt[l] = -hs[l];
-      t_new[l] = last[l] ? 0.0 : t[l] + dt[l];
+      if (has(r.active, l) && r.steps[l] + r.rejected[l] >= o_.step.max_steps)
+        end_lane(cb, r, l, Ending::failed, PathCode::too_many_steps);
+    if (!r.active) continue;
+    Step step;
+    const unsigned accepted = advance(r, step);
+    settle(cb, r, step, accepted);
+  }
+}
+
+// Fills the empty lanes from cb.feed; true when a path came, `waiting` when feed said wait.
+bool LockstepTracker::admit(const Callbacks& cb, Run& r, bool& waiting) {
+  const int n = n_;
+  bool fed = false;
+  for (int l = 0; l < kLanes; ++l) {
+    if (has(r.active, l)) continue;
+    const Feed f = cb.feed(l, r.xl.data());
+    if (f == Feed::wait) waiting = true;
+    if (f != Feed::path) continue;
+    fed = true;
+    for (int i = 0; i < n; ++i) {
+      x_[i].set_lane(l, r.xl[i]);
+      w2_[i][l] = std::max(1.0, std::norm(r.xl[i]));
     }
-    // Classical RK4 on dx/dt = -(dH/dx)^{-1} dH/dt, all lanes at once.
-    const Vector half = dt * 0.5, sixth = dt / 6.0;
-    unsigned ok = active;
-    for (int i = 0; i < n; ++i) xp_[i] = axpy(x_[i], half, k1_[i]);
-    ok &= velocity(xp_.data(), real_lanes(t + half), k2_.data(), ok);
-    for (int i = 0; i < n; ++i) xp_[i] = axpy(x_[i], half, k2_[i]);
-    ok &= velocity(xp_.data(), real_lanes(t + half), k3_.data(), ok);
-    for (int i = 0; i < n; ++i) xp_[i] = axpy(x_[i], dt, k3_[i]);
-    ok &= velocity(xp_.data(), real_lanes(t_new), k4_.data(), ok);
-    const Lanes two(2.0);
-    for (int i = 0; i < n; ++i) xp_[i] = axpy(x_[i], sixth, k1_[i] + two * (k2_[i] + k3_[i]) + k4_[i]);
-    Vector first{};
-    const unsigned accepted = ok ? correct(real_lanes(t_new), ok, first) : 0;
-    if (accepted) {
-      // The next first stage from the corrector's factorization at the predicted point (Tracker's reuse).
-      for (int i = 0; i < n; ++i) k2_[i] = -ht_corrector_[i];
-      lu_.solve(k2_.data());
-      const Mask m = mask_of(accepted);
-      for (int i = 0; i < n; ++i) {
-        x_[i] = select(m, xp_[i], x_[i]);
-        k1_[i] = select(m, k2_[i], k1_[i]);
-      }
-    }
-    for (int l = 0; l < kLanes; ++l) {
-      if (!has(active, l)) continue;
-      if (has(accepted, l)) {
-        ++steps[l];
-        s[l] = last[l] ? 1.0 : s[l] + hs[l];
-        for (int i = 0; i < n; ++i) w2_[i][l] = std::max(1.0, x_[i].re[l] * x_[i].re[l] + x_[i].im[l] * x_[i].im[l]);
-        if (last[l]) {
-          finish(l, Ending::arrived);
-          continue;
-        }
-        step[l] = step_rule::after_acceptance(hs[l], first[l], o_.step);
-        double norm = 0;
-        for (int i = 0; i < n; ++i) norm = std::max(norm, w2_[i][l]);
-        if (std::sqrt(norm) > handoff_norm_) finish(l, Ending::handed_back);
-      } else {
-        ++rejected[l];
-        if (step_rule::too_many_noisy_rejections(has(noisy_, l), noisy_rejected[l], o_.corrector)) {
-          finish(l, Ending::failed, PathCode::step_too_small);  // at the last accepted point
-          continue;
-        }
-        step[l] = step_rule::after_rejection(hs[l]);
-        if (step_rule::too_small(step[l], 1.0, o_.step)) finish(l, Ending::failed, PathCode::step_too_small);
-      }
+    r.active |= 1u << l;
+    r.have_k1 &= ~(1u << l);
+    r.s[l] = 0;
+    r.step[l] = o_.step.initial_step;
+    r.steps[l] = r.rejected[l] = r.noisy_rejected[l] = 0;
+    noisy_ &= ~(1u << l);
+  }
+  return fed;
+}
+
+// The first stage at a path's start for the lanes in `need` (later ones come from the corrector's
+// factorization); a lane whose start cannot be factored fails.
+void LockstepTracker::first_stages(const Callbacks& cb, Run& r, unsigned need) {
+  const int n = n_;
+  Vector t0;
+  for (int l = 0; l < kLanes; ++l) t0[l] = 1.0 - r.s[l];
+  Lanes* k1 = k2_.data();  // scratch
+  const unsigned ok = velocity(x_.data(), real_lanes(t0), k1, need);
+  const Mask m = mask_of(ok & need);
+  for (int i = 0; i < n; ++i) k1_[i] = select(m, k1[i], k1_[i]);
+  r.have_k1 |= ok & need;
+  for (int l = 0; l < kLanes; ++l)
+    if (has(need & ~ok, l)) end_lane(cb, r, l, Ending::failed, PathCode::newton_failed);
+}
+
+// One step of every active lane: the step rule's proposal, classical RK4 on dx/dt = -(dH/dx)^{-1} dH/dt
+// and the corrector, all lanes at once; the accepted lanes move to their new points. Returns them.
+unsigned LockstepTracker::advance(Run& r, Step& p) {
+  const int n = n_;
+  const double cap = o_.step.max_step;  // the segment t = 1 -> 0 has length 1
+  Vector t, dt, t_new;
+  for (int l = 0; l < kLanes; ++l) {
+    const step_rule::Proposal proposal = step_rule::propose(r.s[l], r.step[l], cap, 1.0);
+    p.hs[l] = proposal.fraction;
+    p.last[l] = proposal.last;
+    t[l] = 1.0 - r.s[l];
+    dt[l] = -p.hs[l];
+    t_new[l] = p.last[l] ? 0.0 : t[l] + dt[l];
+  }
+  const Vector half = dt * 0.5, sixth = dt / 6.0;
+  unsigned ok = r.active;
+  for (int i = 0; i < n; ++i) xp_[i] = axpy(x_[i], half, k1_[i]);
+  ok &= velocity(xp_.data(), real_lanes(t + half), k2_.data(), ok);
+  for (int i = 0; i < n; ++i) xp_[i] = axpy(x_[i], half, k2_[i]);
+  ok &= velocity(xp_.data(), real_lanes(t + half), k3_.data(), ok);
+  for (int i = 0; i < n; ++i) xp_[i] = axpy(x_[i], dt, k3_[i]);
+  ok &= velocity(xp_.data(), real_lanes(t_new), k4_.data(), ok);
+  const Lanes two(2.0);
+  for (int i = 0; i < n; ++i) xp_[i] = axpy(x_[i], sixth, k1_[i] + two * (k2_[i] + k3_[i]) + k4_[i]);
+  p.first = Vector{};
+  const unsigned accepted = ok ? correct(real_lanes(t_new), ok, p.first) : 0;
+  if (accepted) {
+    // The next first stage from the corrector's factorization at the predicted point (Tracker's reuse).
+    for (int i = 0; i < n; ++i) k2_[i] = -ht_corrector_[i];
+    lu_.solve(k2_.data());
+    const Mask m = mask_of(accepted);
+    for (int i = 0; i < n; ++i) {
+      x_[i] = select(m, xp_[i], x_[i]);
+      k1_[i] = select(m, k2_[i], k1_[i]);
     }
   }
+  return accepted;
+}
+
+// Each active lane after the step: an accepted one moves on, arrives at t = 0 or is handed back past
+// handoff_norm_; a rejected one halves its step or fails as Tracker's path would.
+void LockstepTracker::settle(const Callbacks& cb, Run& r, const Step& p, unsigned accepted) {
+  const int n = n_;
+  for (int l = 0; l < kLanes; ++l) {
+    if (!has(r.active, l)) continue;
+    if (has(accepted, l)) {
+      ++r.steps[l];
+      r.s[l] = p.last[l] ? 1.0 : r.s[l] + p.hs[l];
+      for (int i = 0; i < n; ++i) w2_[i][l] = std::max(1.0, x_[i].re[l] * x_[i].re[l] + x_[i].im[l] * x_[i].im[l]);
+      if (p.last[l]) {
+        end_lane(cb, r, l, Ending::arrived);
+        continue;
+      }
+      r.step[l] = step_rule::after_acceptance(p.hs[l], p.first[l], o_.step);
+      double norm = 0;
+      for (int i = 0; i < n; ++i) norm = std::max(norm, w2_[i][l]);
+      if (std::sqrt(norm) > handoff_norm_) end_lane(cb, r, l, Ending::handed_back);
+    } else {
+      ++r.rejected[l];
+      if (step_rule::too_many_noisy_rejections(has(noisy_, l), r.noisy_rejected[l], o_.corrector)) {
+        end_lane(cb, r, l, Ending::failed, PathCode::step_too_small);  // at the last accepted point
+        continue;
+      }
+      r.step[l] = step_rule::after_rejection(p.hs[l]);
+      if (step_rule::too_small(r.step[l], 1.0, o_.step)) end_lane(cb, r, l, Ending::failed, PathCode::step_too_small);
+    }
+  }
+}
+
+// Empties `lane`, reporting where its path stopped to cb.done.
+void LockstepTracker::end_lane(const Callbacks& cb, Run& r, int lane, Ending ending, PathCode code) {
+  r.active &= ~(1u << lane);
+  for (int i = 0; i < n_; ++i) r.xl[i] = x_[i].lane(lane);
+  const Stop stop{ending, ending == Ending::arrived ? 0.0 : 1.0 - r.s[lane], code, r.steps[lane],
+                  r.rejected[lane], r.step[lane], has(noisy_, lane)};
+  cb.done(lane, r.xl.data(), stop);
 }
 
 PathResult conclude_lockstep_path(Tracker& tracker, const Complex* x, const LockstepTracker::Stop& stop,

@@ -63,6 +63,25 @@ class LockstepTracker {
  private:
   using Lanes = ComplexLanes<kLanes>;
   using Vector = Lanes::Vector;
+  // One run's lanes: which hold a path and have their first stage, and each lane's place s along t = 1 -> 0,
+  // its next step, its counts; xl is one lane's point, unpacked.
+  struct Run {
+    unsigned active = 0, have_k1 = 0;
+    double s[kLanes] = {}, step[kLanes] = {};
+    int steps[kLanes] = {}, rejected[kLanes] = {}, noisy_rejected[kLanes] = {};
+    std::vector<Complex> xl;
+  };
+  // One lock-step's proposal per lane (its fraction of the segment, whether it ends it) and first updates.
+  struct Step {
+    double hs[kLanes];
+    bool last[kLanes];
+    Vector first;
+  };
+  bool admit(const Callbacks& cb, Run& r, bool& waiting);
+  void first_stages(const Callbacks& cb, Run& r, unsigned need);
+  unsigned advance(Run& r, Step& p);
+  void settle(const Callbacks& cb, Run& r, const Step& p, unsigned accepted);
+  void end_lane(const Callbacks& cb, Run& r, int lane, Ending ending, PathCode code = PathCode::success);
   // The velocity dx/dt = -(dH/dx)^{-1} dH/dt at (p, t) in out, for the lanes in `lanes`; returns those
   // whose factorization succeeded and whose velocity is finite.
   unsigned velocity(const Lanes* p, const Lanes& t, Lanes* out, unsigned lanes);

@@ -49,7 +49,7 @@ class Tracker {
  private:
   template <class S>
   struct Core;
-  // track()'s conclusion from the double pass's outcome (tracker.cc's Outcome, as an int).
+  // track()'s conclusion from the double pass's outcome (tracking::Outcome in homotopy/tracker_core.h, as an int).
   PathResult conclude(int outcome, PathCode code, const Complex* x, Complex t_reached, int steps, int rejected,
                       int cycle, const Complex* x_start, Complex t_start, Complex t_end);
   const Homotopy& homotopy_;
