@@ -28,6 +28,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -97,177 +98,215 @@ double reference_milliseconds(const synthesis::GenericSet& set) {
   double best = std::numeric_limits<double>::infinity();
   for (int run = 0; run < 3; ++run) {
     const auto started = std::chrono::steady_clock::now();
-    for (std::size_t i = 0; i < paths; ++i) tracker.track(&set.representatives[10 * i]);
+    for (std::size_t i = 0; i < paths; ++i) tracker.track(&set.representatives[mechanism::kNumUnknowns * i]);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     best = std::min(best, 1e3 * seconds / static_cast<double>(paths));
   }
   return best;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: %s SET [--cases N] [--seed S] [--threads T] [--lanes L] [--orbits K] [--node K] "
-                         "[--only C] [--max-condition X] [--with-preimage] [--keep-singular] [--check-stall] "
-                         "[--progress] [--route-candidates K] [--no-lockstep]\n",
-                 argv[0]);
-    return 2;
-  }
-  std::string set_path = argv[1];
+struct Args {
+  std::string set_path;
   int cases = 20, threads = 2, lanes = 4, node = -1, only = -1;
   int route_candidates = synthesis::SynthesisOptions().route_candidates;
   double max_condition = 0;
   std::uint64_t seed = 2024;
   std::size_t orbits = 0;
   bool with_preimage = false, progress = false, keep_singular = false, check_stall = false, lockstep = true;
+};
+
+// The arguments after SET; false on an unknown one.
+bool parse(int argc, char** argv, Args& a) {
+  a.set_path = argv[1];
   for (int i = 2; i < argc; ++i) {
     auto next = [&] {
       if (i + 1 >= argc) throw std::runtime_error(std::string("missing value after ") + argv[i]);
       return std::string(argv[++i]);
     };
-    if (!std::strcmp(argv[i], "--cases")) cases = std::stoi(next());
-    else if (!std::strcmp(argv[i], "--seed")) seed = std::stoull(next());
-    else if (!std::strcmp(argv[i], "--threads")) threads = std::stoi(next());
-    else if (!std::strcmp(argv[i], "--lanes")) lanes = std::stoi(next());
-    else if (!std::strcmp(argv[i], "--orbits")) orbits = std::stoull(next());
-    else if (!std::strcmp(argv[i], "--node")) node = std::stoi(next());
-    else if (!std::strcmp(argv[i], "--only")) only = std::stoi(next());
-    else if (!std::strcmp(argv[i], "--max-condition")) max_condition = std::stod(next());
-    else if (!std::strcmp(argv[i], "--with-preimage")) with_preimage = true;
-    else if (!std::strcmp(argv[i], "--keep-singular")) keep_singular = true;
-    else if (!std::strcmp(argv[i], "--check-stall")) check_stall = true;
-    else if (!std::strcmp(argv[i], "--progress")) progress = true;
-    else if (!std::strcmp(argv[i], "--no-lockstep")) lockstep = false;
-    else if (!std::strcmp(argv[i], "--route-candidates")) route_candidates = std::stoi(next());
+    if (!std::strcmp(argv[i], "--cases")) a.cases = std::stoi(next());
+    else if (!std::strcmp(argv[i], "--seed")) a.seed = std::stoull(next());
+    else if (!std::strcmp(argv[i], "--threads")) a.threads = std::stoi(next());
+    else if (!std::strcmp(argv[i], "--lanes")) a.lanes = std::stoi(next());
+    else if (!std::strcmp(argv[i], "--orbits")) a.orbits = std::stoull(next());
+    else if (!std::strcmp(argv[i], "--node")) a.node = std::stoi(next());
+    else if (!std::strcmp(argv[i], "--only")) a.only = std::stoi(next());
+    else if (!std::strcmp(argv[i], "--max-condition")) a.max_condition = std::stod(next());
+    else if (!std::strcmp(argv[i], "--with-preimage")) a.with_preimage = true;
+    else if (!std::strcmp(argv[i], "--keep-singular")) a.keep_singular = true;
+    else if (!std::strcmp(argv[i], "--check-stall")) a.check_stall = true;
+    else if (!std::strcmp(argv[i], "--progress")) a.progress = true;
+    else if (!std::strcmp(argv[i], "--no-lockstep")) a.lockstep = false;
+    else if (!std::strcmp(argv[i], "--route-candidates")) a.route_candidates = std::stoi(next());
     else {
       std::fprintf(stderr, "unknown argument %s\n", argv[i]);
-      return 2;
+      return false;
     }
   }
-  synthesis::GenericSet generic = load_set(set_path, node);
-  if (orbits > 0 && orbits < generic.orbits()) generic.representatives.resize(10 * orbits);
-  std::printf("set %s: %zu orbits (%s); %d cases, seed %llu, %d threads%s\n", set_path.c_str(), generic.orbits(),
-              to_string(generic.status), cases, static_cast<unsigned long long>(seed), threads,
-              with_preimage ? ", planted preimage added" : "");
+  return true;
+}
+
+// Case c's planted task, redrawn while the planted linkage is singular at its task (unless --keep-singular;
+// also for cases --only skips, so that every case is the same draw either way); the redraws' conditions.
+std::optional<mechanism::PlantedTask> draw_case(std::mt19937_64& rng, int c, const synthesis::GenericSet& generic,
+                                                bool keep_singular, std::vector<double>& singular_conditions) {
+  auto planted = mechanism::plant_task(rng);
+  while (planted && !keep_singular) {
+    const mechanism::Parameters drawn = mechanism::task_parameters(planted->tasks);
+    const homotopy::PathResult at_task =
+        synthesis::planted_preimage(drawn, planted->linkage, generic, static_cast<std::uint64_t>(c + 1), false).at_task;
+    if (homotopy::is_success(at_task.code)) break;
+    singular_conditions.push_back(at_task.condition);
+    planted = mechanism::plant_task(rng);
+  }
+  return planted;
+}
+
+struct Totals {
+  synthesis::SynthesisSummary summary;
+  int found = 0, preimage_failed = 0, synthesized = 0, redrawn = 0;
+  long stall_lost = 0;  // finite solutions found only without the stall test (--check-stall)
+
+  void add(const synthesis::SynthesisSummary& s) {
+    summary.paths += s.paths;
+    summary.finite_nonsingular += s.finite_nonsingular;
+    summary.physical += s.physical;
+    summary.at_infinity += s.at_infinity;
+    summary.singular += s.singular;
+    summary.failed += s.failed;
+    summary.double_double += s.double_double;
+    summary.duplicate_paths += s.duplicate_paths;
+    summary.jump_retracked += s.jump_retracked;
+    summary.seconds += s.seconds;
+  }
+};
+
+void print_case(int c, const synthesis::SynthesisResult& result, bool hit, double condition) {
+  const auto& s = result.summary;
+  std::printf("%4d %8zu %8zu %8zu %8zu %8zu %6zu %6zu %6zu %8zu %8.2f %8.0f  %s (%.1e)\n", c, s.paths,
+              s.finite_nonsingular, s.physical, s.at_infinity, s.singular, s.failed, s.jump_retracked,
+              s.duplicate_paths, s.double_double, s.seconds, static_cast<double>(s.paths) / s.seconds,
+              hit ? "found" : "MISSED", condition);
+  std::printf("     pilot %.1f s (candidate %d), first %.1f s (%.1f steps a path, %zu retracked, %zu through a cognate, %zu still colliding), final %.1f s (%.1f steps a path, %zu careful in %.1f s, %zu retried in %.1f s, "
+              "%zu jump-retracked in %.1f s, %zu rescued by a cognate in %.1f s)\n",
+              s.seconds_pilot, s.route_candidate, s.seconds_first, static_cast<double>(s.steps_first) / static_cast<double>(s.paths), s.first_retracked, s.first_through_cognates, s.first_colliding, s.seconds_final,
+              static_cast<double>(s.steps_final) / static_cast<double>(s.paths), s.final_careful, s.seconds_final_careful,
+              s.final_retried, s.seconds_final_retries, s.jump_retracked, s.seconds_final_jumps, s.cognate_rescued, s.seconds_final_cognates);
+  for (const auto& d : result.duplicates)
+    std::printf("     duplicate: path %zu on the point of path %zu, distance %.1e, condition %.1e\n", d.path,
+                d.other_path, d.distance, d.condition);
+}
+
+// Synthesizes one planted case, prints its rows and adds it to the totals.
+void run_case(int c, const mechanism::PlantedTask& planted, const synthesis::GenericSet& generic, const Args& a,
+              Totals& totals) {
+  mechanism::Parameters task = mechanism::task_parameters(planted.tasks);
+  synthesis::SynthesisOptions options;
+  if (a.max_condition > 0)
+    for (homotopy::TrackerOptions* t : options.final_stretch_trackers()) t->precision.max_condition = a.max_condition;
+  options.threads = a.threads;
+  options.lanes = a.lanes;
+  options.seed = static_cast<std::uint64_t>(c + 1);
+  options.progress = a.progress;
+  options.route_candidates = a.route_candidates;
+  options.lockstep = a.lockstep;
+  // The route pilot first, so that the planted preimage is tracked along the route synthesis takes.
+  const synthesis::RoutePilot pilot = synthesis::pilot_route(task, generic, options);
+  options.seed = pilot.seed;
+  options.route_candidates = 1;
+
+  // The exact solution of the task as rounded to double, refined in double-double (condition 1e8 to
+  // 1e12: the unrounded linkage can be 1e-5 away from it), and its preimage at the generic parameters
+  // along the arc that synthesis tracks back (synthesis::planted_preimage).
+  const synthesis::PlantedPreimage planted_path =
+      synthesis::planted_preimage(task, planted.linkage, generic, options.seed, /*track_preimage=*/a.with_preimage);
+  const homotopy::PathResult& exact = planted_path.at_task;
+  const mechanism::Linkage target = homotopy::is_success(exact.code) ? planted_path.linkage() : planted.linkage;
+  synthesis::GenericSet set = generic;
+  if (a.with_preimage) {
+    const homotopy::PathResult& pre = planted_path.preimage;
+    if (homotopy::is_success(pre.code))
+      set.representatives.insert(set.representatives.end(), pre.x.begin(), pre.x.end());
+    else
+      ++totals.preimage_failed;
+  }
+
+  synthesis::SynthesisResult result = synthesis::synthesize(task, set, options);
+  result.summary.seconds += pilot.seconds;  // as synthesize reports it when it runs the pilot itself
+  result.summary.seconds_pilot = pilot.seconds;
+  result.summary.route_candidate = pilot.candidate;
+  ++totals.synthesized;
+  double best = 1e300, condition = 0;
+  for (const auto& s : result.linkages) {
+    const double d = max_distance(s.linkage, target);
+    if (d < best) best = d, condition = s.condition;
+  }
+  // 1e-8 for the refined solution; planted linkages whose refinement failed get a looser test.
+  const bool hit = best < (homotopy::is_success(exact.code) ? 1e-8 : 1e-5);
+  totals.found += hit;
+  print_case(c, result, hit, hit ? condition : exact.condition);
+  const auto& s = result.summary;
+  if (a.check_stall) {
+    synthesis::SynthesisOptions unstalled = options;
+    for (homotopy::TrackerOptions* t : unstalled.final_stretch_trackers()) t->divergence.stall_ratio = 0;
+    const synthesis::SynthesisSummary u = synthesis::synthesize(task, set, unstalled).summary;
+    const long more = static_cast<long>(u.finite_nonsingular) - static_cast<long>(s.finite_nonsingular);
+    std::printf("     without the stall test: finite %zu (%+ld), physical %zu (%+ld), %.2f s\n", u.finite_nonsingular,
+                more, u.physical, static_cast<long>(u.physical) - static_cast<long>(s.physical), u.seconds);
+    totals.stall_lost += std::max(0L, more);
+  }
+  std::fflush(stdout);
+  totals.add(s);
+}
+
+void print_totals(const Totals& t, const Args& a) {
+  const synthesis::SynthesisSummary& total = t.summary;
+  std::printf("total %7zu %8zu %8zu %8zu %8zu %6zu %6zu %6zu %8zu %8.2f %8.0f  found %d/%d", total.paths,
+              total.finite_nonsingular, total.physical, total.at_infinity, total.singular, total.failed,
+              total.jump_retracked, total.duplicate_paths, total.double_double, total.seconds,
+              static_cast<double>(total.paths) / total.seconds, t.found, t.synthesized);
+  if (a.with_preimage) std::printf(" (preimage not tracked in %d)", t.preimage_failed);
+  if (t.redrawn > 0) std::printf(", %d singular planted linkages redrawn", t.redrawn);
+  if (a.check_stall) std::printf(", %ld finite solutions found only without the stall test", t.stall_lost);
+  std::printf("\nmean %.2f s per case\n", total.seconds / std::max(1, t.synthesized));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args a;
+  if (argc < 2 || !parse(argc, argv, a)) {
+    std::fprintf(stderr, "usage: %s SET [--cases N] [--seed S] [--threads T] [--lanes L] [--orbits K] [--node K] "
+                         "[--only C] [--max-condition X] [--with-preimage] [--keep-singular] [--check-stall] "
+                         "[--progress] [--route-candidates K] [--no-lockstep]\n",
+                 argv[0]);
+    return 2;
+  }
+  synthesis::GenericSet generic = load_set(a.set_path, a.node);
+  if (a.orbits > 0 && a.orbits < generic.orbits()) generic.representatives.resize(mechanism::kNumUnknowns * a.orbits);
+  std::printf("set %s: %zu orbits (%s); %d cases, seed %llu, %d threads%s\n", a.set_path.c_str(), generic.orbits(),
+              to_string(generic.status), a.cases, static_cast<unsigned long long>(a.seed), a.threads,
+              a.with_preimage ? ", planted preimage added" : "");
   const double reference_start = reference_milliseconds(generic);
   std::printf("machine reference: %.3f ms a path (first stretch of %zu orbits, one thread)\n", reference_start,
               std::min<std::size_t>(kReferencePaths, generic.orbits()));
   std::printf("%4s %8s %8s %8s %8s %8s %6s %6s %6s %8s %8s %8s  %s\n", "case", "paths", "finite", "physical",
               "infinity", "singular", "failed", "jump", "dup", "dd", "seconds", "paths/s", "planted (condition)");
-
-  std::mt19937_64 rng(seed);
-  synthesis::SynthesisSummary total;
-  int found = 0, preimage_failed = 0, synthesized = 0;
-  long stall_lost = 0;  // finite solutions found only without the stall test (--check-stall)
-  int redrawn = 0;
-  for (int c = 0; c < cases; ++c) {
-    auto planted = mechanism::plant_task(rng);
-    // Redraws (also for cases --only skips, so that every case is the same draw either way).
+  std::mt19937_64 rng(a.seed);
+  Totals totals;
+  for (int c = 0; c < a.cases; ++c) {
     std::vector<double> singular_conditions;
-    while (planted && !keep_singular) {
-      const mechanism::Parameters drawn = mechanism::task_parameters(planted->tasks);
-      const homotopy::PathResult at_task =
-          synthesis::planted_preimage(drawn, planted->linkage, generic, static_cast<std::uint64_t>(c + 1), false).at_task;
-      if (homotopy::is_success(at_task.code)) break;
-      singular_conditions.push_back(at_task.condition);
-      planted = mechanism::plant_task(rng);
-    }
+    const auto planted = draw_case(rng, c, generic, a.keep_singular, singular_conditions);
     if (!planted) {
       std::printf("%4d  no planted linkage drawn\n", c);
       continue;
     }
-    if (only >= 0 && c != only) continue;
+    if (a.only >= 0 && c != a.only) continue;
     for (double k : singular_conditions)
       std::printf("%4d  planted linkage singular at its task (condition %.1e): redrawn\n", c, k);
-    redrawn += static_cast<int>(singular_conditions.size());
-    mechanism::Parameters task = mechanism::task_parameters(planted->tasks);
-    synthesis::SynthesisOptions options;
-    if (max_condition > 0)
-      for (homotopy::TrackerOptions* t : options.final_stretch_trackers()) t->precision.max_condition = max_condition;
-    options.threads = threads;
-    options.lanes = lanes;
-    options.seed = static_cast<std::uint64_t>(c + 1);
-    options.progress = progress;
-    options.route_candidates = route_candidates;
-    options.lockstep = lockstep;
-    // The route pilot first, so that the planted preimage is tracked along the route synthesis takes.
-    const synthesis::RoutePilot pilot = synthesis::pilot_route(task, generic, options);
-    options.seed = pilot.seed;
-    options.route_candidates = 1;
-
-    // The exact solution of the task as rounded to double, refined in double-double (condition 1e8 to
-    // 1e12: the unrounded linkage can be 1e-5 away from it), and its preimage at the generic parameters
-    // along the arc that synthesis tracks back (synthesis::planted_preimage).
-    const synthesis::PlantedPreimage planted_path =
-        synthesis::planted_preimage(task, planted->linkage, generic, options.seed, /*track_preimage=*/with_preimage);
-    const homotopy::PathResult& exact = planted_path.at_task;
-    const mechanism::Linkage target = homotopy::is_success(exact.code) ? planted_path.linkage() : planted->linkage;
-    synthesis::GenericSet set = generic;
-    if (with_preimage) {
-      const homotopy::PathResult& pre = planted_path.preimage;
-      if (homotopy::is_success(pre.code))
-        set.representatives.insert(set.representatives.end(), pre.x.begin(), pre.x.end());
-      else
-        ++preimage_failed;
-    }
-
-    synthesis::SynthesisResult result = synthesis::synthesize(task, set, options);
-    result.summary.seconds += pilot.seconds;  // as synthesize reports it when it runs the pilot itself
-    result.summary.seconds_pilot = pilot.seconds;
-    result.summary.route_candidate = pilot.candidate;
-    ++synthesized;
-    double best = 1e300, condition = 0;
-    for (const auto& s : result.linkages) {
-      const double d = max_distance(s.linkage, target);
-      if (d < best) best = d, condition = s.condition;
-    }
-    // 1e-8 for the refined solution; planted linkages whose refinement failed get a looser test.
-    const bool hit = best < (homotopy::is_success(exact.code) ? 1e-8 : 1e-5);
-    found += hit;
-    const auto& s = result.summary;
-    std::printf("%4d %8zu %8zu %8zu %8zu %8zu %6zu %6zu %6zu %8zu %8.2f %8.0f  %s (%.1e)\n", c, s.paths,
-                s.finite_nonsingular, s.physical, s.at_infinity, s.singular, s.failed, s.jump_retracked,
-                s.duplicate_paths,
-                s.double_double, s.seconds,
-                static_cast<double>(s.paths) / s.seconds, hit ? "found" : "MISSED", hit ? condition : exact.condition);
-    std::printf("     pilot %.1f s (candidate %d), first %.1f s (%.1f steps a path, %zu retracked, %zu through a cognate, %zu still colliding), final %.1f s (%.1f steps a path, %zu careful in %.1f s, %zu retried in %.1f s, "
-                "%zu jump-retracked in %.1f s, %zu rescued by a cognate in %.1f s)\n",
-                s.seconds_pilot, s.route_candidate, s.seconds_first, static_cast<double>(s.steps_first) / static_cast<double>(s.paths), s.first_retracked, s.first_through_cognates, s.first_colliding, s.seconds_final,
-                static_cast<double>(s.steps_final) / static_cast<double>(s.paths), s.final_careful, s.seconds_final_careful,
-                s.final_retried, s.seconds_final_retries, s.jump_retracked, s.seconds_final_jumps, s.cognate_rescued, s.seconds_final_cognates);
-    for (const auto& d : result.duplicates)
-      std::printf("     duplicate: path %zu on the point of path %zu, distance %.1e, condition %.1e\n", d.path,
-                  d.other_path, d.distance, d.condition);
-    if (check_stall) {
-      synthesis::SynthesisOptions unstalled = options;
-      for (homotopy::TrackerOptions* t : unstalled.final_stretch_trackers()) t->divergence.stall_ratio = 0;
-      const synthesis::SynthesisSummary u = synthesis::synthesize(task, set, unstalled).summary;
-      const long more = static_cast<long>(u.finite_nonsingular) - static_cast<long>(s.finite_nonsingular);
-      std::printf("     without the stall test: finite %zu (%+ld), physical %zu (%+ld), %.2f s\n", u.finite_nonsingular,
-                  more, u.physical, static_cast<long>(u.physical) - static_cast<long>(s.physical), u.seconds);
-      stall_lost += std::max(0L, more);
-    }
-    std::fflush(stdout);
-    total.paths += s.paths;
-    total.finite_nonsingular += s.finite_nonsingular;
-    total.physical += s.physical;
-    total.at_infinity += s.at_infinity;
-    total.singular += s.singular;
-    total.failed += s.failed;
-    total.double_double += s.double_double;
-    total.duplicate_paths += s.duplicate_paths;
-    total.jump_retracked += s.jump_retracked;
-    total.seconds += s.seconds;
+    totals.redrawn += static_cast<int>(singular_conditions.size());
+    run_case(c, *planted, generic, a, totals);
   }
-  std::printf("total %7zu %8zu %8zu %8zu %8zu %6zu %6zu %6zu %8zu %8.2f %8.0f  found %d/%d", total.paths,
-              total.finite_nonsingular, total.physical, total.at_infinity, total.singular, total.failed,
-              total.jump_retracked, total.duplicate_paths, total.double_double, total.seconds,
-              static_cast<double>(total.paths) / total.seconds, found, synthesized);
-  if (with_preimage) std::printf(" (preimage not tracked in %d)", preimage_failed);
-  if (redrawn > 0) std::printf(", %d singular planted linkages redrawn", redrawn);
-  if (check_stall) std::printf(", %ld finite solutions found only without the stall test", stall_lost);
-  std::printf("\nmean %.2f s per case\n", total.seconds / std::max(1, synthesized));
+  print_totals(totals, a);
   std::printf("machine reference: %.3f ms a path at the start, %.3f at the end\n", reference_start,
               reference_milliseconds(generic));
   return 0;

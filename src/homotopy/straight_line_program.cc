@@ -1,7 +1,6 @@
 #include "homotopy/straight_line_program.h"
 
 #include <algorithm>
-#include <unordered_map>
 
 namespace sixbar::homotopy {
 namespace {
@@ -35,49 +34,63 @@ inline S power(S a, std::uint32_t n) {
 StraightLineProgram::StraightLineProgram(const ExpressionGraph& graph, int num_variables, int num_parameters,
                                          const std::vector<Output>& outputs)
     : num_variables_(num_variables), num_parameters_(num_parameters) {
-  const int size = graph.size();
-  std::vector<int> uses(size, 0);
-  std::vector<char> reachable(size, 0), is_output(size, 0);
+  const NodeUses uses = node_uses(graph, outputs);
+  std::vector<int> reg(graph.size(), -1);
+  const int zero_reg = assign_input_registers(graph, uses, reg);
+  const int first_temp = num_variables + num_parameters + static_cast<int>(constants_dd_.size());
+  std::vector<Pending> pending = queue_operations(graph, uses, reg);
+  schedule_by_level(pending, graph.size());
+  allocate_registers(pending, outputs, first_temp, reg);
   for (const Output& o : outputs)
-    if (o.node >= 0) reachable[o.node] = is_output[o.node] = 1, ++uses[o.node];
-  for (int id = size - 1; id >= 0; --id) {
-    if (!reachable[id]) continue;
-    const ExprNode& n = graph.node(id);
-    if (n.a >= 0) reachable[n.a] = 1, ++uses[n.a];
-    if (n.b >= 0 && n.kind != ExprKind::pow) reachable[n.b] = 1, ++uses[n.b];
-  }
+    outputs_.push_back({static_cast<std::uint32_t>(o.node >= 0 ? reg[o.node] : zero_reg),
+                        static_cast<std::uint32_t>(o.segment), static_cast<std::uint32_t>(o.offset)});
+}
 
-  // Registers for inputs and constants; the constant zero is always there for zero outputs.
-  const int num_inputs = num_variables + num_parameters;
-  std::vector<int> reg(size, -1);
-  std::unordered_map<int, int> constant_reg;
+StraightLineProgram::NodeUses StraightLineProgram::node_uses(const ExpressionGraph& graph,
+                                                             const std::vector<Output>& outputs) {
+  const int size = graph.size();
+  NodeUses u{std::vector<int>(size, 0), std::vector<char>(size, 0), std::vector<char>(size, 0)};
+  for (const Output& o : outputs)
+    if (o.node >= 0) u.reachable[o.node] = u.is_output[o.node] = 1, ++u.uses[o.node];
+  for (int id = size - 1; id >= 0; --id) {
+    if (!u.reachable[id]) continue;
+    const ExprNode& n = graph.node(id);
+    if (n.a >= 0) u.reachable[n.a] = 1, ++u.uses[n.a];
+    if (n.b >= 0 && n.kind != ExprKind::pow) u.reachable[n.b] = 1, ++u.uses[n.b];
+  }
+  return u;
+}
+
+int StraightLineProgram::assign_input_registers(const ExpressionGraph& graph, const NodeUses& uses,
+                                                std::vector<int>& reg) {
+  const int num_inputs = num_variables_ + num_parameters_;
   auto add_constant = [&](const ComplexDD& v) {
     constants_dd_.push_back(v);
     constants_d_.push_back(static_cast<Complex>(v));
     return num_inputs + static_cast<int>(constants_dd_.size()) - 1;
   };
   const int zero_reg = add_constant(ComplexDD(0.0));
-  for (int id = 0; id < size; ++id) {
-    if (!reachable[id]) continue;
+  for (int id = 0; id < graph.size(); ++id) {
+    if (!uses.reachable[id]) continue;
     const ExprNode& n = graph.node(id);
     if (n.kind == ExprKind::variable) reg[id] = n.index;
-    if (n.kind == ExprKind::parameter) reg[id] = num_variables + n.index;
+    if (n.kind == ExprKind::parameter) reg[id] = num_variables_ + n.index;
     if (n.kind == ExprKind::constant) reg[id] = add_constant(n.value);
   }
-  const int first_temp = num_inputs + static_cast<int>(constants_dd_.size());
+  return zero_reg;
+}
 
-  // A product used once, by a sum or difference, fuses into it: a*b + c and c - a*b.
+std::vector<StraightLineProgram::Pending> StraightLineProgram::queue_operations(const ExpressionGraph& graph,
+                                                                              const NodeUses& uses,
+                                                                              const std::vector<int>& reg) {
+  const int size = graph.size();
   std::vector<char> fused(size, 0);
   auto fusable = [&](int id) {
-    return graph.node(id).kind == ExprKind::mul && uses[id] == 1 && !is_output[id];
-  };
-  struct Pending {
-    Op op;
-    int node, a, b, c;  // node ids (b: exponent for pow)
+    return graph.node(id).kind == ExprKind::mul && uses.uses[id] == 1 && !uses.is_output[id];
   };
   std::vector<Pending> pending;
   for (int id = 0; id < size; ++id) {
-    if (!reachable[id] || reg[id] >= 0) continue;
+    if (!uses.reachable[id] || reg[id] >= 0) continue;
     const ExprNode& n = graph.node(id);
     switch (n.kind) {
       case ExprKind::add:
@@ -109,26 +122,27 @@ StraightLineProgram::StraightLineProgram(const ExpressionGraph& graph, int num_v
   // The fused products were queued before their consumers: drop them.
   pending.erase(std::remove_if(pending.begin(), pending.end(), [&](const Pending& p) { return fused[p.node]; }),
                 pending.end());
+  return pending;
+}
 
-  // Schedule by dependency level, and by operation within a level, so the program is a sequence of runs
-  // of one operation each: the dispatch branch is taken once per run instead of once per instruction
-  // (a mispredicted branch per instruction measured as most of the cost of the unscheduled program).
-  {
-    std::vector<int> level(size, 0);
-    for (const Pending& p : pending) {
-      int l = level[p.a];
-      if (p.op != Op::pow && p.op != Op::neg) l = std::max(l, level[p.b]);
-      if (p.c >= 0) l = std::max(l, level[p.c]);
-      level[p.node] = l + 1;
-    }
-    std::stable_sort(pending.begin(), pending.end(), [&](const Pending& x, const Pending& y) {
-      return level[x.node] != level[y.node] ? level[x.node] < level[y.node] : x.op < y.op;
-    });
+void StraightLineProgram::schedule_by_level(std::vector<Pending>& pending, int size) {
+  std::vector<int> level(size, 0);
+  for (const Pending& p : pending) {
+    int l = level[p.a];
+    if (p.op != Op::pow && p.op != Op::neg) l = std::max(l, level[p.b]);
+    if (p.c >= 0) l = std::max(l, level[p.c]);
+    level[p.node] = l + 1;
   }
+  std::stable_sort(pending.begin(), pending.end(), [&](const Pending& x, const Pending& y) {
+    return level[x.node] != level[y.node] ? level[x.node] < level[y.node] : x.op < y.op;
+  });
+}
 
+void StraightLineProgram::allocate_registers(const std::vector<Pending>& pending, const std::vector<Output>& outputs,
+                                             int first_temp, std::vector<int>& reg) {
   // Liveness: a temporary dies after its last reader; outputs live to the end.
   const int count = static_cast<int>(pending.size());
-  std::vector<int> last_use(size, -1);
+  std::vector<int> last_use(reg.size(), -1);
   for (int i = 0; i < count; ++i) {
     const Pending& p = pending[i];
     last_use[p.a] = i;
@@ -170,9 +184,6 @@ StraightLineProgram::StraightLineProgram(const ExpressionGraph& graph, int num_v
     runs_.back().end = static_cast<std::uint32_t>(code_.size());
   }
   num_registers_ = next_reg;
-  for (const Output& o : outputs)
-    outputs_.push_back({static_cast<std::uint32_t>(o.node >= 0 ? reg[o.node] : zero_reg),
-                        static_cast<std::uint32_t>(o.segment), static_cast<std::uint32_t>(o.offset)});
 }
 
 template <class S>

@@ -52,6 +52,34 @@ class StraightLineProgram {
   template <class S>
   void execute(const S* x, const S* p, S* const* segments, S* r, const std::vector<S>& constants) const;
 
+  // Building the program, in order. The graph's nodes that the outputs reach, how often each is read, and
+  // which are outputs.
+  struct NodeUses {
+    std::vector<int> uses;
+    std::vector<char> reachable, is_output;
+  };
+  // An operation before its registers are given (node ids; b: the exponent for pow).
+  struct Pending {
+    Op op;
+    int node, a, b, c;
+  };
+  static NodeUses node_uses(const ExpressionGraph& graph, const std::vector<Output>& outputs);
+  // Registers for inputs and constants (into reg, by node); returns the register of the constant zero,
+  // always there for zero outputs.
+  int assign_input_registers(const ExpressionGraph& graph, const NodeUses& uses, std::vector<int>& reg);
+  // The operations of the other reachable nodes; a product used once, by a sum or difference, fuses into
+  // it: a*b + c and c - a*b.
+  static std::vector<Pending> queue_operations(const ExpressionGraph& graph, const NodeUses& uses,
+                                               const std::vector<int>& reg);
+  // By dependency level, and by operation within a level, so the program is a sequence of runs of one
+  // operation each: the dispatch branch is taken once per run instead of once per instruction (a
+  // mispredicted branch per instruction measured as most of the cost of the unscheduled program).
+  static void schedule_by_level(std::vector<Pending>& pending, int size);
+  // Temporaries from first_temp on, each reused once its last reader has run; code_, runs_ and
+  // num_registers_ from them.
+  void allocate_registers(const std::vector<Pending>& pending, const std::vector<Output>& outputs, int first_temp,
+                          std::vector<int>& reg);
+
   int num_variables_ = 0, num_parameters_ = 0, num_registers_ = 0;
   std::vector<Instruction> code_;
   std::vector<Run> runs_;
