@@ -35,18 +35,18 @@ void choose_best_conditioned_cognates(const homotopy::Homotopy& h, Complex t, st
   // Three LUs and thirty solves a point: a few hundred points a chunk; each point is its own.
   concurrency::parallel_for(which.size(), concurrency::resolve_threads(threads), 256, [&](std::size_t first, std::size_t last) {
     const mechanism::StephensonGroupAction group;
-    ConditionScratch scratch(10);
-    std::vector<Complex> orbit(60);
+    ConditionScratch scratch(mechanism::kNumUnknowns);
+    std::vector<Complex> orbit(mechanism::kOrbitValues);
     for (std::size_t j = first; j < last; ++j) {
-      Complex* x = points.data() + 10 * which[j];
+      Complex* x = points.data() + mechanism::kNumUnknowns * which[j];
       if (!group.orbit(x, orbit.data())) continue;
       int best = 0;
       double best_condition = scratch.measure(h, orbit.data(), t);
       for (int k = 1; k < 3; ++k) {
-        const double c = scratch.measure(h, orbit.data() + 10 * k, t);
+        const double c = scratch.measure(h, orbit.data() + mechanism::kNumUnknowns * k, t);
         if (c < best_condition) best = k, best_condition = c;
       }
-      if (best != 0) std::copy(orbit.begin() + 10 * best, orbit.begin() + 10 * best + 10, x);
+      if (best != 0) std::copy_n(orbit.begin() + mechanism::kNumUnknowns * best, mechanism::kNumUnknowns, x);
     }
   });
 }

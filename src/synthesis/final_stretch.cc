@@ -15,8 +15,8 @@ using homotopy::PathCode;
 // Paths `paths` of the final stretch from their middle points.
 homotopy::StartSolutionFn from_middle(const FinalStretchInput& in, const std::vector<std::size_t>& paths) {
   return [&in, &paths](std::size_t i, Complex* x) {
-    const auto from = in.near.begin() + static_cast<std::ptrdiff_t>(10 * paths[i]);
-    std::copy(from, from + 10, x);
+    const auto from = in.near.begin() + static_cast<std::ptrdiff_t>(mechanism::kNumUnknowns * paths[i]);
+    std::copy_n(from, mechanism::kNumUnknowns, x);
   };
 }
 
@@ -94,8 +94,8 @@ RetryPass retry_pass(const FinalStretchInput& in, const homotopy::TrackerOptions
   const homotopy::SolveSummary s_resumed = homotopy::track_paths(
       in.homotopy, stopped.paths.size(),
       [&](std::size_t i, Complex* x) {
-        std::copy(stopped.x.begin() + static_cast<std::ptrdiff_t>(10 * i),
-                  stopped.x.begin() + static_cast<std::ptrdiff_t>(10 * i + 10), x);
+        std::copy_n(stopped.x.begin() + static_cast<std::ptrdiff_t>(mechanism::kNumUnknowns * i),
+                    mechanism::kNumUnknowns, x);
       },
       resume, [&](const homotopy::Endpoint& e) {
         if (e.result.code == PathCode::success) return orbits.accept(e.result, stopped.paths[e.path]);
@@ -128,7 +128,7 @@ CognatePass cognate_pass(const FinalStretchInput& in, const homotopy::TrackerOpt
   stopped.reserve(unresolved.size());
   for (const Unresolved& u : unresolved) stopped.push_back(u.stopped);
   const CognateRescue rescue = rescue_by_cognates(
-      in.homotopy, stopped, [&](std::size_t path) { return in.near.data() + 10 * path; },
+      in.homotopy, stopped, [&](std::size_t path) { return in.near.data() + mechanism::kNumUnknowns * path; },
       with_tracker(in.solve, at_task, false), at_task, from_middle);
   CognatePass out;
   for (std::size_t u = 0; u < unresolved.size(); ++u) {

@@ -16,15 +16,15 @@ FiniteOrbits::FiniteOrbits(const mechanism::Parameters& task, const homotopy::Ho
       keep_finite_(options.keep_finite),
       physical_tolerance_(options.physical_tolerance),
       refiner_(final_stretch, refiner),
-      finite_(10, options.duplicate_tolerance),
-      physical_(10, options.duplicate_tolerance),
-      orbit_(60) {}
+      finite_(mechanism::kNumUnknowns, options.duplicate_tolerance),
+      physical_(mechanism::kNumUnknowns, options.duplicate_tolerance),
+      orbit_(mechanism::kOrbitValues) {}
 
 FiniteOrbits::Stored FiniteOrbits::store(const homotopy::PathResult& r, std::size_t path) {
-  const int members = group_.orbit(r.x.data(), orbit_.data()) ? 6 : 1;
+  const int members = group_.orbit(r.x.data(), orbit_.data()) ? mechanism::kOrbitSize : 1;
   const std::size_t id = orbit_path_.size();
   for (int k = 0; k < members; ++k) {
-    const homotopy::Complex* x = orbit_.data() + 10 * k;
+    const homotopy::Complex* x = orbit_.data() + mechanism::kNumUnknowns * k;
     auto [index, inserted] = finite_.insert(x);
     if (!inserted) {
       if (k == 0) return {orbit_of_[index], false, index};

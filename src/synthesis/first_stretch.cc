@@ -17,9 +17,9 @@ struct Arrivals {
   std::vector<std::uint8_t> arrived;
   std::vector<PathCode> code;
 
-  explicit Arrivals(std::size_t paths) : near(10 * paths), arrived(paths, 0), code(paths, PathCode::success) {}
+  explicit Arrivals(std::size_t paths) : near(mechanism::kNumUnknowns * paths), arrived(paths, 0), code(paths, PathCode::success) {}
   void arrive(std::size_t path, const homotopy::PathResult& r) {
-    std::copy(r.x.begin(), r.x.end(), near.begin() + static_cast<std::ptrdiff_t>(10 * path));
+    std::copy(r.x.begin(), r.x.end(), near.begin() + static_cast<std::ptrdiff_t>(mechanism::kNumUnknowns * path));
     arrived[path] = 1;
   }
   std::vector<std::size_t> failed_paths() const {
@@ -69,19 +69,20 @@ struct MemberPass {
 // for it.
 MemberPass member_pass(const FirstStretchInput& in, const homotopy::TrackerOptions& tracker,
                        const std::vector<std::size_t>& unreached, Arrivals& a) {
-  std::vector<Complex> members, orbit_at_start(60);
+  constexpr int n = mechanism::kNumUnknowns;
+  std::vector<Complex> members, orbit_at_start(mechanism::kOrbitValues);
   std::vector<std::size_t> member_path;
   for (const std::size_t path : unreached) {
     if (!in.group.orbit(in.starts[path].data(), orbit_at_start.data())) continue;
-    for (int k = 1; k < 6; ++k) {
-      members.insert(members.end(), orbit_at_start.begin() + 10 * k, orbit_at_start.begin() + 10 * k + 10);
+    for (int k = 1; k < mechanism::kOrbitSize; ++k) {
+      members.insert(members.end(), orbit_at_start.begin() + n * k, orbit_at_start.begin() + n * (k + 1));
       member_path.push_back(path);
     }
   }
   std::vector<std::size_t> claimed;
   const homotopy::SolveSummary s = homotopy::track_paths(
       in.homotopy, member_path.size(),
-      [&](std::size_t i, Complex* x) { std::copy(members.begin() + 10 * i, members.begin() + 10 * i + 10, x); },
+      [&](std::size_t i, Complex* x) { std::copy_n(members.begin() + static_cast<std::ptrdiff_t>(n * i), n, x); },
       with_tracker(in.solve, tracker, false), [&](const homotopy::Endpoint& e) {
         const std::size_t path = member_path[e.path];
         if (a.arrived[path] || !homotopy::is_success(e.result.code)) return;
@@ -90,7 +91,7 @@ MemberPass member_pass(const FirstStretchInput& in, const homotopy::TrackerOptio
       });
   // A member that arrived on an orbit another path reached found nothing that was lost.
   const std::vector<std::size_t> colliding =
-      homotopy::colliding_paths(10, a.near, a.arrived, &in.group, in.duplicate_tolerance);
+      homotopy::colliding_paths(n, a.near, a.arrived, &in.group, in.duplicate_tolerance);
   MemberPass out;
   for (const std::size_t path : claimed) {
     if (std::binary_search(colliding.begin(), colliding.end(), path)) {
@@ -100,8 +101,7 @@ MemberPass member_pass(const FirstStretchInput& in, const homotopy::TrackerOptio
     a.code[path] = PathCode::success;
     ++out.claimed;
   }
-  // Members of an orbit, not paths of the set: their double-double retracks are not in the summary's count.
-  out.cost = {s.seconds, s.steps, 0};
+  out.cost = PassCost::of(s);  // members count as paths, as the jump pass's do
   return out;
 }
 

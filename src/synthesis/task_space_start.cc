@@ -5,6 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "mechanism/linkage.h"
 #include "mechanism/synthesis_system.h"
 #include "mechanism/task_space_system.h"
 
@@ -24,9 +25,9 @@ Complex equation_on_task_space(const mechanism::SynthesisSystem& system, const s
   const auto row = static_cast<std::size_t>(j - 1);
   p[is] = s;
   p[isb] = 1.0 / s;
-  thread_local std::vector<Complex> f(10), jp(10 * mechanism::kNumParameters);
+  thread_local std::vector<Complex> f(mechanism::kNumUnknowns), jp(mechanism::kNumUnknowns * mechanism::kNumParameters);
   system.evaluate(x.data(), p.data(), f.data(), nullptr, derivative ? jp.data() : nullptr);
-  if (derivative) *derivative = jp[row + 10 * is] - jp[row + 10 * isb] / (s * s);
+  if (derivative) *derivative = jp[row + mechanism::kNumUnknowns * is] - jp[row + mechanism::kNumUnknowns * isb] / (s * s);
   return f[row];
 }
 
@@ -66,7 +67,7 @@ StartPair random_task_space_start_pair(std::uint64_t seed) {
   std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
   const mechanism::SynthesisSystem system;
   StartPair pair;
-  pair.x.resize(10);
+  pair.x.resize(mechanism::kNumUnknowns);
   for (auto& v : pair.x) v = {g(rng), g(rng)};
   std::vector<Complex> p(mechanism::kNumParameters);
   for (int j = 1; j <= mechanism::kPositions; ++j) {
