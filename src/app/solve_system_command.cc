@@ -42,6 +42,7 @@ struct SolveSystemFlags {
   std::uint64_t seed = 1;
   bool progress = false;
   bool quiet = false;
+  bool deep_endgame = false;
 };
 
 std::string classification(const homotopy::PathResult& r) {
@@ -189,6 +190,7 @@ void run_solve_system(const SolveSystemFlags& flags) {
   options.threads = flags.threads;
   options.seed = flags.seed;
   options.progress = flags.progress;
+  options.deep_endgame = flags.deep_endgame;
   const auto sink = [&](const homotopy::Endpoint& e) { files.add(e); };
   homotopy::SolveSummary summary;
   try {
@@ -202,7 +204,7 @@ void run_solve_system(const SolveSystemFlags& flags) {
   io::write_solve_summary(folder.file("summary.json"),
                           {system.name(), flags.file, system.variable_names(), system.parameter_names(),
                            start.parameter_homotopy, start.parameter_homotopy ? std::vector<int>{} : system.degrees(),
-                           summary, files.max_residual, flags.seed, target});
+                           summary, files.max_residual, flags.seed, target, flags.deep_endgame});
   folder.publish();
   if (!flags.quiet) print_summary(system, start, summary, files.max_residual, folder.folder());
 }
@@ -231,6 +233,9 @@ const CommandRegistration registration{{
           ->check(unsigned_integer());
       cmd->add_flag("--progress", flags->progress, "paths done, rate and ETA on stderr");
       cmd->add_flag("--quiet", flags->quiet, "print nothing on success");
+      cmd->add_flag("--deep-endgame", flags->deep_endgame,
+                    "total degree: paths at infinity tracked once more down to |t| = 1e-24, for roots of badly scaled "
+                    "systems that the homotopy reaches only there (several times slower; docs/solve-system.md)");
       cmd->callback([flags] { run_solve_system(*flags); });
     }}};
 

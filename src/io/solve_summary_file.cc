@@ -24,6 +24,7 @@ void write_solve_summary(const std::filesystem::path& path, const SolveSummaryFi
       {"paths_per_second", s.seconds > 0 ? static_cast<double>(s.paths) / s.seconds : 0.0},
       {"threads", s.threads},
       {"seed", file.seed},
+      {"deep_endgame", file.deep_endgame},
   };
   if (!file.parameter_homotopy) json["degrees"] = file.degrees;
   if (!file.target_parameters.empty()) {

@@ -20,6 +20,7 @@ struct SolveSummaryFile {
   double max_residual = 0;  // over the finite nonsingular solutions
   std::uint64_t seed = 1;
   std::vector<std::complex<double>> target_parameters;  // empty: a system without parameters
+  bool deep_endgame = false;  // paths at infinity tracked once more with the deep endgame (--deep-endgame)
 };
 
 // Throws InputError when the file cannot be written.

@@ -83,6 +83,26 @@ TEST(SolveSystemCli, TotalDegreeWritesSummaryCsvAndBertiniFiles) {
   EXPECT_EQ(rows, 8);
 }
 
+// pb601 (PHCpack's demo collection, coefficients from 1 to 6.25e13) has 18 nonsingular roots
+// (tests/homotopy/solve_system_test.cc checks them in 60 digits); three lie where the homotopy reaches them
+// only below |t| = 1e-15, which --deep-endgame follows paths at infinity down to. summary.json says which.
+TEST(SolveSystemCli, DeepEndgameFlagFindsEveryRootOfABadlyScaledSystem) {
+  for (const bool deep : {false, true}) {
+    const fs::path out = scratch(deep ? "pb601_deep" : "pb601");
+    CliRun run = run_sixbar("solve-system " + quoted(kSystems / "pb601.input") + " --out " + quoted(out) +
+                            " --threads 2 --quiet" + (deep ? " --deep-endgame" : ""));
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    std::ifstream summary_file(out / "summary.json");
+    const Json summary = Json::parse(summary_file);
+    EXPECT_EQ(summary["deep_endgame"], deep);
+    EXPECT_EQ(summary["paths"], 60);
+    EXPECT_EQ(summary["nonsingular_finite"], deep ? 18 : 15);
+    EXPECT_EQ(summary["nonsingular_finite"].get<int>() + summary["singular"].get<int>() +
+                  summary["at_infinity"].get<int>() + summary["failed"].get<int>(),
+              60);
+  }
+}
+
 // x^2 + y^2 = a, x y = b: four solutions for generic (a, b), so a parameter homotopy from one (a, b)
 // must reach the four solutions a direct total-degree solve finds at another.
 const char* kCircleHyperbola =
