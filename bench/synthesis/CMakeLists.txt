@@ -18,3 +18,8 @@ add_executable(hard_cases hard_cases.cc)
 target_link_libraries(hard_cases PRIVATE sixbar_mechanism nlohmann_json::nlohmann_json Eigen3::Eigen)
 sixbar_configure_target(hard_cases)
 sixbar_eigen_sources(hard_cases.cc)
+
+# Monodromy of the Stephenson II system with the local workers in lock-step and one path at a time.
+add_executable(monodromy_lockstep_bench monodromy_lockstep_bench.cc)
+target_link_libraries(monodromy_lockstep_bench PRIVATE sixbar_synthesis sixbar_mechanism sixbar_homotopy)
+sixbar_configure_target(monodromy_lockstep_bench)

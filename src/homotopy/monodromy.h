@@ -60,6 +60,9 @@ struct MonodromyOptions {
   double duplicate_tolerance = 1e-7;  // relative, see SolutionStore
   double max_condition = 1e12;    // endpoints worse conditioned than this are not accepted as solutions
   TrackerOptions tracker;
+  // Local threads track four paths of one arc at a time in lock-step (homotopy/lockstep_tracker.h) where
+  // the system evaluates in lanes (System::has_line_lanes); retries and probes go one at a time.
+  bool lockstep = true;
   // A main-graph path that fails with `tracker` is tracked once more with these (the library defaults:
   // tighter steps than a loose monodromy tracker); only a second failure counts in paths_failed.
   TrackerOptions retry_tracker;

@@ -33,6 +33,34 @@ std::optional<MonodromyTask> MonodromyQueue::take() {
   }
 }
 
+std::optional<MonodromyTask> MonodromyQueue::take_on_arc(const Complex* p_from, const Complex* p_to, Complex gamma) {
+  std::lock_guard lock(mutex_);
+  if (stop_) return std::nullopt;
+  std::size_t seen = 0;
+  for (auto it = tasks_.begin(); it != tasks_.end() && seen < kArcWindow; ++seen) {
+    if (it->p_from != p_from || it->p_to != p_to || it->gamma != gamma) {
+      ++it;
+      continue;
+    }
+    if (it->already_carried()) {
+      it = skip(it);
+      continue;
+    }
+    MonodromyTask task = std::move(*it);
+    tasks_.erase(it);
+    ++in_flight_;
+    return task;
+  }
+  return std::nullopt;
+}
+
+std::deque<MonodromyTask>::iterator MonodromyQueue::skip(std::deque<MonodromyTask>::iterator it) {
+  ++skipped_;
+  it = tasks_.erase(it);
+  if (tasks_.empty() && in_flight_ == 0) result_ready_.notify_one();  // the coordinator may be idle
+  return it;
+}
+
 bool MonodromyQueue::take_batch(std::size_t size, std::vector<MonodromyTask>& batch) {
   batch.clear();
   std::unique_lock lock(mutex_);

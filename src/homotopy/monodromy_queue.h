@@ -48,6 +48,10 @@ class MonodromyQueue {
 
   // A local worker's next task (retries first), waiting for one; nullopt once stopped.
   std::optional<MonodromyTask> take();
+  // Without waiting: a queued main task (not a retry) on the arc (p_from, p_to, gamma), among the first
+  // kArcWindow, for a lane beside paths of that arc; nullopt if none (or stopped).
+  std::optional<MonodromyTask> take_on_arc(const Complex* p_from, const Complex* p_to, Complex gamma);
+  static constexpr std::size_t kArcWindow = 64;
   // A remote slot's next batch of up to `size` tasks (no retries: those are for the careful local tracker),
   // waiting for one; false once stopped. An empty batch (every task already carried) is possible.
   bool take_batch(std::size_t size, std::vector<MonodromyTask>& batch);
@@ -73,6 +77,8 @@ class MonodromyQueue {
   std::deque<MonodromyTask> retry_tasks_;  // local threads only (their tracker options differ)
   std::deque<MonodromyOutcome> outcomes_;
   std::size_t in_flight_ = 0;
+  // Drops the task at `it` as carried (already_carried), waking the coordinator if nothing is left.
+  std::deque<MonodromyTask>::iterator skip(std::deque<MonodromyTask>::iterator it);
   bool stop_ = false;
   std::atomic<std::size_t> skipped_ = 0;  // queued tasks whose slot an arrival carried first
 };

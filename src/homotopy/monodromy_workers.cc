@@ -4,7 +4,7 @@
 #include <cmath>
 #include <exception>
 
-#include "homotopy/parameter_homotopy.h"
+#include "homotopy/lockstep_tracker.h"
 #include "homotopy/remote_tracking.h"
 
 namespace sixbar::homotopy {
@@ -47,16 +47,64 @@ MonodromyOutcome MonodromyWorkers::outcome_of(MonodromyTask&& task, PathResult&&
   return outcome;
 }
 
+void MonodromyWorkers::track_alone(MonodromyTask&& task, ParameterHomotopy& homotopy, Tracker& tracker,
+                                   Tracker& careful) {
+  homotopy.set_parameters(task.p_from, task.p_to, task.gamma);
+  PathResult result = (task.retry ? careful : tracker).track(task.x.data());
+  rescue(result, careful);
+  queue_.finish(outcome_of(std::move(task), std::move(result)));
+}
+
 void MonodromyWorkers::local() {
   ParameterHomotopy homotopy(system_, p0_, p1_, Complex(1.0));
   Tracker tracker(homotopy, options_.tracker);
   Tracker careful(homotopy, options_.retry_tracker);
-  while (std::optional<MonodromyTask> task = queue_.take()) {
-    homotopy.set_parameters(task->p_from, task->p_to, task->gamma);
-    PathResult result = (task->retry ? careful : tracker).track(task->x.data());
+  if (options_.lockstep && homotopy.has_lanes()) return local_lockstep(homotopy, tracker, careful);
+  while (std::optional<MonodromyTask> task = queue_.take()) track_alone(std::move(*task), homotopy, tracker, careful);
+}
+
+// The lanes hold paths of one arc: an empty lane takes the next queued task of that arc, and only once
+// every lane is empty does the thread wait for any task and point the homotopy at its arc. Retries and
+// probes (each probe its own arc) are tracked alone as they come. Each lane's path is its own arithmetic,
+// so a path's result does not depend on the lanes beside it (LockstepTracker).
+void MonodromyWorkers::local_lockstep(ParameterHomotopy& homotopy, Tracker& tracker, Tracker& careful) {
+  LockstepTracker lockstep(homotopy, options_.tracker);
+  std::optional<MonodromyTask> lane_task[LockstepTracker::kLanes];
+  int in_use = 0;
+  const Complex* arc_from = nullptr;  // the lanes' arc, as the tasks address it
+  const Complex* arc_to = nullptr;
+  Complex arc_gamma = 1.0;
+  LockstepTracker::Callbacks callbacks;
+  callbacks.feed = [&](int lane, Complex* x) {
+    std::optional<MonodromyTask> task;
+    if (in_use > 0) {
+      task = queue_.take_on_arc(arc_from, arc_to, arc_gamma);
+      if (!task) return LockstepTracker::Feed::wait;
+    } else {
+      for (;;) {
+        task = queue_.take();
+        if (!task) return LockstepTracker::Feed::none;
+        if (!task->retry && task->edge != kProbeEdge) break;
+        track_alone(std::move(*task), homotopy, tracker, careful);
+      }
+      homotopy.set_parameters(task->p_from, task->p_to, task->gamma);
+      arc_from = task->p_from, arc_to = task->p_to, arc_gamma = task->gamma;
+    }
+    std::copy(task->x.begin(), task->x.end(), x);
+    lane_task[lane] = std::move(task);
+    ++in_use;
+    return LockstepTracker::Feed::path;
+  };
+  callbacks.done = [&](int lane, const Complex* x, const LockstepTracker::Stop& stop) {
+    MonodromyTask task = std::move(*lane_task[lane]);
+    lane_task[lane].reset();
+    --in_use;
+    PathResult result = conclude_lockstep_path(tracker, x, stop, task.x.data());
     rescue(result, careful);
-    queue_.finish(outcome_of(std::move(*task), std::move(result)));
-  }
+    queue_.finish(outcome_of(std::move(task), std::move(result)));
+  };
+  callbacks.wait = [] {};  // not reached: with every lane empty, feed waits in take()
+  lockstep.run(callbacks);
 }
 
 void MonodromyWorkers::remote(int slot) {

@@ -1,11 +1,13 @@
 #pragma once
-// The path workers of a monodromy run: a local thread tracks one task at a time (retries with the careful
-// tracker), a remote slot ships batches to another process (homotopy/remote_tracking.h). Both report an
+// The path workers of a monodromy run: a local thread tracks four tasks of one arc at a time in lock-step
+// where the system evaluates in lanes, else one at a time (retries and probes one at a time, retries with
+// the careful tracker); a remote slot ships batches to another process (homotopy/remote_tracking.h). Both report an
 // endpoint as the coordinator needs it: a success only when finite and well conditioned, after the
 // orbit's best-conditioned member has been tried for a singular or ill-conditioned one.
 #include "homotopy/group_action.h"
 #include "homotopy/monodromy.h"
 #include "homotopy/monodromy_queue.h"
+#include "homotopy/parameter_homotopy.h"
 #include "homotopy/path_result.h"
 #include "homotopy/system.h"
 #include "homotopy/tracker.h"
@@ -26,6 +28,10 @@ class MonodromyWorkers {
   void remote(int slot);
 
  private:
+  // Lock-step tracking (MonodromyOptions::lockstep) until the queue stops.
+  void local_lockstep(ParameterHomotopy& homotopy, Tracker& tracker, Tracker& careful);
+  // One task on its own: its arc set on `homotopy`, tracked, rescued and reported.
+  void track_alone(MonodromyTask&& task, ParameterHomotopy& homotopy, Tracker& tracker, Tracker& careful);
   void rescue(PathResult& result, Tracker& refiner) const;
   MonodromyOutcome outcome_of(MonodromyTask&& task, PathResult&& result) const;
 

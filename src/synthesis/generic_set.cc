@@ -59,6 +59,7 @@ homotopy::MonodromyOptions monodromy_options(const GenericSetOptions& options) {
   mono.retry_tracker.endgame.finish_condition = options.tracker.endgame.finish_condition;  // a generic target, as above
   mono.nodes = options.nodes;
   mono.edges_per_pair = options.edges_per_pair;
+  mono.lockstep = options.lockstep;
   mono.remote = options.remote;
   return mono;
 }

@@ -53,6 +53,7 @@ struct GenericSetOptions {
   bool resume = false;                // continue from `checkpoint`
   std::function<void(const homotopy::MonodromyProgress&)> progress;
   int nodes = 2, edges_per_pair = 3;  // the monodromy graph (homotopy::MonodromyOptions)
+  bool lockstep = true;               // four paths of an arc at a time a thread (MonodromyOptions::lockstep)
   // Paths tracked in other processes too (MPI ranks serving mechanism::SynthesisSystem, docs/mpi.md);
   // not owned.
   homotopy::RemoteTracking* remote = nullptr;

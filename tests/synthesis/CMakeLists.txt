@@ -18,3 +18,6 @@ sixbar_test(cognate_rescue_test
 sixbar_test(cognate_choice_test
   SOURCES cognate_choice_test.cc
   DEPS sixbar_synthesis sixbar_test_support)
+sixbar_test(monodromy_lockstep_test
+  SOURCES monodromy_lockstep_test.cc
+  DEPS sixbar_synthesis sixbar_test_support)
