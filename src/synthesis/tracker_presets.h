@@ -68,6 +68,10 @@ inline constexpr homotopy::TrackerOptions kFinalStretchTracker = [] {
   o.endgame.start = 1e-12;
   o.endgame.finish_condition = presets_detail::kInfinity;
   o.precision.double_double_pass = false;
+  // Exact solutions of real tasks reach condition 6e14 and Newton in double-double converges at them
+  // (bench/synthesis/cases/hard-conditioned-40.jsonl, cases 23, 30, 35); a singular Jacobian reads 1e16 and
+  // more in double, and that Newton decides anyway (Tracker::refine).
+  o.precision.max_condition = 1e15;
   return o;
 }();
 // The final stretch from a task-space set: its tests for infinity, and the loosest corrector that kept the

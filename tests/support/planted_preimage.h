@@ -27,8 +27,9 @@ inline constexpr homotopy::TrackerOptions kPreimageTracker = [] {
 
 struct PlantedPreimage {
   // The task as rounded to double has its own exact solution near the planted linkage (1e-5 away at
-  // condition 1e12): the planted unknowns refined there by Newton in double-double. This, not the
-  // planted linkage, is what synthesis must return; `at_task.condition` is its condition number.
+  // condition 1e12, 1e-2 at 1e15): the planted unknowns taken there by Newton in double-double, then
+  // refined and classified by Tracker::refine. This, not the planted linkage, is what synthesis must
+  // return; `at_task.condition` is its condition number.
   homotopy::PathResult at_task;
   // at_task tracked from the task to the generic parameters along the arc synthesis tracks back (the
   // gamma of `seed` inverted: gamma and 1 / gamma trace one arc), with

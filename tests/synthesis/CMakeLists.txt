@@ -4,7 +4,7 @@ sixbar_test(synthesis_test
   DEPS sixbar_synthesis sixbar_test_support)
 sixbar_test(planted_preimage_test
   SOURCES planted_preimage_test.cc
-  DEPS sixbar_synthesis sixbar_test_support)
+  DEPS sixbar_synthesis sixbar_test_support nlohmann_json::nlohmann_json)
 sixbar_test(task_space_set_test
   SOURCES task_space_set_test.cc
   DEPS sixbar_synthesis sixbar_test_support
@@ -21,3 +21,6 @@ sixbar_test(cognate_choice_test
 sixbar_test(monodromy_lockstep_test
   SOURCES monodromy_lockstep_test.cc
   DEPS sixbar_synthesis sixbar_test_support)
+sixbar_test(finite_orbits_test
+  SOURCES finite_orbits_test.cc
+  DEPS sixbar_synthesis sixbar_test_support nlohmann_json::nlohmann_json)

@@ -11,6 +11,7 @@
 #include "support/planted_preimage.h"
 #include "synthesis/start_pair.h"
 #include "synthesis/synthesize.h"
+#include "test_support.h"
 
 namespace sixbar::synthesis {
 namespace {
@@ -93,6 +94,24 @@ TEST(PlantedPreimage, SynthesisFromThePreimageReturnsThePlantedLinkage) {
   EXPECT_EQ(result.summary.jump_retracked, 0u);
   EXPECT_EQ(doubled.summary.finite_nonsingular, result.summary.finite_nonsingular);
   EXPECT_EQ(doubled.summary.physical, result.summary.physical);
+}
+
+// For a linkage planted in double at a badly conditioned task, the exact solution of the task as written
+// lies beyond the few Newton iterations of a refinement: cases 8 and 37 of the bench's hard cases, whose
+// synthesized solution was 1.8e-4 and 6.3e-5 from the planted linkage, reach a root that far away, and
+// one of condition near 1e13 that Newton in double-double confirms.
+TEST(PlantedPreimage, ReachesTheRootOfTheTaskAsWrittenWhereItIsFarFromThePlantedLinkage) {
+  GenericSet generic;
+  generic.parameters = random_start_pair(7).parameters;
+  for (const int number : {8, 37}) {
+    const testing::HardCase c = testing::hard_case(number);
+    const PlantedPreimage p = planted_preimage(mechanism::task_parameters(c.tasks), c.linkage, generic, 1, false);
+    ASSERT_TRUE(homotopy::is_success(p.at_task.code)) << "case " << number;
+    EXPECT_GT(p.at_task.condition, 1e12) << "case " << number;
+    const double moved = distance(p.linkage(), c.linkage);
+    EXPECT_GT(moved, 1e-5) << "case " << number;
+    EXPECT_LT(moved, 1e-3) << "case " << number;
+  }
 }
 
 }  // namespace

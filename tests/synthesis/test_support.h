@@ -4,7 +4,13 @@
 // mechanism::Parameters.
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "mechanism/task_positions.h"
 
 #include "synthesis/generic_set.h"
 #include "support/planted_preimage.h"
@@ -26,6 +32,24 @@ inline GenericSet small_task_space_set(std::size_t orbits) {
   TaskSpaceSetOptions derive;
   derive.threads = 2;
   return derive_task_space_set(small_generic_set(orbits), derive);
+}
+
+// Case `number` (from 0) of the bench's badly conditioned planted cases
+// (bench/synthesis/cases/hard-conditioned-40.jsonl, written by bench/synthesis/hard_cases).
+struct HardCase {
+  mechanism::Linkage linkage;
+  mechanism::TaskPositions tasks;
+};
+inline HardCase hard_case(int number) {
+  std::ifstream in(std::string(SIXBAR_SOURCE_DIR) + "/bench/synthesis/cases/hard-conditioned-40.jsonl");
+  std::string line;
+  for (int k = 0; k <= number; ++k) std::getline(in, line);
+  const nlohmann::json j = nlohmann::json::parse(line);
+  auto joint = [&](const char* name) { return Complex(j["linkage"][name][0], j["linkage"][name][1]); };
+  HardCase c;
+  c.linkage = {joint("C"), joint("D"), joint("F"), joint("G"), joint("H")};
+  for (int i = 0; i < mechanism::kTaskPositions; ++i) c.tasks.phi[i] = j["phi"][i], c.tasks.psi[i] = j["psi"][i];
+  return c;
 }
 
 inline mechanism::Parameters as_parameters(const std::vector<Complex>& p) {
