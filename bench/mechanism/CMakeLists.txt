@@ -10,3 +10,7 @@ sixbar_configure_target(formulation_bench)
 add_executable(analysis_throughput_bench analysis_throughput_bench.cc)
 target_link_libraries(analysis_throughput_bench PRIVATE sixbar_mechanism sixbar_test_support)
 sixbar_configure_target(analysis_throughput_bench)
+# Condition numbers of the same exact solutions in the eliminated and the uneliminated form (a plain driver).
+add_executable(formulation_condition_bench formulation_condition_bench.cc)
+target_link_libraries(formulation_condition_bench PRIVATE sixbar_mechanism sixbar_synthesis sixbar_test_support nlohmann_json::nlohmann_json)
+sixbar_configure_target(formulation_condition_bench)
