@@ -10,16 +10,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "homotopy/linear_solver.h"
 #include "mechanism/synthesis_system.h"
 #include "mechanism/task_positions.h"
 #include "mechanism/uneliminated_system.h"
+#include "support/planted_cases.h"
 #include "support/planted_preimage.h"
 #include "synthesis/start_pair.h"
 
@@ -54,12 +52,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s CASES.jsonl\n", argv[0]);
     return 2;
   }
-  const std::string path = argv[1];
-  std::ifstream in(path);
-  if (!in) {
-    std::fprintf(stderr, "%s: cannot read\n", path.c_str());
-    return 2;
-  }
+  const std::vector<mechanism::PlantedCase> cases = mechanism::read_planted_cases(argv[1]);
   synthesis::GenericSet route;  // the route's parameters only (planted_preimage needs no orbits)
   route.parameters = synthesis::random_start_pair(7).parameters;
   const mechanism::SynthesisSystem eliminated;
@@ -67,13 +60,9 @@ int main(int argc, char** argv) {
   constexpr int n = mechanism::kNumUnknowns, m = mechanism::kUneliminatedSize;
   std::printf("%4s %9s %12s %12s %12s %12s\n", "case", "refined", "elim raw", "elim rows", "unelim raw",
               "unelim rows");
-  std::string line;
-  for (int number = 0; std::getline(in, line); ++number) {
-    const nlohmann::json j = nlohmann::json::parse(line);
-    auto joint = [&](const char* name) { return Complex(j["linkage"][name][0], j["linkage"][name][1]); };
-    const mechanism::Linkage planted{joint("C"), joint("D"), joint("F"), joint("G"), joint("H")};
-    mechanism::TaskPositions tasks;
-    for (int i = 0; i < mechanism::kTaskPositions; ++i) tasks.phi[i] = j["phi"][i], tasks.psi[i] = j["psi"][i];
+  for (std::size_t number = 0; number < cases.size(); ++number) {
+    const mechanism::Linkage& planted = cases[number].linkage;
+    const mechanism::TaskPositions& tasks = cases[number].tasks;
     const mechanism::Parameters p = mechanism::task_parameters(tasks);
     const synthesis::PlantedPreimage exact = synthesis::planted_preimage(p, planted, route, 1, false);
     mechanism::Unknowns x;
@@ -84,7 +73,7 @@ int main(int argc, char** argv) {
     const std::vector<Complex> y = mechanism::lift_unknowns(x, p);
     uneliminated.evaluate(y.data(), p.data(), f.data(), jx.data(), nullptr);
     const Conditions u = conditions(jx, m);
-    std::printf("%4d %9s %12.2e %12.2e %12.2e %12.2e\n", number, homotopy::to_string(exact.at_task.code), e.raw,
+    std::printf("%4zu %9s %12.2e %12.2e %12.2e %12.2e\n", number, homotopy::to_string(exact.at_task.code), e.raw,
                 e.rows_scaled, u.raw, u.rows_scaled);
   }
   return 0;

@@ -27,6 +27,7 @@
 #include "mechanism/synthesis_system.h"
 #include "mechanism/task_positions.h"
 #include "synthesis/generic_set.h"
+#include "support/planted_cases.h"
 #include "support/planted_preimage.h"
 #include "synthesis/route_pilot.h"
 #include "synthesis/synthesize.h"
@@ -39,36 +40,8 @@ namespace homotopy = sixbar::homotopy;
 namespace io = sixbar::io;
 using homotopy::Complex;
 
-struct Case {
-  mechanism::Linkage linkage;
-  mechanism::TaskPositions tasks;
-};
+using mechanism::joint_distance;
 
-std::vector<Case> read_cases(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot read");
-  std::vector<Case> cases;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::string where = path + ":" + std::to_string(number);
-    const nlohmann::json json = nlohmann::json::parse(line);
-    const io::LinkageJoints j = io::parse_linkage(json.at("linkage"), where + ": linkage");
-    nlohmann::json tasks = {{"phi", json.at("phi")}, {"psi", json.at("psi")}};
-    const io::TaskList list = io::parse_tasks(tasks, where);
-    Case c;
-    c.linkage = {j.C, j.D, j.F, j.G, j.H};
-    std::copy(list.phi.begin(), list.phi.end(), c.tasks.phi.begin());
-    std::copy(list.psi.begin(), list.psi.end(), c.tasks.psi.begin());
-    cases.push_back(c);
-  }
-  return cases;
-}
-
-double joint_distance(const mechanism::Linkage& a, const mechanism::Linkage& b) {
-  return std::max({std::abs(a.C - b.C), std::abs(a.D - b.D), std::abs(a.F - b.F), std::abs(a.G - b.G),
-                   std::abs(a.H - b.H)});
-}
 
 // The nearest physical solution to any physical member of the planted solution's orbit.
 double nearest_to_orbit(const synthesis::SynthesisResult& result, const mechanism::Unknowns& planted) {
@@ -139,7 +112,7 @@ int main(int argc, char** argv) {
     }
   }
   const synthesis::GenericSet set = synthesis::load_generic_set(argv[1]);
-  const std::vector<Case> cases = read_cases(argv[2]);
+  const std::vector<mechanism::PlantedCase> cases = mechanism::read_planted_cases(argv[2]);
   std::printf("set %s: %zu orbits; %zu cases, seed %llu, %d threads\n", argv[1], set.orbits(), cases.size(),
               static_cast<unsigned long long>(seed), threads);
   std::fflush(stdout);

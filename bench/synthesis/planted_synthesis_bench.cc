@@ -40,6 +40,7 @@
 #include "homotopy/tracker.h"
 #include "support/planting.h"
 #include "synthesis/generic_set.h"
+#include "support/planted_cases.h"
 #include "support/planted_preimage.h"
 #include "synthesis/route.h"
 #include "synthesis/route_pilot.h"
@@ -70,11 +71,6 @@ synthesis::GenericSet load_set(const std::string& path, int node) {
   set.representatives = file.complex_blocks[prefix + ".solutions"];
   set.status = synthesis::GenericSetStatus::kBudgetExhausted;  // a run still in progress
   return set;
-}
-
-double max_distance(const mechanism::Linkage& a, const mechanism::Linkage& b) {
-  return std::max({std::abs(a.C - b.C), std::abs(a.D - b.D), std::abs(a.F - b.F), std::abs(a.G - b.G),
-                   std::abs(a.H - b.H)});
 }
 
 // The machine's speed, to compare the seconds of runs made on other days (the machine's speed has moved by
@@ -237,7 +233,7 @@ void run_case(int c, const mechanism::PlantedTask& planted, const synthesis::Gen
   ++totals.synthesized;
   double best = 1e300, condition = 0;
   for (const auto& s : result.linkages) {
-    const double d = max_distance(s.linkage, target);
+    const double d = mechanism::joint_distance(s.linkage, target);
     if (d < best) best = d, condition = s.condition;
   }
   // 1e-8 for the refined solution; planted linkages whose refinement failed get a looser test.

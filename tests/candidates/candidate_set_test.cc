@@ -6,16 +6,12 @@
 
 #include "support/planting.h"
 #include "mechanism/symmetry.h"
+#include "support/planted_cases.h"
 
 namespace sixbar::candidates {
 namespace {
 
-double distance(const mechanism::Linkage& a, const mechanism::Linkage& b) {
-  const auto x = a.unknowns(), y = b.unknowns();
-  double d = 0;
-  for (int k = 0; k < 10; ++k) d = std::max(d, std::abs(x[k] - y[k]));
-  return d;
-}
+using mechanism::joint_distance;
 
 mechanism::Linkage swapped(const mechanism::Linkage& L) {
   return mechanism::linkage_from_unknowns(mechanism::sigma(L.unknowns()));
@@ -32,11 +28,11 @@ TEST(CandidateSet, RemovesTheRedundantSwapAndAddsTheMissingCognate) {
   EXPECT_EQ(set.linkage_solutions, 3u);
   EXPECT_EQ(set.redundant_removed, 1u);
   EXPECT_EQ(set.cognates_added, 1u);
-  EXPECT_LT(distance(set.candidates[0].linkage, L), 1e-15);
+  EXPECT_LT(joint_distance(set.candidates[0].linkage, L), 1e-15);
   EXPECT_EQ(set.candidates[0].source, CandidateSource::synthesized);
-  EXPECT_LT(distance(set.candidates[1].linkage, swapped(triple[1])), 1e-15);
+  EXPECT_LT(joint_distance(set.candidates[1].linkage, swapped(triple[1])), 1e-15);
   EXPECT_EQ(set.candidates[1].source, CandidateSource::synthesized);
-  EXPECT_LT(distance(set.candidates[2].linkage, triple[2]), 1e-12);
+  EXPECT_LT(joint_distance(set.candidates[2].linkage, triple[2]), 1e-12);
   EXPECT_EQ(set.candidates[2].source, CandidateSource::cognate);
 }
 
@@ -50,7 +46,7 @@ TEST(CandidateSet, KeepsDistinctTriplesApartInSynthesisOrder) {
   EXPECT_EQ(set.redundant_removed, 1u);
   EXPECT_EQ(set.cognates_added, 10u);
   for (std::size_t t = 0; t < 5; ++t) {
-    EXPECT_LT(distance(set.candidates[3 * t].linkage, solutions[t]), 1e-15);
+    EXPECT_LT(joint_distance(set.candidates[3 * t].linkage, solutions[t]), 1e-15);
     for (int m = 0; m < 3; ++m) EXPECT_EQ(set.candidates[3 * t + m].triple, t);
   }
 }

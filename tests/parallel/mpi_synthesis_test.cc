@@ -14,16 +14,14 @@
 #include "synthesis/generic_set.h"
 #include "support/planted_preimage.h"
 #include "synthesis/synthesize.h"
+#include "support/planted_cases.h"
 
 namespace sixbar::parallel {
 namespace {
 
 using homotopy::Complex;
 
-double distance(const mechanism::Linkage& a, const mechanism::Linkage& b) {
-  return std::max({std::abs(a.C - b.C), std::abs(a.D - b.D), std::abs(a.F - b.F), std::abs(a.G - b.G),
-                   std::abs(a.H - b.H)});
-}
+using mechanism::joint_distance;
 
 bool same_bits(const mechanism::Linkage& a, const mechanism::Linkage& b) {
   const Complex pa[] = {a.C, a.D, a.F, a.G, a.H}, pb[] = {b.C, b.D, b.F, b.G, b.H};
@@ -79,7 +77,7 @@ TEST(MpiSynthesis, PlantedTaskGivesTheThreadedCountsAndLinkages) {
   }
   const mechanism::Linkage exact_linkage = planted_path.linkage();
   double best = 1e300;
-  for (const auto& s : mixed.linkages) best = std::min(best, distance(s.linkage, exact_linkage));
+  for (const auto& s : mixed.linkages) best = std::min(best, joint_distance(s.linkage, exact_linkage));
   EXPECT_LT(best, 1e-8) << "the planted linkage is not among the " << b.physical << " physical solutions";
 }
 

@@ -1,14 +1,13 @@
 #include "support/planted_preimage.h"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 
 #include "homotopy/double_double.h"
-#include "homotopy/linear_solver.h"
 #include "homotopy/parameter_homotopy.h"
 #include "homotopy/solve.h"
 #include "homotopy/tracker.h"
+#include "mechanism/newton.h"
 #include "synthesis/synthesize.h"
 #include "synthesis/route.h"
 #include "synthesis/tracking_space.h"
@@ -16,32 +15,20 @@
 namespace sixbar::synthesis {
 namespace {
 
-// Newton in double-double on H(., t) from x, until the update stops shrinking or is below 1e-24 of |x|:
-// the root of the task as written, which for a linkage planted in double can be 1e-4 to 1e-2 away at
-// condition 1e13 to 1e15, beyond the few iterations of Tracker::refine (the hard-conditioned cases 8 and
-// 37 of bench/synthesis/cases/hard-conditioned-40.jsonl: 1.8e-4 and 6.3e-5). x itself where Newton fails.
-std::vector<Complex> root_near(const homotopy::Homotopy& h, const Complex* x, Complex t) {
-  const int n = h.num_variables();
-  std::vector<homotopy::ComplexDD> v(x, x + n), f(n), jx(static_cast<std::size_t>(n) * n);
-  homotopy::DenseLU<homotopy::ComplexDD> lu(n);
-  double previous = std::numeric_limits<double>::infinity();
-  for (int iteration = 0; iteration < 30; ++iteration) {
-    h.evaluate(v.data(), homotopy::ComplexDD(t), f.data(), jx.data(), nullptr);
-    if (!lu.factor(jx.data())) return {x, x + n};
-    for (auto& z : f) z = -z;
-    lu.solve(f.data());
-    double update = 0, scale = 1;
-    for (int i = 0; i < n; ++i) {
-      v[i] += f[i];
-      update = std::max(update, std::abs(homotopy::to_double(f[i])));
-      scale = std::max(scale, std::abs(homotopy::to_double(v[i])));
-    }
-    if (!std::isfinite(update)) return {x, x + n};
-    if (update < 1e-24 * scale || (iteration > 3 && update > 0.5 * previous)) break;
-    previous = update;
-  }
-  std::vector<Complex> out(n);
-  for (int i = 0; i < n; ++i) out[i] = homotopy::to_double(v[i]);
+// The root of the task as written near the planted unknowns x, by Newton in double-double on the system at
+// the task's parameters p: for a linkage planted in double it can be 1e-4 to 1e-2 away at condition 1e13
+// to 1e15, beyond the few iterations of Tracker::refine (the hard-conditioned cases 8 and 37 of
+// bench/synthesis/cases/hard-conditioned-40.jsonl: 1.8e-4 and 6.3e-5). x itself where Newton fails.
+std::vector<Complex> root_near(const homotopy::System& system, const std::vector<Complex>& p,
+                               const mechanism::Unknowns& x) {
+  std::vector<homotopy::ComplexDD> v(x.begin(), x.end()), p_dd(p.begin(), p.end());
+  mechanism::NewtonOptions options;
+  options.max_iterations = 30;
+  options.step_tolerance = 1e-28;
+  if (mechanism::newton_refine(system, p_dd.data(), v.data(), options).code != mechanism::NewtonCode::converged)
+    return {x.begin(), x.end()};
+  std::vector<Complex> out(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) out[i] = homotopy::to_double(v[i]);
   return out;
 }
 
@@ -65,7 +52,7 @@ PlantedPreimage planted_preimage(const mechanism::Parameters& task, const mechan
   homotopy::Tracker refine(back.front(), kPreimageTracker);
   const mechanism::Unknowns x = planted.unknowns();
   PlantedPreimage out;
-  out.at_task = refine.refine(root_near(back.front(), x.data(), 1.0).data(), 1.0);
+  out.at_task = refine.refine(root_near(space.system(), route.final_stretch.to, x).data(), 1.0);
   if (!track_preimage) return out;
   std::vector<Complex> at = out.at_task.x;
   for (const auto& leg : back) {

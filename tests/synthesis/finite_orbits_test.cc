@@ -14,16 +14,14 @@
 #include "support/planted_preimage.h"
 #include "synthesis/start_pair.h"
 #include "test_support.h"
+#include "support/planted_cases.h"
 
 namespace sixbar::synthesis {
 namespace {
 
 using homotopy::Complex;
 
-double distance(const mechanism::Linkage& a, const mechanism::Linkage& b) {
-  return std::max({std::abs(a.C - b.C), std::abs(a.D - b.D), std::abs(a.F - b.F), std::abs(a.G - b.G),
-                   std::abs(a.H - b.H)});
-}
+using mechanism::joint_distance;
 
 TEST(FiniteOrbits, KeepsPhysicalSolutionsOfCondition1e14To1e15InEveryMemberOfTheirOrbit) {
   GenericSet generic;  // the route's parameters only
@@ -31,7 +29,7 @@ TEST(FiniteOrbits, KeepsPhysicalSolutionsOfCondition1e14To1e15InEveryMemberOfThe
   const SynthesisOptions options;
   const mechanism::SynthesisSystem system;
   for (const int number : {23, 30, 35}) {
-    const testing::HardCase c = testing::hard_case(number);
+    const mechanism::PlantedCase c = testing::hard_case(number);
     const mechanism::Parameters task = mechanism::task_parameters(c.tasks);
     const PlantedPreimage planted = planted_preimage(task, c.linkage, generic, 1, false);
     // The task's exact solution: nonsingular (Newton converges in double-double) at condition > 1e14.
@@ -54,7 +52,7 @@ TEST(FiniteOrbits, KeepsPhysicalSolutionsOfCondition1e14To1e15InEveryMemberOfThe
       SynthesisResult result;
       orbits.move_into(result);
       double nearest = 1e300;
-      for (const PhysicalSolution& s : result.linkages) nearest = std::min(nearest, distance(s.linkage, exact));
+      for (const PhysicalSolution& s : result.linkages) nearest = std::min(nearest, joint_distance(s.linkage, exact));
       EXPECT_LT(nearest, 1e-9) << "case " << number << ", stored through member " << member;
       ++member;
     }

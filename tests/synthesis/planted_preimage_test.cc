@@ -12,14 +12,12 @@
 #include "synthesis/start_pair.h"
 #include "synthesis/synthesize.h"
 #include "test_support.h"
+#include "support/planted_cases.h"
 
 namespace sixbar::synthesis {
 namespace {
 
-double distance(const mechanism::Linkage& a, const mechanism::Linkage& b) {
-  return std::max({std::abs(a.C - b.C), std::abs(a.D - b.D), std::abs(a.F - b.F), std::abs(a.G - b.G),
-                   std::abs(a.H - b.H)});
-}
+using mechanism::joint_distance;
 
 TEST(PlantedPreimage, SynthesisFromThePreimageReturnsThePlantedLinkage) {
   GenericSet generic;  // the parameters of a generic set (sixbar generic --seed 7), no orbits
@@ -37,7 +35,7 @@ TEST(PlantedPreimage, SynthesisFromThePreimageReturnsThePlantedLinkage) {
   // At the task: a solution of the rounded task near the planted linkage; at the generic parameters: a
   // solution there, and not a physical one.
   EXPECT_GT(p.at_task.condition, 1e3);
-  EXPECT_LT(distance(p.linkage(), planted->linkage), 1e-3);
+  EXPECT_LT(joint_distance(p.linkage(), planted->linkage), 1e-3);
   mechanism::Unknowns at_task, pre;
   std::copy(p.at_task.x.begin(), p.at_task.x.end(), at_task.begin());
   std::copy(p.preimage.x.begin(), p.preimage.x.end(), pre.begin());
@@ -60,7 +58,7 @@ TEST(PlantedPreimage, SynthesisFromThePreimageReturnsThePlantedLinkage) {
   const SynthesisResult result = synthesize(task, one, options);
   EXPECT_EQ(result.summary.paths, 1u);
   double best = 1e300;
-  for (const auto& s : result.linkages) best = std::min(best, distance(s.linkage, p.linkage()));
+  for (const auto& s : result.linkages) best = std::min(best, joint_distance(s.linkage, p.linkage()));
   EXPECT_LT(best, 1e-8) << result.summary.physical << " physical solutions";
   EXPECT_EQ(result.summary.duplicate_paths, 0u);
 
@@ -104,11 +102,11 @@ TEST(PlantedPreimage, ReachesTheRootOfTheTaskAsWrittenWhereItIsFarFromThePlanted
   GenericSet generic;
   generic.parameters = random_start_pair(7).parameters;
   for (const int number : {8, 37}) {
-    const testing::HardCase c = testing::hard_case(number);
+    const mechanism::PlantedCase c = testing::hard_case(number);
     const PlantedPreimage p = planted_preimage(mechanism::task_parameters(c.tasks), c.linkage, generic, 1, false);
     ASSERT_TRUE(homotopy::is_success(p.at_task.code)) << "case " << number;
     EXPECT_GT(p.at_task.condition, 1e12) << "case " << number;
-    const double moved = distance(p.linkage(), c.linkage);
+    const double moved = joint_distance(p.linkage(), c.linkage);
     EXPECT_GT(moved, 1e-5) << "case " << number;
     EXPECT_LT(moved, 1e-3) << "case " << number;
   }

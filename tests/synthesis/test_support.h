@@ -4,13 +4,10 @@
 // mechanism::Parameters.
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "mechanism/task_positions.h"
+#include "support/planted_cases.h"
 
 #include "synthesis/generic_set.h"
 #include "support/planted_preimage.h"
@@ -36,20 +33,10 @@ inline GenericSet small_task_space_set(std::size_t orbits) {
 
 // Case `number` (from 0) of the bench's badly conditioned planted cases
 // (bench/synthesis/cases/hard-conditioned-40.jsonl, written by bench/synthesis/hard_cases).
-struct HardCase {
-  mechanism::Linkage linkage;
-  mechanism::TaskPositions tasks;
-};
-inline HardCase hard_case(int number) {
-  std::ifstream in(std::string(SIXBAR_SOURCE_DIR) + "/bench/synthesis/cases/hard-conditioned-40.jsonl");
-  std::string line;
-  for (int k = 0; k <= number; ++k) std::getline(in, line);
-  const nlohmann::json j = nlohmann::json::parse(line);
-  auto joint = [&](const char* name) { return Complex(j["linkage"][name][0], j["linkage"][name][1]); };
-  HardCase c;
-  c.linkage = {joint("C"), joint("D"), joint("F"), joint("G"), joint("H")};
-  for (int i = 0; i < mechanism::kTaskPositions; ++i) c.tasks.phi[i] = j["phi"][i], c.tasks.psi[i] = j["psi"][i];
-  return c;
+inline mechanism::PlantedCase hard_case(int number) {
+  return mechanism::read_planted_cases(std::string(SIXBAR_SOURCE_DIR) +
+                                       "/bench/synthesis/cases/hard-conditioned-40.jsonl")
+      .at(static_cast<std::size_t>(number));
 }
 
 inline mechanism::Parameters as_parameters(const std::vector<Complex>& p) {
@@ -68,11 +55,7 @@ inline GenericSet with_preimage(const GenericSet& set, const PlantedPreimage& pa
 // The distance (max over the five joints) from `linkage` to the nearest physical solution synthesized.
 inline double nearest_linkage(const SynthesisResult& result, const mechanism::Linkage& linkage) {
   double best = 1e300;
-  for (const auto& s : result.linkages) {
-    const auto& l = s.linkage;
-    best = std::min(best, std::max({std::abs(l.C - linkage.C), std::abs(l.D - linkage.D), std::abs(l.F - linkage.F),
-                                    std::abs(l.G - linkage.G), std::abs(l.H - linkage.H)}));
-  }
+  for (const auto& s : result.linkages) best = std::min(best, mechanism::joint_distance(s.linkage, linkage));
   return best;
 }
 
