@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <limits>
 
 #include "concurrency/thread_count.h"
 #include "homotopy/set_file.h"
@@ -203,42 +204,58 @@ OrbitExpander::OrbitExpander(const std::vector<Complex>& parameters)
   std::copy(parameters.begin(), parameters.end(), p_.begin());
 }
 
+double OrbitExpander::residual_of(const Complex* x) const {
+  mechanism::Unknowns u;
+  std::copy(x, x + kNumUnknowns, u.begin());
+  return mechanism::relative_residual(u, p_);
+}
+
+bool OrbitExpander::newton_double_double(const Complex* x, Complex* refined) const {
+  mechanism::NewtonOptions dd_newton;
+  dd_newton.step_tolerance = 1e-28;
+  dd_newton.max_iterations = 8;
+  homotopy::ComplexDD x_dd[kNumUnknowns];
+  for (int j = 0; j < kNumUnknowns; ++j) x_dd[j] = homotopy::ComplexDD(x[j]);
+  if (mechanism::newton_refine(system_, p_dd_.data(), x_dd, dd_newton).code != mechanism::NewtonCode::converged)
+    return false;
+  for (int j = 0; j < kNumUnknowns; ++j) refined[j] = homotopy::to_double(x_dd[j]);
+  return true;
+}
+
+bool OrbitExpander::rounding_limited(const Complex* x) const {
+  Complex refined[kNumUnknowns];
+  if (!newton_double_double(x, refined)) return false;
+  double distance = 0, scale = 1;
+  for (int k = 0; k < kNumUnknowns; ++k) {
+    distance = std::max(distance, std::abs(refined[k] - x[k]));
+    scale = std::max(scale, std::abs(x[k]));
+  }
+  return distance <= 4 * std::numeric_limits<double>::epsilon() * scale;
+}
+
 int OrbitExpander::expand(const Complex* representative, Complex* out, double* residuals) const {
-  auto residual_of = [&](const Complex* x) {
-    mechanism::Unknowns u;
-    std::copy(x, x + kNumUnknowns, u.begin());
-    return mechanism::relative_residual(u, p_);
-  };
   if (!group_.orbit(representative, out)) {
     std::copy(representative, representative + kNumUnknowns, out);
     if (residuals) residuals[0] = residual_of(out);
     return 1;
   }
   // Only the images of a representative that solves the system are refined: Newton would carry the
-  // images of a wrong point onto true solutions and hide it from an orbit-by-orbit comparison.
+  // images of a wrong point onto true solutions and hide it from an orbit-by-orbit comparison. A
+  // representative above the limit that is an exact solution rounded to double solves it.
   const double own = residual_of(representative);
   if (residuals) residuals[0] = own;
-  if (!(own <= kRepresentativeResidual)) {
+  if (!(own <= kRepresentativeResidual) && !(std::isfinite(own) && rounding_limited(representative))) {
     if (residuals)
       for (int k = 1; k < kOrbitSize; ++k) residuals[k] = residual_of(out + kNumUnknowns * k);
     return kOrbitSize;
   }
-  mechanism::NewtonOptions dd_newton;
-  dd_newton.step_tolerance = 1e-28;
-  dd_newton.max_iterations = 8;
-  homotopy::ComplexDD x_dd[kNumUnknowns];
+  Complex refined[kNumUnknowns];
   for (int k = 1; k < kOrbitSize; ++k) {
     Complex* x = out + kNumUnknowns * k;
     const double before = residual_of(x);
     if (residuals) residuals[k] = before;
-    if (!(before > kImageResidual)) continue;
-    // Newton in double-double, kept where it converged to a smaller residual.
-    for (int j = 0; j < kNumUnknowns; ++j) x_dd[j] = homotopy::ComplexDD(x[j]);
-    if (mechanism::newton_refine(system_, p_dd_.data(), x_dd, dd_newton).code != mechanism::NewtonCode::converged)
-      continue;
-    Complex refined[kNumUnknowns];
-    for (int j = 0; j < kNumUnknowns; ++j) refined[j] = homotopy::to_double(x_dd[j]);
-    const double after = residual_of(refined);
+    if (!(before > kImageResidual) || !newton_double_double(x, refined)) continue;
+    const double after = residual_of(refined);  // kept where Newton lowered it
     if (after < before) {
       std::copy(refined, refined + kNumUnknowns, x);
       if (residuals) residuals[k] = after;

@@ -92,8 +92,8 @@ GenericSet generic_set_from_file(const homotopy::SetFile& file, const std::strin
 // The orbit of a representative at the set's parameters, as sixbar stores and exports it: the group
 // images (mechanism::StephensonGroupAction order), those whose relative residual exceeds 1e-10 refined by
 // Newton in double-double (the rational maps lose accuracy at badly conditioned representatives: up to
-// 8e-6 on the complete set), provided the representative's own is at most 1e-6 (the images of a wrong
-// point are left wrong). The representative itself is copied as it is. Thread-safe.
+// 8e-6 on the complete set), provided the representative's own is at most 1e-6 or it is rounding-limited
+// (the images of a wrong point are left wrong). The representative itself is copied as it is. Thread-safe.
 class OrbitExpander {
  public:
   explicit OrbitExpander(const std::vector<Complex>& parameters);
@@ -101,8 +101,15 @@ class OrbitExpander {
   // the representative alone and 1. With `residuals` (6 values), also each member's relative residual
   // (mechanism::relative_residual) as written.
   int expand(const Complex* representative, Complex* out, double* residuals = nullptr) const;
+  // True when Newton in double-double from x converges and moves no coordinate beyond four units in the
+  // last place (of max(1, |x|)): x is an exact solution rounded to double, whatever its residual (where
+  // the terms of E_j cancel, that rounding alone leaves relative residuals up to 1e-5).
+  bool rounding_limited(const Complex* x) const;
 
  private:
+  double residual_of(const Complex* x) const;
+  // Newton in double-double from x (8 iterations at most); true when it converged, its point in refined.
+  bool newton_double_double(const Complex* x, Complex* refined) const;
   mechanism::SynthesisSystem system_;
   mechanism::StephensonGroupAction group_;
   mechanism::Parameters p_;

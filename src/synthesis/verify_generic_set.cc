@@ -94,26 +94,6 @@ std::vector<std::size_t> unmatched_orbits(const GenericSet& queried, const homot
   return out;
 }
 
-// A point whose residual is limited by its rounding to double alone: Newton in double-double from it
-// converges and returns it unchanged up to rounding. Where the terms of E_j cancel (N itself a small
-// difference of large terms), the rounding of a solution to double leaves relative residuals up to 1e-5,
-// whatever the precision E_j is evaluated in (measured on the task-space set: 3 of 253,637 orbits).
-bool is_rounded_solution(const mechanism::SynthesisSystem& system, const std::vector<homotopy::ComplexDD>& p,
-                         const Complex* x) {
-  homotopy::ComplexDD x_dd[kN];
-  for (int k = 0; k < kN; ++k) x_dd[k] = homotopy::ComplexDD(x[k]);
-  mechanism::NewtonOptions newton;
-  newton.step_tolerance = 1e-28;
-  newton.max_iterations = 8;
-  if (mechanism::newton_refine(system, p.data(), x_dd, newton).code != mechanism::NewtonCode::converged) return false;
-  double distance = 0, scale = 1;
-  for (int k = 0; k < kN; ++k) {
-    distance = std::max(distance, std::abs(homotopy::to_double(x_dd[k]) - x[k]));
-    scale = std::max(scale, std::abs(x[k]));
-  }
-  return distance <= 4 * std::numeric_limits<double>::epsilon() * scale;
-}
-
 }  // namespace
 
 std::vector<std::string> GenericSetVerification::failures() const {
@@ -147,7 +127,7 @@ GenericSetVerification verify_generic_set(const GenericSet& set, const VerifyOpt
       double r = residuals[m];
       if (!std::isfinite(r)) r = std::numeric_limits<double>::infinity();
       if (!(r <= options.residual_tolerance)) {
-        if (std::isfinite(r) && is_rounded_solution(system, p_dd, x.data()))
+        if (std::isfinite(r) && expander.rounding_limited(x.data()))
           ++v.residuals_rounding_limited;
         else
           ++v.residuals_above_tolerance;

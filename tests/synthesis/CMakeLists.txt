@@ -1,7 +1,7 @@
 # Tests of src/synthesis (start pairs, the generic set and its file, synthesis from planted linkages).
 sixbar_test(synthesis_test
   SOURCES synthesis_test.cc tracker_presets_test.cc
-  DEPS sixbar_synthesis sixbar_test_support)
+  DEPS sixbar_synthesis sixbar_test_support nlohmann_json::nlohmann_json)
 sixbar_test(planted_preimage_test
   SOURCES planted_preimage_test.cc
   DEPS sixbar_synthesis sixbar_test_support nlohmann_json::nlohmann_json)

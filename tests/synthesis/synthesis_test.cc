@@ -4,6 +4,7 @@
 #include <random>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "homotopy/solution_store.h"
 #include "io/input_error.h"
@@ -14,6 +15,7 @@
 #include "support/planted_preimage.h"
 #include "synthesis/start_pair.h"
 #include "synthesis/synthesize.h"
+#include "synthesis/verify_generic_set.h"
 #include "test_support.h"
 
 namespace sixbar::synthesis {
@@ -82,6 +84,46 @@ TEST(GenericSet, OrbitExpanderRefinesInaccurateImagesOnly) {
       }
     }
   }
+}
+
+// A representative above expand()'s 1e-6 that is an exact solution rounded to double (a stored orbit of a
+// 2-thread task-space set, tests/data/rounding-limited-orbit.json): its images are refined like any other,
+// and the set passes verify's residual check. Unrefined, two images stay at 3.4e-6 and fail it.
+TEST(GenericSet, ImagesOfARoundingLimitedRepresentativeAreRefined) {
+  std::ifstream in(std::string(SIXBAR_SOURCE_DIR) + "/tests/data/rounding-limited-orbit.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  auto complexes = [](const nlohmann::json& rows) {
+    std::vector<Complex> out;
+    for (const auto& v : rows) out.emplace_back(v[0].get<double>(), v[1].get<double>());
+    return out;
+  };
+  GenericSet set;
+  set.parameters = complexes(j["parameters"]);
+  set.representatives = complexes(j["representative"]);
+  set.task_space = true;
+  const auto p = as_parameters(set.parameters);
+  const OrbitExpander expander(set.parameters);
+  ASSERT_GT(mechanism::relative_residual(as_unknowns(set.representatives.data()), p), 1e-6);
+  EXPECT_TRUE(expander.rounding_limited(set.representatives.data()));
+
+  const mechanism::StephensonGroupAction group;
+  std::vector<Complex> raw(60), members(60);
+  ASSERT_TRUE(group.orbit(set.representatives.data(), raw.data()));
+  ASSERT_EQ(expander.expand(set.representatives.data(), members.data()), 6);
+  int raw_above = 0;
+  for (int k = 1; k < 6; ++k) {
+    raw_above += mechanism::relative_residual(as_unknowns(&raw[10 * k]), p) > 1e-6;
+    const double r = mechanism::relative_residual(as_unknowns(&members[10 * k]), p);
+    EXPECT_TRUE(r <= 1e-6 || expander.rounding_limited(&members[10 * k])) << "member " << k << ": " << r;
+  }
+  EXPECT_GT(raw_above, 0);  // the case needs the refinement
+  VerifyOptions verify;
+  verify.conditions = false;
+  EXPECT_EQ(verify_generic_set(set, verify).residuals_above_tolerance, 0u);
+  // A wrong point is no rounded solution.
+  std::vector<Complex> wrong = set.representatives;
+  wrong[2] *= 1.0 + 1e-9;
+  EXPECT_FALSE(expander.rounding_limited(wrong.data()));
 }
 
 TEST(GenericSet, FileRoundTripAndExport) {
