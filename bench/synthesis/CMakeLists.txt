@@ -5,7 +5,7 @@ sixbar_configure_target(monodromy_path_bench)
 
 # Synthesis from a generic set on planted tasks: path counts, seconds and planted linkages found per case.
 add_executable(planted_synthesis_bench planted_synthesis_bench.cc)
-target_link_libraries(planted_synthesis_bench PRIVATE sixbar_synthesis sixbar_mechanism sixbar_homotopy sixbar_test_support)
+target_link_libraries(planted_synthesis_bench PRIVATE sixbar_synthesis sixbar_mechanism sixbar_homotopy sixbar_test_support sixbar_io)
 sixbar_configure_target(planted_synthesis_bench)
 
 # Synthesis of planted cases read from a file (any planting), with misses followed back to their paths.

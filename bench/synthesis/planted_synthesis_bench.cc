@@ -4,7 +4,7 @@
 //
 // Usage: planted_synthesis_bench SET [--cases N] [--seed S] [--threads T] [--lanes L] [--orbits K] [--node K]
 //                                [--only C] [--max-condition X] [--with-preimage] [--keep-singular]
-//                                [--check-stall] [--progress] [--route-candidates K]
+//                                [--check-stall] [--progress] [--route-candidates K] [--tasks-out DIR]
 // SET is a generic set (`sixbar generic`) or a monodromy checkpoint (its largest node, or --node K).
 // --orbits K uses the set's first K orbits only. --with-preimage adds the planted linkage's own preimage
 // at the generic parameters to the set (as tests/synthesis does), so that a miss means a lost path, not
@@ -18,6 +18,8 @@
 // --keep-singular keeps it instead. --check-stall synthesizes each case once more without the final
 // trackers' stall test (TrackerOptions::divergence.stall_ratio) and prints the finite and physical solutions it
 // then finds: more of them would be endpoints the stall test took for paths to infinity.
+// --tasks-out DIR writes each synthesized case's task positions as DIR/case-C.json (`sixbar synthesize`'s
+// input) and its planted linkage as DIR/case-C-linkage.json, to repeat a case outside the bench.
 // --route-candidates K sets SynthesisOptions::route_candidates (1: each case's own gamma, no pilot); the
 // pilot runs before the planted preimage is tracked, along the route it chose, and its seconds count.
 // Before the cases and after them a machine reference is printed (reference_milliseconds): a fixed piece of
@@ -27,6 +29,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <optional>
 #include <random>
@@ -38,6 +41,7 @@
 #include "homotopy/set_file.h"
 #include "homotopy/solve.h"
 #include "homotopy/tracker.h"
+#include "io/linkage_file.h"
 #include "support/planting.h"
 #include "synthesis/generic_set.h"
 #include "support/planted_cases.h"
@@ -53,6 +57,7 @@ using sixbar::homotopy::Complex;
 namespace synthesis = sixbar::synthesis;
 namespace mechanism = sixbar::mechanism;
 namespace homotopy = sixbar::homotopy;
+namespace io = sixbar::io;
 
 synthesis::GenericSet load_set(const std::string& path, int node) {
   homotopy::SetFile file = homotopy::read_set_file(path);
@@ -102,7 +107,7 @@ double reference_milliseconds(const synthesis::GenericSet& set) {
 }
 
 struct Args {
-  std::string set_path;
+  std::string set_path, tasks_out;
   int cases = 20, threads = 2, lanes = 4, node = -1, only = -1;
   int route_candidates = synthesis::SynthesisOptions().route_candidates;
   double max_condition = 0;
@@ -133,6 +138,7 @@ bool parse(int argc, char** argv, Args& a) {
     else if (!std::strcmp(argv[i], "--progress")) a.progress = true;
     else if (!std::strcmp(argv[i], "--no-lockstep")) a.lockstep = false;
     else if (!std::strcmp(argv[i], "--route-candidates")) a.route_candidates = std::stoi(next());
+    else if (!std::strcmp(argv[i], "--tasks-out")) a.tasks_out = next();
     else {
       std::fprintf(stderr, "unknown argument %s\n", argv[i]);
       return false;
@@ -155,6 +161,16 @@ std::optional<mechanism::PlantedTask> draw_case(std::mt19937_64& rng, int c, con
     planted = mechanism::plant_task(rng);
   }
   return planted;
+}
+
+void write_case(const std::filesystem::path& dir, int c, const mechanism::PlantedTask& planted) {
+  std::filesystem::create_directories(dir);
+  const io::TaskList tasks{{planted.tasks.phi.begin(), planted.tasks.phi.end()},
+                           {planted.tasks.psi.begin(), planted.tasks.psi.end()}};
+  const std::string stem = "case-" + std::to_string(c);
+  io::save_tasks_file(dir / (stem + ".json"), tasks);
+  const mechanism::Linkage& l = planted.linkage;
+  io::save_linkage_file(dir / (stem + "-linkage.json"), io::LinkageJoints{l.C, l.D, l.F, l.G, l.H});
 }
 
 struct Totals {
@@ -273,7 +289,7 @@ int main(int argc, char** argv) {
   if (argc < 2 || !parse(argc, argv, a)) {
     std::fprintf(stderr, "usage: %s SET [--cases N] [--seed S] [--threads T] [--lanes L] [--orbits K] [--node K] "
                          "[--only C] [--max-condition X] [--with-preimage] [--keep-singular] [--check-stall] "
-                         "[--progress] [--route-candidates K] [--no-lockstep]\n",
+                         "[--progress] [--route-candidates K] [--no-lockstep] [--tasks-out DIR]\n",
                  argv[0]);
     return 2;
   }
@@ -300,6 +316,7 @@ int main(int argc, char** argv) {
     for (double k : singular_conditions)
       std::printf("%4d  planted linkage singular at its task (condition %.1e): redrawn\n", c, k);
     totals.redrawn += static_cast<int>(singular_conditions.size());
+    if (!a.tasks_out.empty()) write_case(a.tasks_out, c, *planted);
     run_case(c, *planted, generic, a, totals);
   }
   print_totals(totals, a);
