@@ -199,10 +199,11 @@ void print_case(int c, const synthesis::SynthesisResult& result, bool hit, doubl
               s.duplicate_paths, s.double_double, s.seconds, static_cast<double>(s.paths) / s.seconds,
               hit ? "found" : "MISSED", condition);
   std::printf("     pilot %.1f s (candidate %d), first %.1f s (%.1f steps a path, %zu retracked, %zu through a cognate, %zu still colliding), final %.1f s (%.1f steps a path, %zu careful in %.1f s, %zu retried in %.1f s, "
-              "%zu jump-retracked in %.1f s, %zu rescued by a cognate in %.1f s)\n",
+              "%zu jump-retracked in %.1f s, %zu rescued by a cognate in %.1f s, %zu of %zu lost retracked in %.1f s)\n",
               s.seconds_pilot, s.route_candidate, s.seconds_first, static_cast<double>(s.steps_first) / static_cast<double>(s.paths), s.first_retracked, s.first_through_cognates, s.first_colliding, s.seconds_final,
               static_cast<double>(s.steps_final) / static_cast<double>(s.paths), s.final_careful, s.seconds_final_careful,
-              s.final_retried, s.seconds_final_retries, s.jump_retracked, s.seconds_final_jumps, s.cognate_rescued, s.seconds_final_cognates);
+              s.final_retried, s.seconds_final_retries, s.jump_retracked, s.seconds_final_jumps, s.cognate_rescued, s.seconds_final_cognates,
+              s.lost_rescued, s.lost_retracked, s.seconds_final_lost);
   for (const auto& d : result.duplicates)
     std::printf("     duplicate: path %zu on the point of path %zu, distance %.1e, condition %.1e\n", d.path,
                 d.other_path, d.distance, d.condition);

@@ -19,6 +19,8 @@ void write_synthesis_summary(const std::filesystem::path& path, const SynthesisS
                         {"jump_members_tracked", s.jump_members_tracked},
                         {"jumps_found_through_members", s.jumps_found_through_members},
                         {"cognate_rescued", s.cognate_rescued},
+                        {"lost_retracked", s.lost_retracked},
+                        {"lost_rescued", s.lost_rescued},
                         {"first_retracked", s.first_retracked},
                         {"first_colliding", s.first_colliding},
                         {"first_through_cognates", s.first_through_cognates},

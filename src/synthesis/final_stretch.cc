@@ -135,11 +135,39 @@ CognatePass cognate_pass(const FinalStretchInput& in, const homotopy::TrackerOpt
     if (homotopy::is_success(rescue.endpoints[u].code)) {
       orbits.accept(rescue.endpoints[u], unresolved[u].stopped.path);
     } else {
-      count(in, unresolved[u].stopped.result, unresolved[u].how, out.lost);
+      out.unresolved.push_back(unresolved[u]);
     }
   }
   out.rescued = rescue.rescued;
   out.cost = {rescue.seconds, rescue.steps, rescue.double_double};
+  return out;
+}
+
+LostRetrack lost_retrack(const FinalStretchInput& in, const homotopy::TrackerOptions& tracker,
+                         const std::vector<Unresolved>& unresolved, FiniteOrbits& orbits) {
+  LostRetrack out;
+  std::vector<std::size_t> paths;
+  std::vector<const Unresolved*> retracked;
+  for (const Unresolved& u : unresolved) {
+    if (u.how == Stopped::diverged) {
+      count(in, u.stopped.result, u.how, out.lost);
+      continue;
+    }
+    paths.push_back(u.stopped.path);
+    retracked.push_back(&u);
+  }
+  const homotopy::SolveSummary s = homotopy::track_paths(
+      in.homotopy, paths.size(), from_middle(in, paths), with_tracker(in.solve, tracker, false),
+      [&](const homotopy::Endpoint& e) {
+        if (e.result.code == PathCode::success && orbits.store(e.result, paths[e.path]).inserted) {
+          ++out.rescued;
+          return;
+        }
+        const Unresolved& u = *retracked[e.path];
+        count(in, u.stopped.result, u.how, out.lost);
+      });
+  out.retracked = paths.size();
+  out.cost = PassCost::of(s);
   return out;
 }
 

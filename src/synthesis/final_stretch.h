@@ -4,7 +4,8 @@
 // as a sequence of passes, each with its own tracker and each handing on the paths it did not end finite:
 // from a task-space set a quick pass first; the careful pass; the paths that stopped short, once more
 // from where they stopped with the double-double pass; the paths still unresolved, in the cognates of
-// their orbits (synthesis/cognate_rescue.h); both paths of every duplicate, with tighter steps.
+// their orbits (synthesis/cognate_rescue.h); those that stopped near the task, once more with tighter
+// steps; both paths of every duplicate, with tighter steps.
 #include <cstddef>
 #include <vector>
 
@@ -86,13 +87,28 @@ RetryPass retry_pass(const FinalStretchInput& in, const homotopy::TrackerOptions
 struct CognatePass {
   PassCost cost;
   std::size_t rescued = 0;  // SynthesisSummary::cognate_rescued
-  LostPaths lost;
+  std::vector<Unresolved> unresolved;  // as they were handed in (no cognate ended finite)
 };
 // The unresolved paths in the cognates of their orbits: refined with `at_task` where they ended at the
 // task, tracked from the middle point with `from_middle` otherwise.
 CognatePass cognate_pass(const FinalStretchInput& in, const homotopy::TrackerOptions& at_task,
                          const homotopy::TrackerOptions& from_middle, std::vector<Unresolved> unresolved,
                          FiniteOrbits& orbits);
+
+struct LostRetrack {
+  PassCost cost;
+  std::size_t retracked = 0, rescued = 0;  // SynthesisSummary::lost_retracked, lost_rescued
+  LostPaths lost;                          // what the paths it did not rescue are counted as
+};
+// The paths still unresolved after the cognates that did not diverge (singular, or stopped short of the
+// task), once more from the middle point with `tracker`, the jump pass's conservative steps: the careful
+// steps of the passes before can follow a neighbouring path into a nearly singular point in every member
+// of an orbit alike (planted case 17 from a set whose base point had the Q_j of equally spaced positions:
+// all six members of one physical orbit's path stopped at t ~ 1e-7, 6 to 19 away from it; with
+// conservative steps each reached its solution, condition 6.5e11 to 6.4e12). An endpoint new to the store
+// rescues its path; the rest, and the diverged paths, are counted lost as they ended before.
+LostRetrack lost_retrack(const FinalStretchInput& in, const homotopy::TrackerOptions& tracker,
+                         const std::vector<Unresolved>& unresolved, FiniteOrbits& orbits);
 
 struct JumpPass {
   PassCost cost;

@@ -22,6 +22,7 @@ struct FinalPasses {
   CarefulPass careful;
   RetryPass retry;
   CognatePass cognates;
+  LostRetrack lost;
   JumpPass jumps;
   std::size_t retried = 0;  // paths the retry pass took, from the quick and the careful pass
 };
@@ -55,7 +56,9 @@ FinalPasses track_final_stretch(const FinalStretchInput& in, const SynthesisOpti
   std::vector<Unresolved> unresolved = std::move(p.careful.unresolved);
   unresolved.insert(unresolved.end(), p.retry.unresolved.begin(), p.retry.unresolved.end());
   p.cognates = cognate_pass(in, retry, cognate_tracker(final_tracker, task_space), std::move(unresolved), orbits);
-  p.jumps = jump_pass(in, task_space ? options.task_space_jump_tracker : options.jump_tracker, orbits);
+  const homotopy::TrackerOptions& jump_tracker = task_space ? options.task_space_jump_tracker : options.jump_tracker;
+  p.lost = lost_retrack(in, lost_tracker(jump_tracker), p.cognates.unresolved, orbits);
+  p.jumps = jump_pass(in, jump_tracker, orbits);
   return p;
 }
 
@@ -66,7 +69,7 @@ void summarize(const FirstStretch& first, const FinalPasses& p, bool task_space,
   s.seconds_first = first.cost.seconds;
   s.steps_first = first.cost.steps;
   PassCost final_cost = p.quick.cost;
-  for (const PassCost& c : {p.careful.cost, p.retry.cost, p.cognates.cost, p.jumps.cost}) final_cost += c;
+  for (const PassCost& c : {p.careful.cost, p.retry.cost, p.cognates.cost, p.lost.cost, p.jumps.cost}) final_cost += c;
   s.seconds_final = final_cost.seconds;
   s.steps_final = final_cost.steps;
   s.double_double = first.cost.double_double + final_cost.double_double;
@@ -76,6 +79,9 @@ void summarize(const FirstStretch& first, const FinalPasses& p, bool task_space,
   s.seconds_final_retries = p.retry.cost.seconds;
   s.seconds_final_cognates = p.cognates.cost.seconds;
   s.seconds_final_jumps = p.jumps.cost.seconds;
+  s.seconds_final_lost = p.lost.cost.seconds;
+  s.lost_retracked = p.lost.retracked;
+  s.lost_rescued = p.lost.rescued;
   s.cognate_rescued = p.cognates.rescued;
   s.jump_retracked = p.jumps.retracked;
   s.duplicate_paths = p.jumps.duplicate_paths;
@@ -83,7 +89,7 @@ void summarize(const FirstStretch& first, const FinalPasses& p, bool task_space,
   s.jump_members_tracked = p.jumps.members_tracked;
   s.jumps_found_through_members = p.jumps.found_through_members;
   LostPaths lost = first.lost;
-  for (const LostPaths& l : {p.careful.lost, p.retry.lost, p.cognates.lost}) lost += l;
+  for (const LostPaths& l : {p.careful.lost, p.retry.lost, p.lost.lost}) lost += l;
   s.at_infinity = lost.at_infinity;
   s.singular = lost.singular;
   s.failed = lost.failed;

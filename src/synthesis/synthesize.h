@@ -103,12 +103,17 @@ struct SynthesisSummary {
   // member of their orbit that they tracked, and finite nonsingular in one of its cognates
   // (synthesis/cognate_rescue.h); counted in finite_nonsingular.
   std::size_t cognate_rescued = 0;
+  // Paths still unresolved after the cognates that had not diverged, tracked once more from the middle
+  // point with the jump pass's conservative steps (lost_retracked), and those that so reached an orbit not
+  // stored (lost_rescued; counted in finite_nonsingular).
+  std::size_t lost_retracked = 0, lost_rescued = 0;
   double seconds = 0;  // the whole synthesis, wall clock
   double seconds_first = 0, seconds_final = 0;  // the two stretches' tracking (retries included)
   // Of seconds_final: the careful pass (from a task-space set, over the paths the quick pass did not end
   // finite), the retries of paths that stopped short of the task, and the jump pass.
   double seconds_final_careful = 0, seconds_final_retries = 0, seconds_final_jumps = 0;
   double seconds_final_cognates = 0;  // the cognates of paths that did not end finite (cognate_rescued)
+  double seconds_final_lost = 0;      // the retrack of lost_retracked
   // The two stretches' steps, accepted and rejected, over all their passes: the work done, which unlike
   // the seconds does not move with the machine's speed.
   std::size_t steps_first = 0, steps_final = 0;

@@ -1,12 +1,14 @@
 #include "synthesis/task_space_set.h"
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <stdexcept>
 
 #include "concurrency/thread_count.h"
 #include "homotopy/monodromy.h"
 #include "mechanism/symmetry.h"
+#include "mechanism/task_positions.h"
 #include "mechanism/task_space_system.h"
 #include "homotopy/parameter_homotopy.h"
 #include "homotopy/solve.h"
@@ -49,9 +51,13 @@ std::vector<std::vector<Complex>> starts_at_base(const mechanism::TaskSpaceSyste
 }
 
 // The set's point for `seed`, in SynthesisSystem's parameters: one function, so that the derived and the
-// direct set of one seed share it by construction.
+// direct set of one seed share it by construction. Its Q_j are those of equally spaced task positions,
+// e^{2 pi i j / 11}, the default of task selection: from there a synthesis route moves the S_j alone
+// (its first stretch 61 instead of 88 steps a path at planted case 0; docs/benchmarks.md).
 std::vector<Complex> base_point(std::uint64_t seed) {
-  const std::vector<Complex> u = random_task_space_point(seed);
+  std::vector<Complex> u = random_task_space_point(seed);
+  for (int j = 1; j <= mechanism::kPositions; ++j)
+    u[static_cast<std::size_t>(mechanism::index_Q(j))] = std::polar(1.0, 2 * std::numbers::pi * j / mechanism::kTaskPositions);
   return mechanism::embed_task_space(u.data());
 }
 

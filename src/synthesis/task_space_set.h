@@ -1,6 +1,7 @@
 #pragma once
-// The task-space set (docs/generic-set.md): every isolated nonsingular solution at one random complex point
-// of the task space Qb_j Q_j = Sb_j S_j = 1 (mechanism/task_space_system.h), derived once from the complete
+// The task-space set (docs/generic-set.md): every isolated nonsingular solution at one complex point of the
+// task space Qb_j Q_j = Sb_j S_j = 1 (mechanism/task_space_system.h; Q_j = e^{2 pi i j/11} as equally
+// spaced task positions have, S_j random), derived once from the complete
 // generic set by a parameter homotopy to that point. Real tasks lie on the task space, so synthesis from
 // this set tracks within it and only as many paths as a real task can have finite solutions: at a generic
 // point the complete set's orbits split into those that stay finite on the task space (about 42%) and
@@ -25,8 +26,8 @@ struct TaskSpaceSetOptions {
 // complete set's parameters, random_stephenson_parameters).
 std::vector<Complex> random_task_space_point(std::uint64_t seed);
 
-// Tracks every orbit of `full` (a set at a generic point, not a task-space set) to a random point of the
-// task space and keeps the finite nonsingular endpoints, one per orbit. The result's statistics hold the
+// Tracks every orbit of `full` (a set at a generic point, not a task-space set) to the task-space set's
+// point for options.seed and keeps the finite nonsingular endpoints, one per orbit. The result's statistics hold the
 // homotopy's summary; its status is the full set's when no path failed, ended singular or arrived twice
 // (none should at a generic point of the task space), else "incomplete". Throws std::invalid_argument
 // when `full` is a task-space set.

@@ -115,6 +115,16 @@ constexpr homotopy::TrackerOptions retry_tracker(homotopy::TrackerOptions final_
   return final_tracker;
 }
 
+// The paths still unresolved after the cognates, once more from the middle point (lost_retrack): the jump
+// tracker's conservative steps, in double alone and at most 4000 steps a path (the retry and the cognates
+// had double-double; the paths it rescued at planted case 17 took 1500 to 2000 steps, and a path into a
+// truly singular point would crawl on).
+constexpr homotopy::TrackerOptions lost_tracker(homotopy::TrackerOptions jump_tracker) {
+  jump_tracker.precision.double_double_pass = false;
+  jump_tracker.step.max_steps = 4000;
+  return jump_tracker;
+}
+
 // The cognates of an unresolved path tracked from the middle point (synthesis/cognate_rescue.h): the
 // final-stretch tracker with its double-double pass, resumed where double stopped. From a task-space set
 // without the stop norm: a path at infinity there may have passed it in mid-arc, in every member of its

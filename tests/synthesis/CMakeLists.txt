@@ -24,3 +24,6 @@ sixbar_test(monodromy_lockstep_test
 sixbar_test(finite_orbits_test
   SOURCES finite_orbits_test.cc
   DEPS sixbar_synthesis sixbar_test_support nlohmann_json::nlohmann_json)
+sixbar_test(lost_retrack_test
+  SOURCES lost_retrack_test.cc
+  DEPS sixbar_synthesis sixbar_test_support nlohmann_json::nlohmann_json)

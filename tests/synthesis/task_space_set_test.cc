@@ -127,6 +127,13 @@ TEST(TaskSpaceSet, DirectSetIsAtTheDerivedBasePointAndSolvesTheSystem) {
   derive.seed = 5;
   EXPECT_EQ(direct.parameters, derive_task_space_set(small_generic_set(2), derive).parameters);
   EXPECT_TRUE(direct.task_space);
+  // Its Q_j are those of equally spaced task positions, its S_j off the unit circle (not a real task).
+  const mechanism::TaskPositions equal = mechanism::task_positions_from_function([](double) { return 0.0; });
+  const mechanism::Parameters real = mechanism::task_parameters(equal);
+  for (int j = 1; j <= mechanism::kPositions; ++j) {
+    EXPECT_LT(std::abs(direct.parameters[mechanism::index_Q(j)] - real[mechanism::index_Q(j)]), 1e-15) << j;
+    EXPECT_GT(std::abs(std::abs(direct.parameters[mechanism::index_S(j)]) - 1.0), 1e-6) << j;
+  }
   ASSERT_GE(direct.orbits(), 30u);
   const mechanism::Parameters p = as_parameters(direct.parameters);
   const mechanism::StephensonGroupAction group;
