@@ -6,7 +6,6 @@
 
 #include "homotopy/linear_solver.h"
 #include "homotopy/solution_store.h"
-#include "mechanism/newton.h"
 #include "mechanism/symmetry.h"
 #include "mechanism/synthesis_system.h"
 
@@ -111,7 +110,6 @@ GenericSetVerification verify_generic_set(const GenericSet& set, const VerifyOpt
   const mechanism::SynthesisSystem system;
   const OrbitExpander expander(set.parameters);
   ConditionNumber condition(system);
-  const std::vector<homotopy::ComplexDD> p_dd(set.parameters.begin(), set.parameters.end());
 
   // Residuals, conditions and the orbits' own members, orbit by orbit (nothing of size 6N is kept but
   // the store below).
