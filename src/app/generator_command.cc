@@ -7,10 +7,11 @@
 #include <string>
 
 #include "app/command.h"
-#include "app/flag_checks.h"
 #include "app/duration.h"
+#include "app/flag_checks.h"
 #include "app/mpi_context.h"
 #include "app/sweep_files.h"
+#include "app/synthesis_set.h"
 #include "candidates/generator_search.h"
 #include "io/candidates_file.h"
 #include "io/functions_file.h"
@@ -64,6 +65,7 @@ void run_generator(const GeneratorFlags& flags) {
   const fs::path set_path = generic_path(flags.generic);
   io::OutputFolder out(flags.out);
   const synthesis::GenericSet generic = synthesis::load_generic_set(set_path);
+  note_former_base_point(generic, "sixbar generator");
   synthesis::SynthesisOptions synthesis_options;
   synthesis_options.threads = options.threads;
   synthesis_options.progress = flags.progress;

@@ -11,9 +11,20 @@ namespace sixbar::app {
 
 namespace fs = std::filesystem;
 
+void note_former_base_point(const synthesis::GenericSet& set, const char* command) {
+  if (!set.task_space || synthesis::at_equally_spaced_base(set)) return;
+  std::fprintf(stderr, "%s: this task-space set predates the base point at equally spaced crank angles; "
+               "synthesis from it is about 10%% slower (`sixbar generic --task-space --force` recomputes it, "
+               "2.5 min on 2 cores)\n", command);
+}
+
 synthesis::GenericSet provide_synthesis_set(int threads, bool progress) {
   const fs::path path = synthesis::default_task_space_set_path();
-  if (fs::exists(path)) return synthesis::load_generic_set(path);
+  if (fs::exists(path)) {
+    synthesis::GenericSet set = synthesis::load_generic_set(path);
+    note_former_base_point(set, "sixbar design");
+    return set;
+  }
   // Monodromy within the task space, no complete set first (synthesis::compute_task_space_set); the
   // checkpoint of an interrupted run is continued.
   synthesis::GenericSetOptions options;

@@ -8,6 +8,7 @@
 #include "app/command.h"
 #include "app/flag_checks.h"
 #include "app/mpi_context.h"
+#include "app/synthesis_set.h"
 #include "io/input_error.h"
 #include "io/linkages_csv.h"
 #include "io/output_folder.h"
@@ -51,6 +52,7 @@ void run_synthesize(const SynthesizeFlags& flags) {
   if (generic.status != synthesis::GenericSetStatus::kSaturated)
     std::fprintf(stderr, "sixbar synthesize: warning: the generic set is %s (%zu orbits, estimated %.0f): "
                  "solutions outside it will be missed\n", to_string(generic.status), generic.orbits(), generic.estimated_orbits);
+  note_former_base_point(generic, "sixbar synthesize");
   if (!generic.task_space && flags.generic.empty())
     std::fprintf(stderr, "sixbar synthesize: tracking the complete generic set; `sixbar generic --task-space` "
                  "derives the task-space set once, which makes synthesis about twice as fast\n");

@@ -70,6 +70,16 @@ std::vector<Complex> random_task_space_point(std::uint64_t seed) {
   return u;
 }
 
+bool at_equally_spaced_base(const GenericSet& set) {
+  if (!set.task_space || set.parameters.size() != static_cast<std::size_t>(mechanism::kNumParameters)) return false;
+  const std::vector<Complex> base = base_point(0);
+  for (int j = 1; j <= mechanism::kPositions; ++j) {
+    const auto k = static_cast<std::size_t>(mechanism::index_Q(j));
+    if (!(std::abs(set.parameters[k] - base[k]) <= 1e-12)) return false;
+  }
+  return true;
+}
+
 GenericSet derive_task_space_set(const GenericSet& full, const TaskSpaceSetOptions& options) {
   if (full.task_space) throw std::invalid_argument("derive_task_space_set: the set is a task-space set already");
   const std::vector<Complex> p = base_point(options.seed);

@@ -26,6 +26,11 @@ struct TaskSpaceSetOptions {
 // complete set's parameters, random_stephenson_parameters).
 std::vector<Complex> random_task_space_point(std::uint64_t seed);
 
+// True when the set is a task-space set whose Q_j are those of equally spaced task positions (to 1e-12), as
+// every task-space set this code computes; a set cached before that choice has random Q_j and serves every
+// task, with longer routes to equally spaced ones.
+bool at_equally_spaced_base(const GenericSet& set);
+
 // Tracks every orbit of `full` (a set at a generic point, not a task-space set) to the task-space set's
 // point for options.seed and keeps the finite nonsingular endpoints, one per orbit. The result's statistics hold the
 // homotopy's summary; its status is the full set's when no path failed, ended singular or arrived twice

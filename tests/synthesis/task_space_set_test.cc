@@ -134,6 +134,12 @@ TEST(TaskSpaceSet, DirectSetIsAtTheDerivedBasePointAndSolvesTheSystem) {
     EXPECT_LT(std::abs(direct.parameters[mechanism::index_Q(j)] - real[mechanism::index_Q(j)]), 1e-15) << j;
     EXPECT_GT(std::abs(std::abs(direct.parameters[mechanism::index_S(j)]) - 1.0), 1e-6) << j;
   }
+  EXPECT_TRUE(at_equally_spaced_base(direct));
+  GenericSet former = direct;  // a set cached before: its Q_j random
+  former.parameters = mechanism::embed_task_space(random_task_space_point(5).data());
+  EXPECT_FALSE(at_equally_spaced_base(former));
+  former.task_space = false;
+  EXPECT_FALSE(at_equally_spaced_base(former));
   ASSERT_GE(direct.orbits(), 30u);
   const mechanism::Parameters p = as_parameters(direct.parameters);
   const mechanism::StephensonGroupAction group;
