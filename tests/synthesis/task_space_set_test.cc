@@ -73,7 +73,7 @@ TEST(TaskSpaceSet, ClosingKeepsEveryOrbitAndAddsSolutions) {
   const GenericSet set = derive_task_space_set(small_generic_set(10), derive);
   GenericSetOptions close;
   close.threads = 2;
-  close.budget_seconds = 1.0;
+  close.budget_seconds = 3.0;  // 1 s found no new orbit once, beside a build on both cores
   const GenericSet closed = close_task_space_set(set, close);
   EXPECT_TRUE(closed.task_space);
   EXPECT_EQ(closed.parameters, set.parameters);
