@@ -14,8 +14,8 @@ namespace fs = std::filesystem;
 void note_former_base_point(const synthesis::GenericSet& set, const char* command) {
   if (!set.task_space || synthesis::at_equally_spaced_base(set)) return;
   std::fprintf(stderr, "%s: this task-space set predates the base point at equally spaced crank angles; "
-               "synthesis from it is about 10%% slower (`sixbar generic --task-space --force` recomputes it, "
-               "2.5 min on 2 cores)\n", command);
+               "synthesis from it took 12%% longer on the planted bench (`sixbar generic --task-space --force` "
+               "recomputes it, about 2.5 min on 2 cores)\n", command);
 }
 
 synthesis::GenericSet provide_synthesis_set(int threads, bool progress) {

@@ -50,14 +50,16 @@ std::vector<std::vector<Complex>> starts_at_base(const mechanism::TaskSpaceSyste
   return starts;
 }
 
+// Q_j of equally spaced task positions, e^{2 pi i j / 11}: the default of task selection.
+Complex equally_spaced_q(int j) { return std::polar(1.0, 2 * std::numbers::pi * j / mechanism::kTaskPositions); }
+
 // The set's point for `seed`, in SynthesisSystem's parameters: one function, so that the derived and the
-// direct set of one seed share it by construction. Its Q_j are those of equally spaced task positions,
-// e^{2 pi i j / 11}, the default of task selection: from there a synthesis route moves the S_j alone
-// (its first stretch 61 instead of 88 steps a path at planted case 0; docs/benchmarks.md).
+// direct set of one seed share it by construction. Its Q_j are equally_spaced_q: from there a synthesis
+// route to such a task moves the S_j alone (the first stretch 64.7 instead of 92.0 steps a path over the
+// 20 planted tasks; docs/benchmarks.md).
 std::vector<Complex> base_point(std::uint64_t seed) {
   std::vector<Complex> u = random_task_space_point(seed);
-  for (int j = 1; j <= mechanism::kPositions; ++j)
-    u[static_cast<std::size_t>(mechanism::index_Q(j))] = std::polar(1.0, 2 * std::numbers::pi * j / mechanism::kTaskPositions);
+  for (int j = 1; j <= mechanism::kPositions; ++j) u[static_cast<std::size_t>(mechanism::index_Q(j))] = equally_spaced_q(j);
   return mechanism::embed_task_space(u.data());
 }
 
@@ -72,11 +74,9 @@ std::vector<Complex> random_task_space_point(std::uint64_t seed) {
 
 bool at_equally_spaced_base(const GenericSet& set) {
   if (!set.task_space || set.parameters.size() != static_cast<std::size_t>(mechanism::kNumParameters)) return false;
-  const std::vector<Complex> base = base_point(0);
-  for (int j = 1; j <= mechanism::kPositions; ++j) {
-    const auto k = static_cast<std::size_t>(mechanism::index_Q(j));
-    if (!(std::abs(set.parameters[k] - base[k]) <= 1e-12)) return false;
-  }
+  for (int j = 1; j <= mechanism::kPositions; ++j)
+    if (!(std::abs(set.parameters[static_cast<std::size_t>(mechanism::index_Q(j))] - equally_spaced_q(j)) <= 1e-12))
+      return false;
   return true;
 }
 
